@@ -1,1 +1,44 @@
-//! placeholder
+//! # wvp-core: the course's mathematics as data
+//!
+//! Quaternions, Euler angles, gimbal lock, world- and local-space rotation, GLM's quaternion API,
+//! and the complete World-View-Projection pipeline of the slides' starship example, computed in
+//! f64 on glam's `DMat4`/`DVec3`.
+//!
+//! ## Conventions
+//!
+//! | what | convention |
+//! |---|---|
+//! | vectors | column vectors: p' = M · p; composite M = A · B applies B first |
+//! | storage | glam's column-major; [`pipeline::rows`] gives the rows as the slides print them |
+//! | handedness | right-handed; the camera looks down −z with y up |
+//! | Euler angles | R = Ry(yaw) · Rx(pitch) · Rz(roll) (roll acts first) |
+//! | quaternions | a + ib + jc + kd, scalar first; glam/GLM store (x, y, z, w) = (b, c, d, a) |
+//! | NDC depth | [`projection::DepthRange`]: [−1, 1] (OpenGL, the seed) or [0, 1] (Vulkan, wgpu) |
+//! | pixels | Step V, pixel centres on integers; y down (the formula) or y up (the slide's table) |
+//! | angles | radians in code, degrees in scene files and the UI |
+//!
+//! Nothing here panics on user input: degenerate input returns a typed [`MathError`] or
+//! [`SceneError`] that names the field.
+//!
+//! The slides are the specification but not always right: [`notes`] lists every disagreement
+//! found, with evidence computed here.
+
+pub mod camera;
+pub mod error;
+pub mod euler;
+pub mod glm;
+pub mod incremental;
+pub mod notes;
+pub mod pipeline;
+pub mod projection;
+pub mod quaternion;
+pub mod scene;
+pub mod seed;
+pub mod transform;
+
+pub use error::{MathError, SceneError};
+pub use euler::EulerAngles;
+pub use pipeline::{Trace, VertexTrace, trace};
+pub use projection::DepthRange;
+pub use quaternion::Quaternion;
+pub use scene::{PixelY, Scene};

@@ -1,0 +1,113 @@
+//! View matrices: look-in-direction and look-at, right-handed, camera looking down −z.
+
+use glam::{DMat4, DVec3, DVec4};
+
+use crate::error::{MathError, finite};
+use crate::transform::{rotation_x, rotation_y, rotation_z, translation};
+
+/// The factors of a look-in-direction view matrix, M_V = Rz(−ρ) · Rx(−β) · Ry(−α) · T(−c).
+///
+/// The camera's own world matrix is T(c)·Ry(α)·Rx(β)·Rz(ρ); the view matrix is its inverse, so
+/// the factors come inverted and in the opposite order.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LookInDirection {
+    /// Rz(−ρ).
+    pub roll: DMat4,
+    /// Rx(−β).
+    pub pitch: DMat4,
+    /// Ry(−α).
+    pub yaw: DMat4,
+    /// T(−c).
+    pub translation: DMat4,
+    /// The product.
+    pub view_from_world: DMat4,
+}
+
+/// Builds the look-in-direction view matrix from the camera position and yaw α, pitch β, roll ρ
+/// (radians).
+///
+/// # Errors
+/// [`MathError::NonFinite`] for NaN or infinite input.
+pub fn look_in_direction(
+    position: DVec3,
+    yaw: f64,
+    pitch: f64,
+    roll: f64,
+) -> Result<LookInDirection, MathError> {
+    finite("camera x", position.x)?;
+    finite("camera y", position.y)?;
+    finite("camera z", position.z)?;
+    finite("camera yaw", yaw)?;
+    finite("camera pitch", pitch)?;
+    finite("camera roll", roll)?;
+    let f = LookInDirection {
+        roll: rotation_z(-roll),
+        pitch: rotation_x(-pitch),
+        yaw: rotation_y(-yaw),
+        translation: translation(-position),
+        view_from_world: DMat4::IDENTITY,
+    };
+    Ok(LookInDirection {
+        view_from_world: f.roll * f.pitch * f.yaw * f.translation,
+        ..f
+    })
+}
+
+/// The factors of a look-at view matrix, M_V = R_c · T(−c), with R_c's rows u, v, w.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LookAt {
+    /// The camera's x axis in world space: u = normalize(up × w).
+    pub u: DVec3,
+    /// The camera's y axis: v = w × u.
+    pub v: DVec3,
+    /// The camera's z axis, pointing back from the target: w = normalize(c − a).
+    pub w: DVec3,
+    /// R_c, whose rows are u, v, w.
+    pub rotation: DMat4,
+    /// T(−c).
+    pub translation: DMat4,
+    /// The product.
+    pub view_from_world: DMat4,
+}
+
+/// Builds the look-at view matrix for a camera at `eye` aiming at `target`, with `up` giving the
+/// roll.
+///
+/// # Errors
+/// [`MathError::EyeEqualsTarget`], [`MathError::UpParallelToView`] (also for a zero up vector),
+/// [`MathError::NonFinite`].
+pub fn look_at(eye: DVec3, target: DVec3, up: DVec3) -> Result<LookAt, MathError> {
+    for (what, v) in [("eye", eye), ("target", target), ("up", up)] {
+        for c in v.to_array() {
+            finite(what, c)?;
+        }
+    }
+    let back = eye - target;
+    let len = back.length();
+    if len <= 1e-12 * (1.0 + eye.length()) {
+        return Err(MathError::EyeEqualsTarget);
+    }
+    let w = back / len;
+    let side = up.cross(w);
+    let slen = side.length();
+    if slen <= 1e-9 * up.length().max(f64::MIN_POSITIVE) || up.length() <= 1e-12 {
+        return Err(MathError::UpParallelToView);
+    }
+    let u = side / slen;
+    let v = w.cross(u);
+    let rotation = DMat4::from_cols(
+        DVec4::new(u.x, v.x, w.x, 0.0),
+        DVec4::new(u.y, v.y, w.y, 0.0),
+        DVec4::new(u.z, v.z, w.z, 0.0),
+        DVec4::W,
+    );
+    let translation = translation(-eye);
+    Ok(LookAt {
+        u,
+        v,
+        w,
+        rotation,
+        translation,
+        view_from_world: rotation * translation,
+    })
+}

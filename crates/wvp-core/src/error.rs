@@ -1,0 +1,182 @@
+//! Typed errors: every degenerate input has its own variant and its own message.
+
+use thiserror::Error;
+
+/// A mathematical operation that has no meaningful result for its input.
+///
+/// Each variant's message is written for the person who typed the input: it says what is wrong
+/// and, where it helps, what would be valid.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum MathError {
+    /// A rotation axis of length zero has no direction.
+    #[error("the rotation axis is the zero vector, so it has no direction")]
+    ZeroAxis,
+    /// The zero quaternion has no inverse (its norm is 0).
+    #[error("the zero quaternion has no inverse (its norm is 0)")]
+    ZeroQuaternionInverse,
+    /// The zero quaternion cannot be scaled to unit length.
+    #[error("the zero quaternion cannot be normalized (its norm is 0)")]
+    ZeroQuaternionNormalize,
+    /// The phase arccos(a / ‖q‖) is undefined for the zero quaternion.
+    #[error("the zero quaternion has no phase")]
+    ZeroQuaternionPhase,
+    /// 0 raised to an exponent ≤ 0 is undefined.
+    #[error("the zero quaternion raised to the exponent {exponent} (≤ 0) is undefined")]
+    ZeroToNonPositivePower {
+        /// The exponent that was asked for.
+        exponent: f64,
+    },
+    /// A negative real quaternion has no unique rotation axis, so q^α is not unique.
+    #[error(
+        "a negative real quaternion raised to a non-integer power has no unique result: its vector part is zero, so the axis of (b, c, d)/|(b, c, d)| is undefined"
+    )]
+    PowerOfNegativeReal,
+    /// An input was NaN or infinite.
+    #[error("{what} must be a finite number (got {value})")]
+    NonFinite {
+        /// Which input.
+        what: &'static str,
+        /// The value received.
+        value: f64,
+    },
+    /// The near plane must be in front of the camera.
+    #[error("near must be greater than 0 (got {near})")]
+    NearNotPositive {
+        /// The near distance received.
+        near: f64,
+    },
+    /// The near plane must be closer than the far plane.
+    #[error("near ({near}) must be less than far ({far})")]
+    NearNotLessThanFar {
+        /// The near distance.
+        near: f64,
+        /// The far distance.
+        far: f64,
+    },
+    /// A vertical field of view must lie strictly between 0° and 180°.
+    #[error("the vertical field of view must be strictly between 0° and 180° (got {fov_deg}°)")]
+    FovOutOfRange {
+        /// The field of view received, in degrees.
+        fov_deg: f64,
+    },
+    /// The aspect ratio (width / height) must be positive.
+    #[error("the aspect ratio must be greater than 0 (got {aspect})")]
+    AspectNotPositive {
+        /// The aspect ratio received.
+        aspect: f64,
+    },
+    /// The parallel view volume needs a positive half height.
+    #[error(
+        "the half height of the parallel view volume must be greater than 0 (got {half_height})"
+    )]
+    HalfHeightNotPositive {
+        /// The half height received.
+        half_height: f64,
+    },
+    /// Look-at needs a direction: the eye cannot sit on the target.
+    #[error("look-at: the eye and the target are the same point, so there is no view direction")]
+    EyeEqualsTarget,
+    /// Look-at needs an up vector that is not parallel to the view direction.
+    #[error(
+        "look-at: the up vector is zero or parallel to the view direction, so the camera's roll is undefined"
+    )]
+    UpParallelToView,
+    /// The perspective divide needs w > 0.
+    #[error("w = {w} ≤ 0 at the divide by w: the vertex is behind the camera or on its plane")]
+    NonPositiveW {
+        /// The clip-space w received.
+        w: f64,
+    },
+    /// The screen must have at least 2 × 2 pixels for Step V's (S − 1)/2 to be positive.
+    #[error("the screen must be at least 2 × 2 pixels (got {width} × {height})")]
+    ScreenTooSmall {
+        /// Width in pixels.
+        width: u32,
+        /// Height in pixels.
+        height: u32,
+    },
+    /// Euler angles can only be extracted from a rotation matrix.
+    #[error("the matrix is not a rotation (RᵀR differs from I by {deviation:.3e}, or det R ≠ 1)")]
+    NotARotation {
+        /// Largest deviation of RᵀR from the identity.
+        deviation: f64,
+    },
+}
+
+/// A scene that cannot be traced, with the field that is at fault.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SceneError {
+    /// A field holds a value the maths rejects.
+    #[error("{field}: {error}")]
+    Invalid {
+        /// Dotted path of the field, e.g. `camera.projection.perspective.near`.
+        field: String,
+        /// Why the value is rejected.
+        error: MathError,
+    },
+    /// The scene text is not valid scene JSON.
+    #[error("malformed scene file: {0}")]
+    Parse(String),
+    /// The model has no vertices.
+    #[error("model.vertices: the model has no vertices")]
+    NoVertices,
+    /// Two vertices share a name, so edges could not tell them apart.
+    #[error("model.vertices[{index}].name: the name {name:?} is used twice")]
+    DuplicateVertexName {
+        /// Index of the second vertex with that name.
+        index: usize,
+        /// The repeated name.
+        name: String,
+    },
+    /// A vertex has an empty name.
+    #[error("model.vertices[{index}].name: a vertex needs a non-empty name")]
+    EmptyVertexName {
+        /// Index of the vertex.
+        index: usize,
+    },
+    /// An edge names a vertex that does not exist.
+    #[error("model.edges[{edge}]: there is no vertex named {name:?}")]
+    UnknownEdgeVertex {
+        /// Index of the edge.
+        edge: usize,
+        /// The name that was not found.
+        name: String,
+    },
+}
+
+impl SceneError {
+    /// Wraps a [`MathError`] with the field it came from.
+    #[must_use]
+    pub fn invalid(field: impl Into<String>, error: MathError) -> Self {
+        Self::Invalid {
+            field: field.into(),
+            error,
+        }
+    }
+
+    /// The dotted path of the field at fault, when one is known.
+    #[must_use]
+    pub fn field(&self) -> Option<String> {
+        match self {
+            Self::Invalid { field, .. } => Some(field.clone()),
+            Self::Parse(_) => None,
+            Self::NoVertices => Some("model.vertices".into()),
+            Self::DuplicateVertexName { index, .. } | Self::EmptyVertexName { index } => {
+                Some(format!("model.vertices[{index}].name"))
+            }
+            Self::UnknownEdgeVertex { edge, .. } => Some(format!("model.edges[{edge}]")),
+        }
+    }
+}
+
+/// Checks that `value` is finite.
+///
+/// # Errors
+/// [`MathError::NonFinite`] for NaN or ±∞.
+pub fn finite(what: &'static str, value: f64) -> Result<f64, MathError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(MathError::NonFinite { what, value })
+    }
+}

@@ -1,0 +1,169 @@
+//! Projection matrices in both depth conventions.
+//!
+//! | convention | NDC z range | near maps to | used by |
+//! |---|---|---|---|
+//! | [`DepthRange::NegativeOneToOne`] | [−1, 1] | −1 | OpenGL, GLM by default, the slides' example |
+//! | [`DepthRange::ZeroToOne`] | [0, 1] | 0 | Vulkan, WebGPU/wgpu, Direct3D, GLM with `GLM_FORCE_DEPTH_ZERO_TO_ONE` |
+//!
+//! In both, NDC y points up and x right; the camera looks down −z (right-handed view space).
+//! The slides' Vulkan convention also flips y; the worked example does not, and neither does
+//! this module.
+
+use glam::{DMat4, DVec4};
+use serde::{Deserialize, Serialize};
+
+use crate::error::{MathError, finite};
+
+/// The NDC depth range a projection maps near and far to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DepthRange {
+    /// z in [−1, 1]: OpenGL, GLM's default, the slides' worked example.
+    #[default]
+    NegativeOneToOne,
+    /// z in [0, 1]: Vulkan, WebGPU, `GLM_FORCE_DEPTH_ZERO_TO_ONE`.
+    ZeroToOne,
+}
+
+impl DepthRange {
+    /// The NDC z of the near plane.
+    #[must_use]
+    pub fn near_z(self) -> f64 {
+        match self {
+            Self::NegativeOneToOne => -1.0,
+            Self::ZeroToOne => 0.0,
+        }
+    }
+
+    /// A short label, e.g. "z ∈ [−1, 1] (OpenGL)".
+    #[must_use]
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::NegativeOneToOne => "z ∈ [−1, 1] (OpenGL)",
+            Self::ZeroToOne => "z ∈ [0, 1] (Vulkan, WebGPU)",
+        }
+    }
+}
+
+fn check_near_far(near: f64, far: f64) -> Result<(), MathError> {
+    finite("near", near)?;
+    finite("far", far)?;
+    if near <= 0.0 {
+        return Err(MathError::NearNotPositive { near });
+    }
+    if near >= far {
+        return Err(MathError::NearNotLessThanFar { near, far });
+    }
+    Ok(())
+}
+
+fn check_aspect(aspect: f64) -> Result<(), MathError> {
+    finite("aspect", aspect)?;
+    if aspect <= 0.0 {
+        return Err(MathError::AspectNotPositive { aspect });
+    }
+    Ok(())
+}
+
+/// The perspective matrix for vertical field of view `fov_y` (radians), aspect ratio a = w/h,
+/// and near/far distances n, f (positive, in front of the camera).
+///
+/// With t = tan(fov_y / 2):
+///
+/// ```text
+/// z ∈ [−1, 1]                                   z ∈ [0, 1]
+/// | 1/(a·t)  0    0            0          |     | 1/(a·t)  0    0          0          |
+/// | 0        1/t  0            0          |     | 0        1/t  0          0          |
+/// | 0        0    (f+n)/(n−f)  2fn/(n−f)  |     | 0        0    f/(n−f)    fn/(n−f)   |
+/// | 0        0    −1           0          |     | 0        0    −1         0          |
+/// ```
+///
+/// # Errors
+/// [`MathError::FovOutOfRange`] unless 0 < fov_y < π, [`MathError::AspectNotPositive`],
+/// [`MathError::NearNotPositive`], [`MathError::NearNotLessThanFar`], [`MathError::NonFinite`].
+pub fn perspective(
+    fov_y: f64,
+    aspect: f64,
+    near: f64,
+    far: f64,
+    depth: DepthRange,
+) -> Result<DMat4, MathError> {
+    finite("fov", fov_y)?;
+    if fov_y <= 0.0 || fov_y >= std::f64::consts::PI {
+        return Err(MathError::FovOutOfRange {
+            fov_deg: fov_y.to_degrees(),
+        });
+    }
+    check_aspect(aspect)?;
+    check_near_far(near, far)?;
+    let t = (fov_y / 2.0).tan();
+    let (zz, zw) = match depth {
+        DepthRange::NegativeOneToOne => {
+            ((far + near) / (near - far), 2.0 * far * near / (near - far))
+        }
+        DepthRange::ZeroToOne => (far / (near - far), far * near / (near - far)),
+    };
+    Ok(DMat4::from_cols(
+        DVec4::new(1.0 / (aspect * t), 0.0, 0.0, 0.0),
+        DVec4::new(0.0, 1.0 / t, 0.0, 0.0),
+        DVec4::new(0.0, 0.0, zz, -1.0),
+        DVec4::new(0.0, 0.0, zw, 0.0),
+    ))
+}
+
+/// The parallel (orthographic) projection of the box x ∈ [−a·h, a·h], y ∈ [−h, h],
+/// z ∈ [−f, −n] (view space) onto NDC, with half height h and aspect a.
+///
+/// ```text
+/// z ∈ [−1, 1]                                z ∈ [0, 1]
+/// | 1/(a·h)  0    0         0            |   | 1/(a·h)  0    0         0         |
+/// | 0        1/h  0         0            |   | 0        1/h  0         0         |
+/// | 0        0    −2/(f−n)  −(f+n)/(f−n) |   | 0        0    −1/(f−n)  −n/(f−n)  |
+/// | 0        0    0         1            |   | 0        0    0         1         |
+/// ```
+///
+/// # Errors
+/// [`MathError::HalfHeightNotPositive`], [`MathError::AspectNotPositive`],
+/// [`MathError::NearNotPositive`], [`MathError::NearNotLessThanFar`], [`MathError::NonFinite`].
+pub fn parallel(
+    half_height: f64,
+    aspect: f64,
+    near: f64,
+    far: f64,
+    depth: DepthRange,
+) -> Result<DMat4, MathError> {
+    finite("half height", half_height)?;
+    if half_height <= 0.0 {
+        return Err(MathError::HalfHeightNotPositive { half_height });
+    }
+    check_aspect(aspect)?;
+    check_near_far(near, far)?;
+    let (zz, zw) = match depth {
+        DepthRange::NegativeOneToOne => (-2.0 / (far - near), -(far + near) / (far - near)),
+        DepthRange::ZeroToOne => (-1.0 / (far - near), -near / (far - near)),
+    };
+    Ok(DMat4::from_cols(
+        DVec4::new(1.0 / (aspect * half_height), 0.0, 0.0, 0.0),
+        DVec4::new(0.0, 1.0 / half_height, 0.0, 0.0),
+        DVec4::new(0.0, 0.0, zz, 0.0),
+        DVec4::new(0.0, 0.0, zw, 1.0),
+    ))
+}
+
+/// The matrix that turns clip coordinates of the [−1, 1] convention into the [0, 1] one:
+/// z' = (z + w) / 2, everything else unchanged. Identity when `from` is already [0, 1].
+///
+/// wgpu (like Vulkan) clips 0 ≤ z ≤ w, so the seed's OpenGL matrix goes through this step before
+/// it reaches the GPU; the UI shows it as a step of its own.
+#[must_use]
+pub fn zero_to_one_from(from: DepthRange) -> DMat4 {
+    match from {
+        DepthRange::ZeroToOne => DMat4::IDENTITY,
+        DepthRange::NegativeOneToOne => DMat4::from_cols(
+            DVec4::X,
+            DVec4::Y,
+            DVec4::new(0.0, 0.0, 0.5, 0.0),
+            DVec4::new(0.0, 0.0, 0.5, 1.0),
+        ),
+    }
+}

@@ -1,0 +1,244 @@
+//! The scene: a model, its pose, the camera, the projection and the screen.
+//!
+//! Scenes are read and written as JSON (`wvp scene` prints the starship). Angles are in degrees
+//! there, as people type them; the maths converts to radians. Unknown fields are rejected, so a
+//! typo is reported with its name instead of silently falling back to a default.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::SceneError;
+use crate::projection::DepthRange;
+use crate::quaternion::Quaternion;
+
+/// Everything [`crate::trace`] needs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scene {
+    /// The object, in local (model) coordinates.
+    pub model: Model,
+    /// Where the object is and how it is turned: the world matrix.
+    pub ship: Pose,
+    /// The camera: view and projection.
+    pub camera: Camera,
+    /// The screen the pixels land on.
+    pub screen: Screen,
+}
+
+/// A wireframe model: named vertices and edges between them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Model {
+    /// The vertices in local coordinates p_M.
+    pub vertices: Vec<NamedVertex>,
+    /// Edges as pairs of vertex names, e.g. `["A", "B"]`.
+    pub edges: Vec<[String; 2]>,
+}
+
+/// A vertex with a name.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NamedVertex {
+    /// The label shown in tables and on the plot.
+    pub name: String,
+    /// Local coordinates (x, y, z).
+    pub position: [f64; 3],
+}
+
+/// An object's pose: M_W = T · R · S.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Pose {
+    /// (px, py, pz), world units.
+    pub position: [f64; 3],
+    /// The rotation R.
+    pub rotation: Rotation,
+    /// (sx, sy, sz), unitless factors.
+    pub scale: [f64; 3],
+}
+
+/// How the object's rotation is given.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum Rotation {
+    /// R = Ry(yaw) · Rx(pitch) · Rz(roll), angles in degrees.
+    Euler {
+        /// About y, degrees.
+        yaw_deg: f64,
+        /// About x, degrees.
+        pitch_deg: f64,
+        /// About z, degrees.
+        roll_deg: f64,
+    },
+    /// R = R(q); q is normalized first (and must not be zero).
+    Quaternion(Quaternion),
+}
+
+/// The camera: where it is, where it looks, and how it projects.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Camera {
+    /// The view matrix technique and its parameters.
+    pub view: View,
+    /// The projection and its parameters.
+    pub projection: Projection,
+    /// The NDC depth range of the projection matrix.
+    pub depth: DepthRange,
+}
+
+/// The view matrix technique.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum View {
+    /// M_V = Rz(−ρ) · Rx(−β) · Ry(−α) · T(−c).
+    LookInDirection {
+        /// Camera position c.
+        position: [f64; 3],
+        /// α, about y, degrees.
+        yaw_deg: f64,
+        /// β, about x, degrees.
+        pitch_deg: f64,
+        /// ρ, about z, degrees.
+        roll_deg: f64,
+    },
+    /// M_V from eye, target and up.
+    LookAt {
+        /// Camera position c.
+        eye: [f64; 3],
+        /// The point aimed at, a.
+        target: [f64; 3],
+        /// The up vector u.
+        up: [f64; 3],
+    },
+}
+
+/// The projection.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum Projection {
+    /// Perspective with a vertical field of view.
+    Perspective {
+        /// Vertical field of view, degrees, in (0, 180).
+        fov_y_deg: f64,
+        /// Aspect ratio a = width / height of the view volume.
+        aspect: f64,
+        /// Near plane distance n > 0.
+        near: f64,
+        /// Far plane distance f > n.
+        far: f64,
+    },
+    /// Parallel (orthographic) projection of a box.
+    Parallel {
+        /// Half the height of the box, world units.
+        half_height: f64,
+        /// Aspect ratio a = width / height of the box.
+        aspect: f64,
+        /// Near plane distance n > 0.
+        near: f64,
+        /// Far plane distance f > n.
+        far: f64,
+    },
+}
+
+/// Which way pixel y grows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PixelY {
+    /// The slides' Step V formula: y_s = (S_h − 1)/2 · (1 − y_n), row 0 at the top.
+    #[default]
+    Down,
+    /// The slides' pixel table: y_s = (S_h − 1)/2 · (1 + y_n), row 0 at the bottom, like a chart.
+    Up,
+}
+
+/// The screen.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Screen {
+    /// S_w, pixels.
+    pub width: u32,
+    /// S_h, pixels.
+    pub height: u32,
+    /// The pixel-y convention used for display; the trace carries both.
+    pub pixel_y: PixelY,
+}
+
+impl Scene {
+    /// The seed's "complete projection example": the tetrahedron starship.
+    ///
+    /// Vertices A (0, 0, −2), B (1, 0, 1), C (0, 1, 1), D (−1, 0, 1), modelled along −z; edges AB,
+    /// AC, AD, BC, CD, DB. Ship at (3, −1, −5), yaw 120°, pitch 45°, roll 0°, scale 1. Camera at
+    /// (0, 3, 0), α = −45°, β = −30°, ρ = 0 (look-in-direction); perspective with fov 90°,
+    /// a = 1.25, n = 0.5, f = 9.5, OpenGL depth; a 960 × 540 screen.
+    #[must_use]
+    pub fn starship() -> Self {
+        let v = |name: &str, position| NamedVertex {
+            name: name.into(),
+            position,
+        };
+        let e = |a: &str, b: &str| [a.to_string(), b.to_string()];
+        Self {
+            model: Model {
+                vertices: vec![
+                    v("A", [0.0, 0.0, -2.0]),
+                    v("B", [1.0, 0.0, 1.0]),
+                    v("C", [0.0, 1.0, 1.0]),
+                    v("D", [-1.0, 0.0, 1.0]),
+                ],
+                edges: vec![
+                    e("A", "B"),
+                    e("A", "C"),
+                    e("A", "D"),
+                    e("B", "C"),
+                    e("C", "D"),
+                    e("D", "B"),
+                ],
+            },
+            ship: Pose {
+                position: [3.0, -1.0, -5.0],
+                rotation: Rotation::Euler {
+                    yaw_deg: 120.0,
+                    pitch_deg: 45.0,
+                    roll_deg: 0.0,
+                },
+                scale: [1.0, 1.0, 1.0],
+            },
+            camera: Camera {
+                view: View::LookInDirection {
+                    position: [0.0, 3.0, 0.0],
+                    yaw_deg: -45.0,
+                    pitch_deg: -30.0,
+                    roll_deg: 0.0,
+                },
+                projection: Projection::Perspective {
+                    fov_y_deg: 90.0,
+                    aspect: 1.25,
+                    near: 0.5,
+                    far: 9.5,
+                },
+                depth: DepthRange::NegativeOneToOne,
+            },
+            screen: Screen {
+                width: 960,
+                height: 540,
+                pixel_y: PixelY::Down,
+            },
+        }
+    }
+
+    /// Parses a scene from JSON text.
+    ///
+    /// # Errors
+    /// [`SceneError::Parse`] with serde's message, which names the missing, unknown or mistyped
+    /// field and its line and column.
+    pub fn from_json(text: &str) -> Result<Self, SceneError> {
+        serde_json::from_str(text).map_err(|e| SceneError::Parse(e.to_string()))
+    }
+
+    /// The scene as pretty-printed JSON.
+    #[must_use]
+    pub fn to_json(&self) -> String {
+        // Serializing plain structs of numbers and strings cannot fail; fall back to "{}" anyway
+        // rather than panic.
+        serde_json::to_string_pretty(self).unwrap_or_else(|_| "{}".into())
+    }
+}
