@@ -13,9 +13,11 @@ pub struct WireframeFrame {
     /// Edges as pairs of indices into [`Self::vertices`]. An edge naming a vertex that does not
     /// exist is skipped rather than handed to the GPU.
     pub edges: Vec<[u32; 2]>,
-    /// Colour of the edges, linear RGBA in [0, 1] as written to the colour target.
+    /// Colour of the edges: RGBA in [0, 1] with premultiplied alpha, the values written to the
+    /// colour target. egui's targets are not sRGB, so `Color32::to_normalized_gamma_f32()` gives
+    /// them; an opaque colour is written exactly.
     pub line_color: [f32; 4],
-    /// Colour of the vertex markers, linear RGBA in [0, 1].
+    /// Colour of the vertex markers, as [`Self::line_color`].
     pub vertex_color: [f32; 4],
     /// Side of each vertex's square marker, in physical pixels; 0 (or less) draws no markers.
     pub marker_px: f32,

@@ -11,9 +11,9 @@ use crate::WireframeFrame;
 pub struct FrameUniforms {
     /// Object space to wgpu clip space, column-major (see the crate docs).
     pub clip_from_object: [[f32; 4]; 4],
-    /// Linear RGBA of the edges.
+    /// RGBA of the edges, premultiplied, as written to the target.
     pub line_color: [f32; 4],
-    /// Linear RGBA of the vertex markers.
+    /// RGBA of the vertex markers, premultiplied, as written to the target.
     pub vertex_color: [f32; 4],
     /// Viewport width and height in physical pixels, at least 1 each.
     pub viewport_px: [f32; 2],
