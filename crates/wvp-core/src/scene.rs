@@ -6,7 +6,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::SceneError;
+use glam::DVec3;
+
+use crate::error::{MathError, SceneError};
 use crate::projection::DepthRange;
 use crate::quaternion::Quaternion;
 
@@ -240,5 +242,153 @@ impl Scene {
         // Serializing plain structs of numbers and strings cannot fail; fall back to "{}" anyway
         // rather than panic.
         serde_json::to_string_pretty(self).unwrap_or_else(|_| "{}".into())
+    }
+}
+
+impl Rotation {
+    /// The same rotation given as a quaternion (Euler angles via qy·qx·qz).
+    #[must_use]
+    pub fn as_quaternion(self) -> Self {
+        match self {
+            Self::Euler {
+                yaw_deg,
+                pitch_deg,
+                roll_deg,
+            } => Self::Quaternion(
+                crate::EulerAngles::from_degrees(yaw_deg, pitch_deg, roll_deg).to_quaternion(),
+            ),
+            q @ Self::Quaternion(_) => q,
+        }
+    }
+
+    /// The same rotation given as course-order Euler angles (the first solution; roll = 0 at
+    /// gimbal lock).
+    ///
+    /// # Errors
+    /// [`MathError::ZeroQuaternionNormalize`] for the zero quaternion, or NaN input.
+    pub fn as_euler(self) -> Result<Self, MathError> {
+        match self {
+            e @ Self::Euler { .. } => Ok(e),
+            Self::Quaternion(q) => {
+                let q = q.check_finite()?.try_normalize()?;
+                let [yaw_deg, pitch_deg, roll_deg] =
+                    crate::euler::extract_course_order(q.to_mat3())?
+                        .primary()
+                        .to_degrees();
+                Ok(Self::Euler {
+                    yaw_deg,
+                    pitch_deg,
+                    roll_deg,
+                })
+            }
+        }
+    }
+}
+
+impl View {
+    /// The same camera as look-at: target one unit ahead along the view direction, up the
+    /// camera's y axis.
+    ///
+    /// # Errors
+    /// [`MathError::NonFinite`] for NaN input.
+    pub fn as_look_at(self) -> Result<Self, MathError> {
+        match self {
+            l @ Self::LookAt { .. } => Ok(l),
+            Self::LookInDirection {
+                position,
+                yaw_deg,
+                pitch_deg,
+                roll_deg,
+            } => {
+                let r = crate::EulerAngles::from_degrees(yaw_deg, pitch_deg, roll_deg)
+                    .check_finite()?
+                    .to_mat3();
+                let eye = DVec3::from_array(position);
+                let forward = r * DVec3::NEG_Z;
+                let up = r * DVec3::Y;
+                Ok(Self::LookAt {
+                    eye: position,
+                    target: (eye + forward).to_array(),
+                    up: up.to_array(),
+                })
+            }
+        }
+    }
+
+    /// The same camera as look-in-direction: α, β, ρ are the course-order Euler angles of the
+    /// camera's axes [u v w].
+    ///
+    /// # Errors
+    /// The look-at errors ([`MathError::EyeEqualsTarget`], [`MathError::UpParallelToView`]).
+    pub fn as_look_in_direction(self) -> Result<Self, MathError> {
+        match self {
+            l @ Self::LookInDirection { .. } => Ok(l),
+            Self::LookAt { eye, target, up } => {
+                let f = crate::camera::look_at(
+                    DVec3::from_array(eye),
+                    DVec3::from_array(target),
+                    DVec3::from_array(up),
+                )?;
+                let axes = glam::DMat3::from_cols(f.u, f.v, f.w);
+                let [yaw_deg, pitch_deg, roll_deg] = crate::euler::extract_course_order(axes)?
+                    .primary()
+                    .to_degrees();
+                Ok(Self::LookInDirection {
+                    position: eye,
+                    yaw_deg,
+                    pitch_deg,
+                    roll_deg,
+                })
+            }
+        }
+    }
+}
+
+impl Projection {
+    /// A parallel projection covering, at the middle of the depth range, what this perspective
+    /// covers: h = tan(fov/2) · (n + f)/2.
+    #[must_use]
+    pub fn as_parallel(self) -> Self {
+        match self {
+            p @ Self::Parallel { .. } => p,
+            Self::Perspective {
+                fov_y_deg,
+                aspect,
+                near,
+                far,
+            } => Self::Parallel {
+                half_height: (fov_y_deg.to_radians() / 2.0).tan() * (near + far) / 2.0,
+                aspect,
+                near,
+                far,
+            },
+        }
+    }
+
+    /// The perspective whose frustum has the same half height at the middle of the depth range.
+    #[must_use]
+    pub fn as_perspective(self) -> Self {
+        match self {
+            p @ Self::Perspective { .. } => p,
+            Self::Parallel {
+                half_height,
+                aspect,
+                near,
+                far,
+            } => Self::Perspective {
+                fov_y_deg: (2.0 * (half_height / ((near + far) / 2.0)).atan()).to_degrees(),
+                aspect,
+                near,
+                far,
+            },
+        }
+    }
+
+    /// The aspect ratio.
+    #[must_use]
+    pub fn aspect(self) -> f64 {
+        match self {
+            Self::Perspective { aspect, .. } | Self::Parallel { aspect, .. } => aspect,
+        }
     }
 }

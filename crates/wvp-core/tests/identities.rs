@@ -346,3 +346,31 @@ fn look_at_matches_glam_and_look_in_direction_inverts_the_camera_pose() {
         assert!(mat4_close(lid.view_from_world, pose.inverse(), 1e-9));
     }
 }
+
+#[test]
+fn switching_representations_keeps_the_pipeline() {
+    use wvp_core::scene::{Projection, Rotation};
+    let s = wvp_core::Scene::starship();
+    let base = wvp_core::trace(&s).unwrap();
+    let mut q = s.clone();
+    q.ship.rotation = s.ship.rotation.as_quaternion();
+    let mut e = q.clone();
+    e.ship.rotation = q.ship.rotation.as_euler().unwrap();
+    let mut la = s.clone();
+    la.camera.view = s.camera.view.as_look_at().unwrap();
+    let mut lid = la.clone();
+    lid.camera.view = la.camera.view.as_look_in_direction().unwrap();
+    for scene in [q, e, la, lid] {
+        let t = wvp_core::trace(&scene).unwrap();
+        for (a, b) in t.vertices.iter().zip(&base.vertices) {
+            assert!((a.clip - b.clip).length() < 1e-9, "{scene:?}");
+        }
+    }
+    let p = s.camera.projection.as_parallel().as_perspective();
+    let (Projection::Perspective { fov_y_deg, .. }, true) =
+        (p, matches!(s.ship.rotation, Rotation::Euler { .. }))
+    else {
+        panic!()
+    };
+    assert!((fov_y_deg - 90.0).abs() < 1e-9);
+}
