@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# Everything CI checks, in the order CI runs it: setup, formatting, lints (native and wasm), the
+# dependency direction, the native tests, the web build and the browser test.
+# Exits non-zero at the first failure, after a summary of each step's time.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+cd "$REPO_ROOT"
+
+# --- Steps ---------------------------------------------------------------------------------------
+
+# The crates that build for the browser; wvp-app without its native window.
+WASM_CRATES=(-p wvp-core -p wvp-render -p wvp-app -p wvp-web)
+
+clippy_wasm() {
+    cargo clippy --target "$WASM_TARGET" "${WASM_CRATES[@]}" --no-default-features -- -D warnings
+}
+
+# Fails when `crate`'s normal dependencies (any target) include a crate matching `pattern`.
+forbid_deps() {
+    local crate="$1" pattern="$2" tree found
+    tree="$(cargo tree -p "$crate" -e normal --target all --prefix none)"
+    found="$(awk '{ print $1 }' <<<"$tree" | grep -E "^($pattern)\$" | sort -u || true)"
+    if [[ -n "$found" ]]; then
+        printf '%s must not depend on: %s\n' "$crate" "$(tr '\n' ' ' <<<"$found")" >&2
+        cargo tree -p "$crate" -e normal --target all -i "$(head -n1 <<<"$found")" >&2 || true
+        return 1
+    fi
+    printf '%s: no %s\n' "$crate" "$pattern"
+}
+
+dependency_direction() {
+    # The core is the course's mathematics: no UI, no GPU, no browser.
+    forbid_deps wvp-core 'egui.*|eframe|wgpu.*|naga|wasm-bindgen.*|web-sys|js-sys'
+    # The renderer knows wgpu, not the UI toolkit.
+    forbid_deps wvp-render 'egui.*|eframe'
+}
+
+native_tests() {
+    # Mesa writes shader caches and complains without a runtime directory.
+    if [[ -z "${XDG_RUNTIME_DIR:-}" || ! -d "$XDG_RUNTIME_DIR" ]]; then
+        export XDG_RUNTIME_DIR="${TMPDIR:-/tmp}/wvp-runtime-$EUID"
+        mkdir -p "$XDG_RUNTIME_DIR"
+        chmod 700 "$XDG_RUNTIME_DIR"
+    fi
+    # Image snapshots differ between adapters (GL vs Vulkan, one GPU vs another), so every run
+    # renders on the same one: Vulkan (WGPU_BACKEND, read by egui-wgpu and by wgpu's from_env
+    # helpers), on Mesa's lavapipe only (the loader sees no other driver), which needs no GPU.
+    local icd
+    icd="$(ls /usr/share/vulkan/icd.d/lvp_icd.*.json 2>/dev/null | head -n1 || true)"
+    [[ -n "$icd" ]] || die "no lavapipe Vulkan driver (lvp_icd.*.json): run scripts/setup.sh"
+    export WGPU_BACKEND=vulkan VK_DRIVER_FILES="$icd" VK_ICD_FILENAMES="$icd"
+    printf 'wgpu backend %s, Vulkan driver %s\n' "$WGPU_BACKEND" "$icd"
+    cargo test --workspace
+}
+
+browser_test() {
+    (cd tests/browser && node --test --test-reporter=tap explorer.test.mjs)
+}
+
+# --- Runner --------------------------------------------------------------------------------------
+
+summary=()
+started_all=$SECONDS
+current_step=""
+
+# On exit, also after a failure (set -e): each step's time, and which step failed.
+print_summary() {
+    local status=$?
+    if [[ -n "$current_step" ]]; then
+        summary+=("$(printf '%-22s %8d  FAILED' "$current_step" "$((SECONDS - current_start))")")
+    fi
+    if ((${#summary[@]} > 0)); then
+        printf '\n%-22s %8s\n' "step" "seconds" >&2
+        printf '%s\n' "${summary[@]}" >&2
+        printf '%-22s %8d\n' "total" "$((SECONDS - started_all))" >&2
+    fi
+    if ((status == 0)); then
+        log "All checks passed"
+    else
+        log "FAILED (exit $status)"
+    fi
+}
+trap print_summary EXIT
+
+# Runs a step as a plain command, so that set -e applies inside the functions it calls.
+step() {
+    current_step="$1"
+    current_start=$SECONDS
+    shift
+    log "$current_step"
+    "$@"
+    summary+=("$(printf '%-22s %8d' "$current_step" "$((SECONDS - current_start))")")
+    current_step=""
+}
+
+step "setup" bash scripts/setup.sh
+step "fmt" cargo fmt --all -- --check
+step "clippy native" cargo clippy --workspace --all-targets -- -D warnings
+step "clippy wasm" clippy_wasm
+step "dependency direction" dependency_direction
+step "cargo test" native_tests
+step "build web" bash scripts/build-web.sh
+step "browser test" browser_test
