@@ -23,6 +23,8 @@
 //! The slides are the specification but not always right: [`notes`] lists every disagreement
 //! found, with evidence computed here.
 
+pub use glam;
+
 pub mod camera;
 pub mod error;
 pub mod euler;

@@ -339,6 +339,21 @@ impl Quaternion {
         self.to_mat3().transpose()
     }
 
+    /// Applies the slide's printed R(q) to a column vector: the rotation by −θ, see
+    /// [`Quaternion::to_mat3_as_printed`].
+    #[must_use]
+    pub fn rotate_as_printed(self, v: DVec3) -> DVec3 {
+        self.to_mat3_as_printed() * v
+    }
+
+    /// The largest element of R(self · rhs) − R(self) · R(rhs): zero (up to rounding) because
+    /// M1 · M2 ⇔ q1 · q2.
+    #[must_use]
+    pub fn composition_error(self, rhs: Self) -> f64 {
+        let d = (self * rhs).to_mat3() - self.to_mat3() * rhs.to_mat3();
+        d.to_cols_array().iter().fold(0.0_f64, |m, v| m.max(v.abs()))
+    }
+
     /// Rotates a vector: q · (0 + v) · q*, for a unit quaternion.
     #[must_use]
     pub fn rotate(self, v: DVec3) -> DVec3 {

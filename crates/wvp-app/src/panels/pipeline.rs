@@ -1,0 +1,349 @@
+//! "Starship pipeline": every matrix and every stage of every vertex, following the inputs live.
+
+use egui::{RichText, Ui};
+use wvp_core::notes::{SeedNote, Topic};
+use wvp_core::pipeline::{MatrixInfo, Trace};
+use wvp_core::scene::PixelY;
+use wvp_core::seed::{self, Comparison};
+use wvp_core::{Scene, SceneError};
+
+use crate::format::{num, tuple};
+use crate::theme;
+use crate::widgets::{self, error, matrix, tag};
+
+/// What the panel shows besides the scene itself.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Settings {
+    /// Decimals shown (the slides show 2).
+    pub precision: usize,
+    /// Whether to compare with the slide's printed values.
+    pub compare: bool,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            precision: 2,
+            compare: true,
+        }
+    }
+}
+
+/// The seed's tables apply when the scene is the starship (either pixel-y convention).
+fn is_seed_scene(scene: &Scene) -> bool {
+    let mut s = scene.clone();
+    s.screen.pixel_y = PixelY::Down;
+    s == Scene::starship()
+}
+
+fn comparison_line(ui: &mut Ui, cmp: &[Comparison], key: &str) {
+    let cells: Vec<&Comparison> = cmp.iter().filter(|c| c.table == key).collect();
+    if cells.is_empty() {
+        return;
+    }
+    let bad: Vec<&&Comparison> = cells.iter().filter(|c| !c.matches).collect();
+    if bad.is_empty() {
+        tag(
+            ui,
+            &format!("✓ matches the slide ({} values)", cells.len()),
+            theme::OK,
+        );
+    } else {
+        let list: Vec<String> = bad
+            .iter()
+            .take(4)
+            .map(|c| {
+                format!(
+                    "[{},{}] slide {} vs {}",
+                    c.row + 1,
+                    c.col + 1,
+                    c.printed,
+                    c.computed.map_or("—".into(), |v| num(v, 4))
+                )
+            })
+            .collect();
+        tag(
+            ui,
+            &format!(
+                "✗ {} of {} differ from the slide: {}",
+                bad.len(),
+                cells.len(),
+                list.join("; ")
+            ),
+            theme::WARN,
+        );
+    }
+}
+
+fn product_row(
+    ui: &mut Ui,
+    factors: &[MatrixInfo],
+    result: &MatrixInfo,
+    s: Settings,
+    cmp: &[Comparison],
+) {
+    egui::ScrollArea::horizontal()
+        .id_salt(("row", result.key))
+        .show(ui, |ui| {
+            ui.horizontal_top(|ui| {
+                for (i, f) in factors.iter().enumerate() {
+                    if i > 0 {
+                        ui.label(RichText::new("·").heading());
+                    }
+                    ui.vertical(|ui| {
+                        matrix(ui, f, s.precision);
+                        if s.compare {
+                            comparison_line(ui, cmp, f.key);
+                        }
+                    });
+                }
+                ui.label(RichText::new("=").heading());
+                ui.vertical(|ui| {
+                    matrix(ui, result, s.precision);
+                    if s.compare {
+                        comparison_line(ui, cmp, result.key);
+                    }
+                });
+            });
+        });
+}
+
+fn notes_about(ui: &mut Ui, notes: &[SeedNote], topic: Topic) {
+    for n in notes.iter().filter(|n| n.topic == topic) {
+        widgets::note(ui, n);
+    }
+}
+
+/// The stage table: a row per stage, a column per vertex.
+fn stage_table(ui: &mut Ui, t: &Trace, s: Settings) {
+    let p = s.precision;
+    egui::ScrollArea::horizontal()
+        .id_salt("stages")
+        .show(ui, |ui| {
+            egui::Grid::new("stage_table")
+                .striped(true)
+                .spacing([14.0, 4.0])
+                .show(ui, |ui| {
+                    ui.label(RichText::new("Step").strong());
+                    ui.label(RichText::new("Stage").strong());
+                    for v in &t.vertices {
+                        ui.label(RichText::new(&v.name).strong());
+                    }
+                    ui.end_row();
+                    for st in &t.stages {
+                        ui.label(st.step);
+                        ui.label(st.name)
+                            .on_hover_text(format!("{}\n{}", st.formula, st.convention));
+                        for v in &t.vertices {
+                            let text = match st.key {
+                                "object" => tuple(&v.object.to_array(), p),
+                                "local" => tuple(&v.local.to_array(), p),
+                                "world" => tuple(&v.world.to_array(), p),
+                                "view" => tuple(&v.view.to_array(), p),
+                                "clip" => tuple(&v.clip.to_array(), p),
+                                "ndc" => match &v.ndc {
+                                    Ok(n) => tuple(&n.to_array(), p),
+                                    Err(_) => "—".into(),
+                                },
+                                "pixel" => {
+                                    v.pixel.map_or("—".into(), |q| tuple(&q.to_array(), p))
+                                }
+                                "pixel_y_up" => {
+                                    v.pixel_y_up.map_or("—".into(), |q| tuple(&q.to_array(), p))
+                                }
+                                _ => String::new(),
+                            };
+                            let selected = matches!(
+                                (st.key, t.screen.pixel_y),
+                                ("pixel", PixelY::Down) | ("pixel_y_up", PixelY::Up)
+                            );
+                            let rt = RichText::new(text).monospace();
+                            ui.label(if selected {
+                                rt.strong().color(theme::VERTEX)
+                            } else {
+                                rt
+                            });
+                        }
+                        ui.end_row();
+                    }
+                    ui.label("Step V");
+                    ui.label("Closest pixel");
+                    for v in &t.vertices {
+                        let text = v
+                            .pixel_rounded(t.screen.pixel_y)
+                            .map_or("—".into(), |q| format!("({}, {})", q[0], q[1]));
+                        ui.label(RichText::new(text).monospace().strong());
+                    }
+                    ui.end_row();
+                    ui.label("");
+                    ui.label("Flags");
+                    for v in &t.vertices {
+                        ui.vertical(|ui| {
+                            if v.inside {
+                                tag(ui, "inside", theme::OK);
+                            }
+                            if !v.outside.is_empty() {
+                                let planes: Vec<&str> =
+                                    v.outside.iter().map(|pl| pl.name()).collect();
+                                tag(ui, &format!("outside: {}", planes.join(", ")), theme::WARN);
+                            }
+                            if v.behind_camera {
+                                tag(ui, "behind the camera", theme::WARN);
+                            }
+                            if let Err(e) = &v.ndc {
+                                tag(ui, &e.to_string(), theme::ERROR);
+                            }
+                        });
+                    }
+                    ui.end_row();
+                });
+        });
+    let formula = t
+        .stages
+        .iter()
+        .find(|st| {
+            st.key
+                == if t.screen.pixel_y == PixelY::Down {
+                    "pixel"
+                } else {
+                    "pixel_y_up"
+                }
+        })
+        .map(|st| st.formula)
+        .unwrap_or_default();
+    ui.label(
+        RichText::new(format!("Highlighted: {formula}"))
+            .small()
+            .weak(),
+    );
+}
+
+/// The whole panel: editor on the left, results in the centre.
+pub fn ui(
+    ui: &mut Ui,
+    scene: &mut Scene,
+    settings: &mut Settings,
+    trace: &Result<Trace, SceneError>,
+    notes: &[SeedNote],
+    conversion_problem: &mut Option<String>,
+) {
+    egui::Panel::left("scene_editor")
+        .resizable(true)
+        .default_size(300.0)
+        .show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                ui.horizontal(|ui| {
+                    if ui.button("Reset to the slide's values").clicked() {
+                        *scene = Scene::starship();
+                        *conversion_problem = None;
+                    }
+                });
+                ui.horizontal(|ui| {
+                    let l = ui.label("Decimals");
+                    ui.add(egui::Slider::new(&mut settings.precision, 0..=8))
+                        .labelled_by(l.id);
+                });
+                ui.checkbox(&mut settings.compare, "Compare with the slide");
+                ui.separator();
+                if let Some(p) = editor_ui(ui, scene, trace.as_ref().err()) {
+                    *conversion_problem = Some(p);
+                }
+                if let Some(p) = conversion_problem.as_ref() {
+                    error(ui, p);
+                }
+            });
+        });
+    egui::CentralPanel::default().show(ui, |ui| {
+        egui::ScrollArea::vertical().show(ui, |ui| match trace {
+            Err(e) => {
+                error(ui, &format!("The scene cannot be traced: {e}"));
+                ui.label("Change the highlighted input, or reset to the slide's values.");
+            }
+            Ok(t) => results(ui, t, *settings, notes),
+        });
+    });
+}
+
+fn editor_ui(ui: &mut Ui, scene: &mut Scene, err: Option<&SceneError>) -> Option<String> {
+    super::editor::ui(ui, scene, err)
+}
+
+fn results(ui: &mut Ui, t: &Trace, s: Settings, notes: &[SeedNote]) {
+    let seed_scene = is_seed_scene(&t.scene);
+    let cmp = if s.compare && seed_scene {
+        seed::compare(t, t.screen.pixel_y)
+    } else {
+        Vec::new()
+    };
+    if s.compare && !seed_scene {
+        ui.label(
+            RichText::new(
+                "The inputs differ from the slide's, so its printed values no longer apply.",
+            )
+            .weak(),
+        );
+    }
+    let m = &t.matrices;
+    ui.heading("Step I · World matrix");
+    product_row(ui, &m.world_factors, &m.world_from_object, s, &cmp);
+    notes_about(ui, notes, Topic::WorldMatrix);
+    ui.separator();
+    ui.heading("Step II · View matrix");
+    product_row(ui, &m.view_factors, &m.view_from_world, s, &cmp);
+    ui.separator();
+    ui.heading("Step III · Projection");
+    ui.horizontal_top(|ui| {
+        ui.vertical(|ui| {
+            matrix(ui, &m.clip_from_view, s.precision);
+            if s.compare {
+                comparison_line(ui, &cmp, m.clip_from_view.key);
+            }
+        });
+    });
+    notes_about(ui, notes, Topic::Projection);
+    ui.separator();
+    ui.heading("Steps I-II-III · World-View-Projection");
+    product_row(
+        ui,
+        &[
+            m.clip_from_view.clone(),
+            m.view_from_world.clone(),
+            m.world_from_object.clone(),
+        ],
+        &m.clip_from_object,
+        s,
+        &cmp,
+    );
+    notes_about(ui, notes, Topic::Wvp);
+    ui.separator();
+    ui.heading("Every vertex through every stage");
+    stage_table(ui, t, s);
+    if s.compare {
+        for key in ["clip", "ndc", "pixel_y_up_rounded"] {
+            ui.horizontal(|ui| {
+                ui.label(RichText::new(key).small().monospace());
+                comparison_line(ui, &cmp, key);
+            });
+        }
+    }
+    notes_about(ui, notes, Topic::Pixels);
+    ui.separator();
+    ui.columns(2, |cols| {
+        cols[0].heading("Screen plot");
+        super::screen_plot::ui(&mut cols[0], t);
+        notes_about(&mut cols[0], notes, Topic::Screen);
+        cols[1].heading("Camera view (wgpu)");
+        let frame = crate::camera_frame(t);
+        let aspect = t.screen.width as f32 / t.screen.height.max(1) as f32;
+        crate::camera_view::camera_view_ui(&mut cols[1], frame, aspect);
+        cols[1].label(
+            RichText::new(format!(
+                "The GPU gets C_wgpu · M_WVP: {}",
+                t.gpu.conversion.formula
+            ))
+            .small()
+            .weak(),
+        );
+        matrix(&mut cols[1], &t.gpu.conversion, s.precision);
+    });
+}
