@@ -149,3 +149,90 @@ describe('explorer in headless Chromium', () => {
     assert.deepEqual(problems, []);
   });
 });
+
+describe('page without what the explorer needs', () => {
+  let server;
+  let browser;
+
+  before(async () => {
+    server = await serve();
+    browser = await launch();
+  });
+
+  after(async () => {
+    await browser?.close();
+    await server?.close();
+  });
+
+  /** Loads the page with `init` run before any of its scripts; returns the message shown. */
+  async function messageWith(init) {
+    const page = await browser.context.newPage();
+    try {
+      await page.addInitScript(init);
+      await page.goto(server.url);
+      const alert = page.getByRole('alert');
+      await alert.waitFor({ timeout: 30_000 });
+      return {
+        text: (await alert.innerText()).replace(/\s+/g, ' ').trim(),
+        canvas: await page.locator('canvas#wvp-canvas').count(),
+      };
+    } finally {
+      await page.close();
+    }
+  }
+
+  it('explains a browser without WebAssembly', async () => {
+    const { text, canvas } = await messageWith(() => {
+      delete window.WebAssembly;
+    });
+    assert.match(text, /cannot run WebAssembly/);
+    assert.equal(canvas, 0, 'the blank canvas should be gone');
+  });
+
+  it('explains a browser without WebGPU and WebGL2', async () => {
+    const { text, canvas } = await messageWith(() => {
+      delete window.WebGL2RenderingContext;
+      delete Navigator.prototype.gpu;
+    });
+    assert.match(text, /neither WebGPU nor WebGL2/);
+    assert.equal(canvas, 0);
+  });
+
+  it('explains a start that fails for want of a graphics context', async () => {
+    // The APIs exist but give no context, as on a machine with graphics blocked.
+    const { text, canvas } = await messageWith(() => {
+      delete Navigator.prototype.gpu;
+      const getContext = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (kind, ...rest) {
+        return kind === 'webgl2' || kind === 'webgl' ? null : getContext.call(this, kind, ...rest);
+      };
+    });
+    assert.match(text, /cannot use WebGPU or WebGL2|could not start|has crashed/);
+    assert.equal(canvas, 0);
+  });
+
+  it('runs inside an iframe, as on a course site', async () => {
+    const page = await browser.context.newPage();
+    try {
+      // The frame is below the fold of a long course page.
+      await page.setContent(
+        `<p style="height: 2000px">Course text</p><iframe src="${server.url}" width="900" height="600"></iframe>`,
+      );
+      const frame = page.frames().find((f) => f.url().startsWith(server.url));
+      assert.ok(frame, 'no explorer frame');
+      // Interval polling: the default polls on animation frames, which an offscreen frame lacks.
+      await frame.waitForFunction(() => performance.getEntriesByName('wvp-started').length > 0, null, {
+        polling: 100,
+      });
+      // Starting must not scroll the host page to the frame (eframe focuses without scrolling).
+      assert.equal(await page.evaluate(() => window.scrollY), 0, 'the host page scrolled');
+      // Chromium does not render frames out of view; the reader scrolls down to the explorer.
+      await page.locator('iframe').scrollIntoViewIfNeeded();
+      assert.ok((await waitForFirstFrame(frame)) > 0);
+      const box = await frame.locator('#wvp-canvas').boundingBox();
+      assert.deepEqual([box.width, box.height], [900, 600], 'canvas should fill the iframe');
+    } finally {
+      await page.close();
+    }
+  });
+});
