@@ -19,7 +19,7 @@ use wvp_render::{WireframeFrame, WireframeRenderer};
 
 /// Depth bits to request from eframe (`depth_buffer`); with `stencil_buffer: 0` eframe then
 /// creates a `Depth24Plus` attachment, which [`init`] builds the pipelines for.
-pub const DEPTH_BUFFER_BITS: u8 = 24;
+pub const DEPTH_BUFFER_BITS: u8 = 0;
 
 /// Whether [`init`] has registered the renderer. egui's `Ui` cannot see the wgpu render state,
 /// so this is how [`camera_view_ui`] knows to show a message instead of an empty rectangle.

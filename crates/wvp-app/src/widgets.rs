@@ -25,12 +25,12 @@ pub fn grid(ui: &mut Ui, id: &str, rows: &[Vec<f64>], precision: usize) {
 }
 
 /// A matrix with its symbol, name and formula above it.
-pub fn matrix(ui: &mut Ui, m: &MatrixInfo, precision: usize) {
+pub fn matrix(ui: &mut Ui, m: &MatrixInfo, precision: usize, context: &str) {
     ui.vertical(|ui| {
         ui.label(RichText::new(m.symbol).strong())
             .on_hover_text(format!("{}: {}", m.name, m.formula));
         let rows: Vec<Vec<f64>> = m.rows().iter().map(|r| r.to_vec()).collect();
-        grid(ui, m.key, &rows, precision);
+        grid(ui, &format!("{context}/{}", m.key), &rows, precision);
         ui.label(RichText::new(&m.formula).small().weak());
     });
 }
@@ -76,7 +76,7 @@ pub fn error(ui: &mut Ui, text: &str) {
     egui::Frame::group(ui.style())
         .stroke(egui::Stroke::new(1.0, theme::ERROR))
         .show(ui, |ui| {
-            ui.colored_label(theme::ERROR, format!("⚠ {text}"));
+            ui.colored_label(theme::ERROR, format!("{text}"));
         });
 }
 

@@ -45,7 +45,7 @@ fn comparison_line(ui: &mut Ui, cmp: &[Comparison], key: &str) {
     if bad.is_empty() {
         tag(
             ui,
-            &format!("✓ matches the slide ({} values)", cells.len()),
+            &format!("matches the slide ({} values)", cells.len()),
             theme::OK,
         );
     } else {
@@ -65,7 +65,7 @@ fn comparison_line(ui: &mut Ui, cmp: &[Comparison], key: &str) {
         tag(
             ui,
             &format!(
-                "✗ {} of {} differ from the slide: {}",
+                "{} of {} differ from the slide: {}",
                 bad.len(),
                 cells.len(),
                 list.join("; ")
@@ -91,7 +91,7 @@ fn product_row(
                         ui.label(RichText::new("·").heading());
                     }
                     ui.vertical(|ui| {
-                        matrix(ui, f, s.precision);
+                        matrix(ui, f, s.precision, result.key);
                         if s.compare {
                             comparison_line(ui, cmp, f.key);
                         }
@@ -99,7 +99,7 @@ fn product_row(
                 }
                 ui.label(RichText::new("=").heading());
                 ui.vertical(|ui| {
-                    matrix(ui, result, s.precision);
+                    matrix(ui, result, s.precision, result.key);
                     if s.compare {
                         comparison_line(ui, cmp, result.key);
                     }
@@ -294,7 +294,7 @@ fn results(ui: &mut Ui, t: &Trace, s: Settings, notes: &[SeedNote]) {
     ui.heading("Step III · Projection");
     ui.horizontal_top(|ui| {
         ui.vertical(|ui| {
-            matrix(ui, &m.clip_from_view, s.precision);
+            matrix(ui, &m.clip_from_view, s.precision, "projection");
             if s.compare {
                 comparison_line(ui, &cmp, m.clip_from_view.key);
             }
@@ -344,6 +344,6 @@ fn results(ui: &mut Ui, t: &Trace, s: Settings, notes: &[SeedNote]) {
             .small()
             .weak(),
         );
-        matrix(&mut cols[1], &t.gpu.conversion, s.precision);
+        matrix(&mut cols[1], &t.gpu.conversion, s.precision, "gpu");
     });
 }

@@ -65,7 +65,7 @@ fn row(ui: &mut Ui, label: &str, value: String) {
 fn q_text(r: Result<Quaternion, wvp_core::MathError>, p: usize) -> String {
     match r {
         Ok(q) => format!("{}", Qf(q, p)),
-        Err(e) => format!("⚠ {e}"),
+        Err(e) => format!("Error: {e}"),
     }
 }
 
@@ -103,7 +103,7 @@ pub fn ui(ui: &mut Ui, s: &mut State, precision: usize, notes: &[SeedNote]) {
             row(ui, "q1 · q2", q_text(Ok(q1 * q2), p));
             row(ui, "q2 · q1 (not commutative)", q_text(Ok(q2 * q1), p));
             row(ui, "‖q1‖", num(q1.norm(), p));
-            row(ui, "phase θ of q1", q1.phase().map_or_else(|e| format!("⚠ {e}"), |t| format!("{} rad = {}°", num(t, p), num(t.to_degrees(), p))));
+            row(ui, "phase θ of q1", q1.phase().map_or_else(|e| format!("Error: {e}"), |t| format!("{} rad = {}°", num(t, p), num(t.to_degrees(), p))));
             row(ui, "q1^α", q_text(q1.powf(s.alpha), p));
             row(ui, "conjugate q1*", q_text(Ok(q1.conjugate()), p));
             row(ui, "inverse q1⁻¹", q_text(q1.try_inverse(), p));
