@@ -76,7 +76,7 @@ pub fn error(ui: &mut Ui, text: &str) {
     egui::Frame::group(ui.style())
         .stroke(egui::Stroke::new(1.0, theme::ERROR))
         .show(ui, |ui| {
-            ui.colored_label(theme::ERROR, format!("{text}"));
+            ui.colored_label(theme::ERROR, text);
         });
 }
 
