@@ -82,6 +82,7 @@ pub fn web_options() -> eframe::WebOptions {
 }
 
 /// The eframe options the app needs natively.
+#[cfg(not(target_arch = "wasm32"))]
 #[must_use]
 pub fn native_options() -> eframe::NativeOptions {
     eframe::NativeOptions {
