@@ -26,7 +26,7 @@ pub enum RenderError {
     #[error(
         "no wgpu adapter found: install Mesa's software drivers (Debian: apt-get install \
          mesa-vulkan-drivers libvulkan1 libegl1 libegl-mesa0 libgl1-mesa-dri); \
-         backends tried: {backends:?} (set by WGPU_BACKEND, all if unset)"
+         backends tried: {backends:?} (WGPU_BACKEND, all if unset)"
     )]
     NoAdapter {
         /// The backends the instance was created with.
@@ -35,6 +35,12 @@ pub enum RenderError {
         #[source]
         source: wgpu::RequestAdapterError,
     },
+    /// `WGPU_BACKEND` names no backend that wgpu knows.
+    #[error(
+        "WGPU_BACKEND={0:?} names no wgpu backend: use vulkan, gl, metal or dx12 \
+         (comma-separated), or unset it"
+    )]
+    UnknownBackend(String),
     /// The adapter refused a device with WebGL2-level limits.
     #[error("the wgpu adapter refused a device: {0}")]
     RequestDevice(#[from] wgpu::RequestDeviceError),
@@ -140,7 +146,18 @@ pub fn adapter_info() -> Result<wgpu::AdapterInfo, RenderError> {
 }
 
 async fn request_adapter() -> Result<(wgpu::Instance, wgpu::Adapter), RenderError> {
-    let backends = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::all());
+    // An empty WGPU_BACKEND counts as unset; a misspelt one must not end in advice to install
+    // drivers.
+    let backends = match std::env::var("WGPU_BACKEND") {
+        Ok(list) if !list.trim().is_empty() => {
+            let backends = wgpu::Backends::from_comma_list(&list);
+            if backends.is_empty() {
+                return Err(RenderError::UnknownBackend(list));
+            }
+            backends
+        }
+        _ => wgpu::Backends::all(),
+    };
     let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
         backends,
         ..wgpu::InstanceDescriptor::new_without_display_handle_from_env()
