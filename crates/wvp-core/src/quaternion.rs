@@ -351,7 +351,9 @@ impl Quaternion {
     #[must_use]
     pub fn composition_error(self, rhs: Self) -> f64 {
         let d = (self * rhs).to_mat3() - self.to_mat3() * rhs.to_mat3();
-        d.to_cols_array().iter().fold(0.0_f64, |m, v| m.max(v.abs()))
+        d.to_cols_array()
+            .iter()
+            .fold(0.0_f64, |m, v| m.max(v.abs()))
     }
 
     /// Rotates a vector: q · (0 + v) · q*, for a unit quaternion.
