@@ -11,7 +11,7 @@ import { DIST_DIR, launch, serve, waitForFirstFrame } from './harness.mjs';
 /** Where the README can embed the screenshot from. */
 const DOCS_SCREENSHOT = join(DIST_DIR, '..', 'docs', 'screenshot.png');
 
-/** The starship's vertex A in the default scene (the seed's tables, 800 × 600 screen). */
+/** The starship's vertex A in the default scene, as the seed's tables have it. */
 const EXPECTED_A = {
   pixel: [343.16, 274.55],
   pixel_y_up: [343.16, 264.45],
@@ -19,7 +19,7 @@ const EXPECTED_A = {
 };
 
 /** Share of pixels that differ from the most common colour, below which the page looks blank. */
-const MIN_INK_SHARE = 0.002;
+const MIN_INK_SHARE = 0.02;
 
 /**
  * How much of a screenshot is drawn: the share of pixels off the most common colour, and the

@@ -11,8 +11,6 @@
 //! natively. It is a `cdylib` only: with an `rlib` beside it, release LTO silently stops applying.
 
 #[cfg(target_arch = "wasm32")]
-mod placeholder;
-#[cfg(target_arch = "wasm32")]
 mod web;
 
 #[cfg(target_arch = "wasm32")]

@@ -3,10 +3,8 @@
 use std::cell::RefCell;
 use std::rc::Rc;
 
-use eframe::wasm_bindgen::{self, JsCast as _, JsValue, closure::Closure, prelude::wasm_bindgen};
-// TODO(wvp-app has no ExplorerApp yet): switch to `use wvp_app as app;`.
-use crate::placeholder as app;
-use app::{ExplorerApp, Hooks};
+use wasm_bindgen::prelude::{Closure, JsCast as _, JsValue, wasm_bindgen};
+use wvp_app::{ExplorerApp, Hooks};
 
 /// Name of the global object the page, the browser test and the measurement read.
 const GLOBAL_NAME: &str = "wvp";
@@ -64,7 +62,7 @@ impl WebHandle {
         self.runner
             .start(
                 canvas,
-                app::web_options(),
+                wvp_app::web_options(),
                 Box::new(move |cc| Ok(Box::new(ExplorerApp::new(cc, hooks)))),
             )
             .await
