@@ -116,6 +116,17 @@ pub fn camera_frame(t: &Trace) -> WireframeFrame {
     }
 }
 
+/// egui's proportional font lacks maths symbols the notes use (∈, ⇔, ‖, ∓, ⁻¹); the monospace
+/// Hack, already bundled, has them, so it becomes the proportional fallback at no extra size.
+fn install_fonts(ctx: &egui::Context) {
+    let mut fonts = egui::FontDefinitions::default();
+    if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional) {
+        let at = family.len().min(1);
+        family.insert(at, "Hack".to_owned());
+    }
+    ctx.set_fonts(fonts);
+}
+
 impl ExplorerApp {
     /// Creates the app; registers the wgpu renderer when eframe runs on wgpu.
     #[must_use]
@@ -123,7 +134,7 @@ impl ExplorerApp {
         if let Some(rs) = cc.wgpu_render_state.as_ref() {
             camera_view::init(rs);
         }
-        cc.egui_ctx.set_visuals(egui::Visuals::dark());
+        install_fonts(&cc.egui_ctx);
         Self {
             scene: Scene::starship(),
             settings: Settings::default(),

@@ -10,8 +10,8 @@ use crate::theme;
 /// A 4×4 (or 3×3) grid of numbers, right-aligned, in a monospace font.
 pub fn grid(ui: &mut Ui, id: &str, rows: &[Vec<f64>], precision: usize) {
     egui::Grid::new(id)
-        .spacing([10.0, 2.0])
-        .min_col_width(36.0)
+        .spacing([6.0, 1.0])
+        .min_col_width(28.0)
         .show(ui, |ui| {
             for row in rows {
                 for v in row {

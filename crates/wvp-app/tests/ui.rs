@@ -12,8 +12,6 @@ fn harness() -> Harness<'static, ExplorerApp> {
     Harness::builder()
         .with_size(egui::Vec2::new(1500.0, 1300.0))
         .wgpu()
-        // TODO(fonts): egui's default fonts lack some maths glyphs of the notes (∈, ⇔, ‖); bundle a font that has them.
-        .allow_missing_glyphs()
         .build_eframe(|cc| ExplorerApp::new(cc, Hooks::default()))
 }
 

@@ -96,7 +96,7 @@ pub enum MathError {
         height: u32,
     },
     /// Euler angles can only be extracted from a rotation matrix.
-    #[error("the matrix is not a rotation (RᵀR differs from I by {deviation:.3e}, or det R ≠ 1)")]
+    #[error("the matrix is not a rotation (R^T·R differs from I by {deviation:.3e}, or det R ≠ 1)")]
     NotARotation {
         /// Largest deviation of RᵀR from the identity.
         deviation: f64,

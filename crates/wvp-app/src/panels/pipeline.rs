@@ -82,30 +82,27 @@ fn product_row(
     s: Settings,
     cmp: &[Comparison],
 ) {
-    egui::ScrollArea::horizontal()
-        .id_salt(("row", result.key))
-        .show(ui, |ui| {
-            ui.horizontal_top(|ui| {
-                for (i, f) in factors.iter().enumerate() {
-                    if i > 0 {
-                        ui.label(RichText::new("·").heading());
-                    }
-                    ui.vertical(|ui| {
-                        matrix(ui, f, s.precision, result.key);
-                        if s.compare {
-                            comparison_line(ui, cmp, f.key);
-                        }
-                    });
+    // Wrapped rather than scrolled: on a narrow screen the factors flow onto the next line.
+    ui.horizontal_wrapped(|ui| {
+        for (i, f) in factors.iter().enumerate() {
+            if i > 0 {
+                ui.label(RichText::new("·").heading());
+            }
+            ui.vertical(|ui| {
+                matrix(ui, f, s.precision, result.key);
+                if s.compare {
+                    comparison_line(ui, cmp, f.key);
                 }
-                ui.label(RichText::new("=").heading());
-                ui.vertical(|ui| {
-                    matrix(ui, result, s.precision, result.key);
-                    if s.compare {
-                        comparison_line(ui, cmp, result.key);
-                    }
-                });
             });
+        }
+        ui.label(RichText::new("=").heading());
+        ui.vertical(|ui| {
+            matrix(ui, result, s.precision, result.key);
+            if s.compare {
+                comparison_line(ui, cmp, result.key);
+            }
         });
+    });
 }
 
 fn notes_about(ui: &mut Ui, notes: &[SeedNote], topic: Topic) {
@@ -253,8 +250,21 @@ pub fn ui(
                 }
             });
         });
+    egui::Panel::right("views")
+        .resizable(true)
+        .default_size(380.0)
+        .show(ui, |ui| {
+            egui::ScrollArea::vertical()
+                .id_salt("views_scroll")
+                .show(ui, |ui| match trace {
+                    Ok(t) => views(ui, t, *settings, notes),
+                    Err(_) => {
+                        ui.label("The views return when the scene can be traced.");
+                    }
+                });
+        });
     egui::CentralPanel::default().show(ui, |ui| {
-        egui::ScrollArea::vertical().show(ui, |ui| match trace {
+        egui::ScrollArea::both().show(ui, |ui| match trace {
             Err(e) => {
                 error(ui, &format!("The scene cannot be traced: {e}"));
                 ui.label("Change the highlighted input, or reset to the slide's values.");
@@ -327,23 +337,24 @@ fn results(ui: &mut Ui, t: &Trace, s: Settings, notes: &[SeedNote]) {
         }
     }
     notes_about(ui, notes, Topic::Pixels);
+}
+
+/// The screen plot and the GPU's camera view, beside the tables so both follow every edit.
+fn views(ui: &mut Ui, t: &Trace, s: Settings, notes: &[SeedNote]) {
+    ui.heading("Screen plot");
+    super::screen_plot::ui(ui, t);
+    notes_about(ui, notes, Topic::Screen);
     ui.separator();
-    ui.columns(2, |cols| {
-        cols[0].heading("Screen plot");
-        super::screen_plot::ui(&mut cols[0], t);
-        notes_about(&mut cols[0], notes, Topic::Screen);
-        cols[1].heading("Camera view (wgpu)");
-        let frame = crate::camera_frame(t);
-        let aspect = t.screen.width as f32 / t.screen.height.max(1) as f32;
-        crate::camera_view::camera_view_ui(&mut cols[1], frame, aspect);
-        cols[1].label(
-            RichText::new(format!(
-                "The GPU gets C_wgpu · M_WVP: {}",
-                t.gpu.conversion.formula
-            ))
-            .small()
-            .weak(),
-        );
-        matrix(&mut cols[1], &t.gpu.conversion, s.precision, "gpu");
-    });
+    ui.heading("Camera view (wgpu)");
+    let aspect = t.screen.width as f32 / t.screen.height.max(1) as f32;
+    crate::camera_view::camera_view_ui(ui, crate::camera_frame(t), aspect);
+    ui.label(
+        RichText::new(format!(
+            "The GPU gets C_wgpu · M_WVP, where C_wgpu is {}",
+            t.gpu.conversion.formula
+        ))
+        .small()
+        .weak(),
+    );
+    matrix(ui, &t.gpu.conversion, s.precision, "gpu");
 }

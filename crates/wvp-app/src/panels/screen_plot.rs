@@ -62,30 +62,28 @@ pub fn ui(ui: &mut Ui, t: &Trace) {
         }
     }
     let font = FontId::monospace(11.0);
+    let mut legend = Vec::new();
     for (v, p) in t.vertices.iter().zip(&pts) {
         match (p, v.pixel_rounded(t.screen.pixel_y)) {
-            (Some(p), Some([x, y])) if rect.expand(1.0).contains(*p) => {
-                painter.circle_filled(*p, 3.5, theme::VERTEX);
-                painter.text(
-                    *p + Vec2::new(6.0, -4.0),
-                    Align2::LEFT_BOTTOM,
-                    format!("{} ({x}, {y})", v.name),
-                    font.clone(),
-                    theme::VERTEX,
-                );
+            (Some(p), Some([x, y])) => {
+                if rect.expand(1.0).contains(*p) {
+                    painter.circle_filled(*p, 3.5, theme::VERTEX);
+                    painter.text(
+                        *p + Vec2::new(5.0, -3.0),
+                        Align2::LEFT_BOTTOM,
+                        &v.name,
+                        font.clone(),
+                        theme::VERTEX,
+                    );
+                    legend.push((format!("{} ({x}, {y})", v.name), theme::VERTEX));
+                } else {
+                    legend.push((format!("{} ({x}, {y}) off screen", v.name), theme::WARN));
+                }
             }
-            (Some(_), Some([x, y])) => {
-                ui.colored_label(
-                    theme::WARN,
-                    format!("{} is off screen at ({x}, {y})", v.name),
-                );
-            }
-            _ => {
-                ui.colored_label(
-                    theme::WARN,
-                    format!("{} is behind the camera: no pixel", v.name),
-                );
-            }
+            _ => legend.push((
+                format!("{} behind the camera: no pixel", v.name),
+                theme::WARN,
+            )),
         }
     }
     let corner = |x: f64, y: f64, align| {
@@ -100,4 +98,9 @@ pub fn ui(ui: &mut Ui, t: &Trace) {
     let (top, bottom) = if y_up { (h - 1.0, 0.0) } else { (0.0, h - 1.0) };
     corner(0.0, top, Align2::LEFT_TOP);
     corner(w - 1.0, bottom, Align2::RIGHT_BOTTOM);
+    ui.horizontal_wrapped(|ui| {
+        for (item, colour) in legend {
+            ui.label(egui::RichText::new(item).monospace().color(colour));
+        }
+    });
 }
