@@ -136,6 +136,8 @@ describe('explorer in headless Chromium', () => {
   it('draws something on the canvas', async () => {
     await mkdir(join(DOCS_SCREENSHOT, '..'), { recursive: true });
     const shot = join(DIST_DIR, 'screenshot.png');
+    // egui fades its scroll bars in: let the animation end, so that the picture is repeatable.
+    await page.waitForTimeout(1000);
     const png = await page.screenshot({ path: shot });
     await copyFile(shot, DOCS_SCREENSHOT);
     const { share, colours } = await inkOf(page, png);
