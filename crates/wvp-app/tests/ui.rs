@@ -75,6 +75,7 @@ fn typing_a_bad_near_plane_shows_an_error_and_the_app_goes_on() {
 #[test]
 fn every_tab_renders() {
     let mut h = harness();
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
     for tab in [
         "Quaternions",
         "Euler angles",
@@ -83,6 +84,10 @@ fn every_tab_renders() {
     ] {
         h.get_by_label(tab).click();
         h.run();
+        // Kept for looking at, not compared: a snapshot of a whole page breaks on any edit.
+        let img = h.render().expect("render the page");
+        img.save(dir.join(format!("tab-{}.png", tab.replace(' ', "-"))))
+            .unwrap();
     }
     assert!(h.query_all_by_label_contains("Step III").next().is_some());
 }

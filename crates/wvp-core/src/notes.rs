@@ -117,9 +117,10 @@ fn rq_note() -> SeedNote {
     let q1 =
         Quaternion::from_axis_angle(DVec3::X, 90f64.to_radians()).unwrap_or(Quaternion::IDENTITY);
     let q2 = q;
-    let lhs = (q1 * q2).to_mat3_as_printed() * DVec3::Y;
-    let rhs = (q1.to_mat3_as_printed() * q2.to_mat3_as_printed()) * DVec3::Y;
-    let rev = (q2.to_mat3_as_printed() * q1.to_mat3_as_printed()) * DVec3::Y;
+    let printed_lhs = (q1 * q2).to_mat3_as_printed() * DVec3::Y;
+    let printed_rhs = (q1.to_mat3_as_printed() * q2.to_mat3_as_printed()) * DVec3::Y;
+    let lhs = (q1 * q2).to_mat3() * DVec3::Y;
+    let rhs = (q1.to_mat3() * q2.to_mat3()) * DVec3::Y;
     SeedNote {
         id: "rq-transposed",
         location: "Quaternion rotation: R(q) matrix",
@@ -136,9 +137,9 @@ fn rq_note() -> SeedNote {
                 correct: v3(correct),
             },
             Evidence {
-                label: "printed R(q1·q2)·y, q1 = 90° about x, q2 = 90° about z; compare with R(q1)·R(q2)·y".into(),
-                slide: format!("{} vs R(q1)·R(q2)·y = {}", v3(lhs), v3(rhs)),
-                correct: format!("equals R(q2)·R(q1)·y = {} (order reversed)", v3(rev)),
+                label: "R(q1·q2)·y and R(q1)·R(q2)·y, q1 = 90° about x, q2 = 90° about z".into(),
+                slide: format!("{} ≠ {}", v3(printed_lhs), v3(printed_rhs)),
+                correct: format!("{} = {}", v3(lhs), v3(rhs)),
             },
         ],
     }

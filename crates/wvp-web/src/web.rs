@@ -52,10 +52,18 @@ impl WebHandle {
                 }
             })),
             first_frame: Some(Box::new(move || {
-                let now = window.performance().map_or(f64::NAN, |p| p.now());
-                if let Err(err) = set(&wvp, "firstFrameMs", &JsValue::from_f64(now)) {
-                    log::warn!("could not set window.{GLOBAL_NAME}.firstFrameMs: {err:?}");
+                // The app calls this as its first `ui` returns; eframe then paints in the same
+                // task. A microtask runs once that task is over, so the time includes the paint.
+                if let Some(p) = window.performance() {
+                    // For scripts/measure.sh: the first frame's UI, before its paint.
+                    p.mark("wvp-first-ui").ok();
                 }
+                wasm_bindgen_futures::spawn_local(async move {
+                    let now = window.performance().map_or(f64::NAN, |p| p.now());
+                    if let Err(err) = set(&wvp, "firstFrameMs", &JsValue::from_f64(now)) {
+                        log::warn!("could not set window.{GLOBAL_NAME}.firstFrameMs: {err:?}");
+                    }
+                });
             })),
         };
 
