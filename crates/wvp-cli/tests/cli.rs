@@ -52,14 +52,30 @@ fn ok(args: &[&str]) -> String {
     out.stdout
 }
 
+/// A file under the test target's temporary directory, removed when dropped.
+struct TempFile(PathBuf);
+
+impl std::ops::Deref for TempFile {
+    type Target = PathBuf;
+    fn deref(&self) -> &PathBuf {
+        &self.0
+    }
+}
+
+impl Drop for TempFile {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.0);
+    }
+}
+
 /// A fresh file under the test target's temporary directory.
-fn temp_file(contents: &[u8]) -> PathBuf {
+fn temp_file(contents: &[u8]) -> TempFile {
     static N: AtomicUsize = AtomicUsize::new(0);
     let n = N.fetch_add(1, Ordering::Relaxed);
     let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
         .join(format!("wvp-cli-{}-{n}.json", std::process::id()));
     std::fs::write(&path, contents).unwrap();
-    path
+    TempFile(path)
 }
 
 fn starship_json() -> Value {
@@ -389,7 +405,7 @@ fn quaternion_rotation_and_parallel_projection_trace() {
 
 // A camera turned away from the ship.
 
-fn behind_scene() -> PathBuf {
+fn behind_scene() -> TempFile {
     let mut s = starship_json();
     s["camera"]["view"] = serde_json::json!({
         "look_in_direction": { "position": [0.0, 3.0, 0.0], "yaw_deg": 135.0, "pitch_deg": 30.0, "roll_deg": 0.0 }
