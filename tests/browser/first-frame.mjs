@@ -31,6 +31,7 @@ try {
         wasmFetched: wasm,
         wasmReady: marks['wvp-wasm-ready'],
         started: marks['wvp-started'],
+        firstUi: marks['wvp-first-ui'],
         firstFrame,
       };
       results.push(phases);
@@ -38,7 +39,7 @@ try {
       console.log(
         `load ${i + 1}: first frame ${fmt(firstFrame)} ms ` +
           `(script ${fmt(phases.boot)}, wasm fetched ${fmt(wasm)}, compiled ${fmt(phases.wasmReady)}, ` +
-          `start() resolved ${fmt(phases.started)})`,
+          `start() resolved ${fmt(phases.started)}, first UI ${fmt(phases.firstUi)})`,
       );
     } finally {
       await browser.close();
