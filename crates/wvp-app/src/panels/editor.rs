@@ -4,7 +4,6 @@ use egui::{RichText, Ui};
 use wvp_core::scene::{PixelY, Projection, Rotation, View};
 use wvp_core::{DepthRange, Scene, SceneError};
 
-use crate::theme;
 use crate::widgets::{error, number, vec3};
 
 /// Shows the error under the group its field belongs to.
@@ -19,6 +18,26 @@ fn field_error(ui: &mut Ui, err: Option<&SceneError>, prefix: &str) {
 /// The editor; returns a message when a conversion between representations failed.
 pub fn ui(ui: &mut Ui, scene: &mut Scene, err: Option<&SceneError>) -> Option<String> {
     let mut problem = None;
+    egui::CollapsingHeader::new(RichText::new("Model (local coordinates)").heading())
+        .id_salt("model_editor")
+        .show(ui, |ui| {
+            for v in &mut scene.model.vertices {
+                vec3(ui, &v.name, ["x", "y", "z"], &mut v.position, 0.05);
+            }
+            let edges: Vec<String> = scene
+                .model
+                .edges
+                .iter()
+                .map(|[a, b]| format!("{a}{b}"))
+                .collect();
+            ui.label(
+                RichText::new(format!("Edges {}", edges.join(", ")))
+                    .small()
+                    .weak(),
+            );
+        });
+    field_error(ui, err, "model");
+    ui.separator();
     ui.heading("Ship");
     vec3(
         ui,
@@ -182,10 +201,5 @@ pub fn ui(ui: &mut Ui, scene: &mut Scene, err: Option<&SceneError>) -> Option<St
         );
     });
     field_error(ui, err, "screen");
-    if let Some(e) = err
-        && e.field().is_some_and(|f| f.starts_with("model"))
-    {
-        ui.colored_label(theme::ERROR, e.to_string());
-    }
     problem
 }
