@@ -51,8 +51,15 @@ fi
 
 # --- Rust ----------------------------------------------------------------------------------------
 
-# rustup reads rust-toolchain.toml from the working directory.
+# rustup reads rust-toolchain.toml from the working directory. Recent rustups install the pinned
+# toolchain on first use; older ones (and RUSTUP_AUTO_INSTALL=0) need it spelt out.
 cd "$REPO_ROOT"
+channel="$(awk -F'"' '/^channel *=/ { print $2; exit }' rust-toolchain.toml)"
+[[ -n "$channel" ]] || die "no channel in $REPO_ROOT/rust-toolchain.toml"
+if ! rustup run "$channel" rustc --version >/dev/null 2>&1; then
+    log "Installing the Rust $channel toolchain (rust-toolchain.toml)"
+    rustup toolchain install "$channel" --profile minimal
+fi
 if ! rustup target list --installed | grep -qx "$WASM_TARGET"; then
     log "Adding the $WASM_TARGET target"
     rustup target add "$WASM_TARGET"
