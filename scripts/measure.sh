@@ -54,8 +54,13 @@ else
     record "test command, first run" "${first_s} s (cache as found; --cold for an empty one)"
     record "test command, warm (re-run)" "${warm_s} s"
 fi
-# Each step's time of the last run.
-step_times="$(sed -n '/^step  *seconds$/,/^total/p' "$logs/test-warm.log")"
+# Each step's time, from the summary that test.sh prints at the end.
+steps_of() { sed -n '/^step  *seconds$/,/^total/p' "$1"; }
+step_tables=()
+for run in "$logs"/test-*.log; do
+    name="$(basename "$run" .log)"
+    step_tables+=("${name#test-} run:" "$(steps_of "$run")" "")
+done
 
 # --- Sizes (of what the test command just built) -------------------------------------------------
 
@@ -70,7 +75,9 @@ record "download, gzip total" "$(mb "$total_gz") ($verdict the $(mb $SIZE_BUDGET
 # --- First frame ---------------------------------------------------------------------------------
 
 log "First frame, $LOADS loads in headless Chromium (WebGL2 on SwiftShader)"
-ff_json="$(cd tests/browser && node first-frame.mjs "$LOADS" | tee /dev/stderr | tail -n1)"
+ff_out="$(cd tests/browser && node first-frame.mjs "$LOADS")"
+printf '%s\n' "$ff_out" >&2
+ff_json="$(tail -n1 <<<"$ff_out")"
 median_ms="$(node -e 'console.log(Math.round(JSON.parse(process.argv[1]).medianMs))' "$ff_json")"
 all_ms="$(node -e 'console.log(JSON.parse(process.argv[1]).firstFrameMs.map(Math.round).join(", "))' "$ff_json")"
 verdict=$( ((median_ms <= FIRST_FRAME_BUDGET_MS)) && echo "within" || echo "OVER")
@@ -81,4 +88,5 @@ record "first frame, median of $LOADS" "$median_ms ms ($verdict the $FIRST_FRAME
 rm -rf "$logs"
 printf '\nwvp-explorer measurements (%s, %s cores)\n\n' "$(date -u +%Y-%m-%dT%H:%MZ)" "$(nproc)"
 printf '  %s\n' "${results[@]}"
-printf '\nsteps of the last test run:\n%s\n' "$step_times"
+printf '\nseconds per step of scripts/test.sh, by run:\n\n'
+printf '%s\n' "${step_tables[@]}"
