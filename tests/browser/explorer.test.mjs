@@ -64,7 +64,31 @@ describe('explorer in headless Chromium', () => {
   let trace;
   const problems = [];
 
+  // A failure here fails every test below (instead of cancelling them, which the closing
+  // "# fail" line would not count).
+  let setupError;
+  const ready = () => {
+    if (setupError) {
+      throw setupError;
+    }
+  };
+
   before(async () => {
+    try {
+      await load();
+    } catch (err) {
+      // What the page showed and logged usually says why it did not start.
+      const shown = await page
+        ?.locator('#wvp-status')
+        .innerText({ timeout: 1000 })
+        .catch(() => '');
+      setupError = new Error(
+        [err.message, shown && `page shows: ${shown}`, ...problems].filter(Boolean).join('\n'),
+      );
+    }
+  });
+
+  async function load() {
     server = await serve();
     browser = await launch();
     page = await browser.context.newPage();
@@ -84,7 +108,7 @@ describe('explorer in headless Chromium', () => {
     await page.goto(server.url, { waitUntil: 'load' });
     firstFrameMs = await waitForFirstFrame(page);
     trace = JSON.parse(await page.evaluate(() => window.wvp.trace()));
-  });
+  }
 
   after(async () => {
     await browser?.close();
@@ -92,11 +116,13 @@ describe('explorer in headless Chromium', () => {
   });
 
   it('renders a first frame', () => {
+    ready();
     assert.ok(firstFrameMs > 0, `firstFrameMs = ${firstFrameMs}`);
     console.log(`first frame ${firstFrameMs.toFixed(0)} ms after navigation start`);
   });
 
   it('hides the loading message and shows the canvas', async () => {
+    ready();
     const status = await page.locator('#wvp-status').evaluate((el) => ({
       text: el.textContent.trim(),
       display: getComputedStyle(el).display,
@@ -114,6 +140,7 @@ describe('explorer in headless Chromium', () => {
   });
 
   it('exposes clip_from_object as a 4 × 4 matrix', () => {
+    ready();
     const rows = trace.matrices?.clip_from_object?.rows;
     assert.ok(Array.isArray(rows), 'matrices.clip_from_object.rows is missing');
     assert.equal(rows.length, 4);
@@ -126,6 +153,7 @@ describe('explorer in headless Chromium', () => {
   });
 
   it('puts vertex A where the seed tables have it', () => {
+    ready();
     const a = trace.vertices?.find((v) => v.name === 'A');
     assert.ok(a, `no vertex A among ${JSON.stringify(trace.vertices?.map((v) => v.name))}`);
     assertClose(a.pixel, EXPECTED_A.pixel, 0.01, 'A.pixel');
@@ -134,6 +162,7 @@ describe('explorer in headless Chromium', () => {
   });
 
   it('draws something on the canvas', async () => {
+    ready();
     await mkdir(join(DOCS_SCREENSHOT, '..'), { recursive: true });
     const shot = join(DIST_DIR, 'screenshot.png');
     // egui fades its scroll bars in: let the animation end, so that the picture is repeatable.
@@ -148,6 +177,7 @@ describe('explorer in headless Chromium', () => {
   });
 
   it('logs no errors', () => {
+    ready();
     assert.deepEqual(problems, []);
   });
 });
@@ -156,9 +186,20 @@ describe('page without what the explorer needs', () => {
   let server;
   let browser;
 
+  let setupError;
+  const ready = () => {
+    if (setupError) {
+      throw setupError;
+    }
+  };
+
   before(async () => {
-    server = await serve();
-    browser = await launch();
+    try {
+      server = await serve();
+      browser = await launch();
+    } catch (err) {
+      setupError = err;
+    }
   });
 
   after(async () => {
@@ -184,6 +225,7 @@ describe('page without what the explorer needs', () => {
   }
 
   it('explains a browser without WebAssembly', async () => {
+    ready();
     const { text, canvas } = await messageWith(() => {
       delete window.WebAssembly;
     });
@@ -192,6 +234,7 @@ describe('page without what the explorer needs', () => {
   });
 
   it('explains a browser without WebGPU and WebGL2', async () => {
+    ready();
     const { text, canvas } = await messageWith(() => {
       delete window.WebGL2RenderingContext;
       delete Navigator.prototype.gpu;
@@ -201,6 +244,7 @@ describe('page without what the explorer needs', () => {
   });
 
   it('explains a start that fails for want of a graphics context', async () => {
+    ready();
     // The APIs exist but give no context, as on a machine with graphics blocked.
     const { text, canvas } = await messageWith(() => {
       delete Navigator.prototype.gpu;
@@ -214,6 +258,7 @@ describe('page without what the explorer needs', () => {
   });
 
   it('runs inside an iframe, as on a course site', async () => {
+    ready();
     const page = await browser.context.newPage();
     try {
       // The frame is below the fold of a long course page.

@@ -110,12 +110,21 @@ export async function launch({ width = 1280, height = 800 } = {}) {
   }
 }
 
-/** Waits until the explorer has rendered its first frame; returns `window.wvp.firstFrameMs`. */
+/**
+ * Waits until the explorer has rendered its first frame; returns `window.wvp.firstFrameMs`.
+ * Throws at once when the page shows its failure message instead.
+ */
 export async function waitForFirstFrame(page, timeout = 30_000) {
   const handle = await page.waitForFunction(
-    () => typeof window.wvp?.firstFrameMs === 'number' && window.wvp.firstFrameMs,
+    () =>
+      (typeof window.wvp?.firstFrameMs === 'number' && window.wvp.firstFrameMs) ||
+      document.querySelector('#wvp-status[role="alert"]')?.innerText,
     undefined,
     { timeout, polling: 50 },
   );
-  return handle.jsonValue();
+  const result = await handle.jsonValue();
+  if (typeof result === 'string') {
+    throw new Error(`the page shows a failure: ${result}`);
+  }
+  return result;
 }
