@@ -14,7 +14,10 @@ if [[ -d "$HOME/.cargo/bin" && ":$PATH:" != *":$HOME/.cargo/bin:"* ]]; then
     export PATH="$HOME/.cargo/bin:$PATH"
 fi
 
+# Used by the scripts that source this file.
+# shellcheck disable=SC2034
 WASM_TARGET=wasm32-unknown-unknown
+# shellcheck disable=SC2034
 DIST_DIR="$REPO_ROOT/dist"
 
 log() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }

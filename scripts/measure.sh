@@ -6,6 +6,7 @@
 #   scripts/measure.sh          sizes, first frame, test command twice on the current cache
 #   scripts/measure.sh --cold   also a cold test run: empty fresh CARGO_TARGET_DIR in /tmp (long)
 set -euo pipefail
+# shellcheck source=lib.sh
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 cd "$REPO_ROOT"
 

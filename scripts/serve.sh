@@ -2,6 +2,7 @@
 # Builds the explorer for the web and serves it on http://127.0.0.1:8080 (PORT=... to change).
 # Installs what the web build needs first (see setup.sh --web). Stop it with Ctrl-C.
 set -euo pipefail
+# shellcheck source=lib.sh
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 port="${PORT:-8080}"

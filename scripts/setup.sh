@@ -8,6 +8,7 @@
 # System packages need root (or sudo). Rust itself is not installed here: get rustup from
 # https://rustup.rs first; rust-toolchain.toml then selects the pinned toolchain.
 set -euo pipefail
+# shellcheck source=lib.sh
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 web_only=false
@@ -17,8 +18,9 @@ case "${1:-}" in
     *) die "usage: $0 [--web]" ;;
 esac
 
-command -v rustup >/dev/null 2>&1 && command -v cargo >/dev/null 2>&1 ||
+if ! command -v rustup >/dev/null 2>&1 || ! command -v cargo >/dev/null 2>&1; then
     die "cargo and rustup are missing: install Rust from https://rustup.rs, then run $0 again"
+fi
 
 # --- Debian packages -----------------------------------------------------------------------------
 

@@ -3,6 +3,7 @@
 # dependency direction, the native tests, the web build and the browser test.
 # Exits non-zero at the first failure, after a summary of each step's time.
 set -euo pipefail
+# shellcheck source=lib.sh
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 cd "$REPO_ROOT"
 
@@ -45,9 +46,9 @@ native_tests() {
     # Image snapshots differ between adapters (GL vs Vulkan, one GPU vs another), so every run
     # renders on the same one: Vulkan (WGPU_BACKEND, read by egui-wgpu and by wgpu's from_env
     # helpers), on Mesa's lavapipe only (the loader sees no other driver), which needs no GPU.
-    local icd
-    icd="$(ls /usr/share/vulkan/icd.d/lvp_icd.*.json 2>/dev/null | head -n1 || true)"
-    [[ -n "$icd" ]] || die "no lavapipe Vulkan driver (lvp_icd.*.json): run scripts/setup.sh"
+    local icds=(/usr/share/vulkan/icd.d/lvp_icd.*.json) icd
+    icd="${icds[0]}"
+    [[ -f "$icd" ]] || die "no lavapipe Vulkan driver (lvp_icd.*.json): run scripts/setup.sh"
     export WGPU_BACKEND=vulkan VK_DRIVER_FILES="$icd" VK_ICD_FILENAMES="$icd"
     printf 'wgpu backend %s, Vulkan driver %s\n' "$WGPU_BACKEND" "$icd"
     cargo test --workspace
