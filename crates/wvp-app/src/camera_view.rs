@@ -58,7 +58,7 @@ pub fn init_for_depth_format(
 }
 
 /// Shows `frame` in a rect of `screen_aspect` (width / height, the scene's screen) that fills the
-/// available width, on the theme's darkest background.
+/// available width, on the same dark background as the screen plot.
 ///
 /// Without [`init`] (no wgpu render state, e.g. eframe's glow backend) it shows a message in the
 /// rect instead.
@@ -78,7 +78,7 @@ pub fn camera_view_ui(ui: &mut egui::Ui, frame: WireframeFrame, screen_aspect: f
     let (rect, _response) =
         ui.allocate_exact_size(egui::vec2(width, width / aspect), egui::Sense::hover());
     ui.painter()
-        .rect_filled(rect, 0.0, ui.visuals().extreme_bg_color);
+        .rect_filled(rect, 0.0, crate::theme::BACKGROUND);
 
     if !RENDERER_REGISTERED.load(Ordering::Relaxed) {
         ui.put(

@@ -10,8 +10,8 @@ use crate::theme;
 /// A 4×4 (or 3×3) grid of numbers, right-aligned, in a monospace font.
 pub fn grid(ui: &mut Ui, id: &str, rows: &[Vec<f64>], precision: usize) {
     egui::Grid::new(id)
-        .spacing([6.0, 1.0])
-        .min_col_width(28.0)
+        .spacing([GRID_SPACING, 1.0])
+        .min_col_width(GRID_MIN_COL)
         .show(ui, |ui| {
             for row in rows {
                 for v in row {
@@ -24,14 +24,54 @@ pub fn grid(ui: &mut Ui, id: &str, rows: &[Vec<f64>], precision: usize) {
         });
 }
 
-/// A matrix with its symbol, name and formula above it.
+/// The width a [`matrix`] block needs: four of its widest cell, the spacing between them, and
+/// room for the symbol. Known before drawing, so a wrapping layout can move the block to the
+/// next line instead of squeezing it.
+#[must_use]
+pub fn matrix_width(ui: &Ui, m: &MatrixInfo, precision: usize) -> f32 {
+    let font = egui::TextStyle::Monospace.resolve(ui.style());
+    let widest = m
+        .rows()
+        .iter()
+        .flatten()
+        .map(|v| {
+            ui.painter()
+                .layout_no_wrap(num(*v, precision), font.clone(), Color32::WHITE)
+                .size()
+                .x
+        })
+        .fold(0.0_f32, f32::max);
+    let cell = widest.max(GRID_MIN_COL);
+    (4.0 * cell + 3.0 * GRID_SPACING + 8.0).max(90.0)
+}
+
+const GRID_MIN_COL: f32 = 28.0;
+const GRID_SPACING: f32 = 6.0;
+
+/// A matrix with its symbol, name and formula above it, in a block of [`matrix_width`].
 pub fn matrix(ui: &mut Ui, m: &MatrixInfo, precision: usize, context: &str) {
-    ui.vertical(|ui| {
-        ui.label(RichText::new(m.symbol).strong())
-            .on_hover_text(format!("{}: {}", m.name, m.formula));
-        let rows: Vec<Vec<f64>> = m.rows().iter().map(|r| r.to_vec()).collect();
-        grid(ui, &format!("{context}/{}", m.key), &rows, precision);
-        ui.label(RichText::new(&m.formula).small().weak());
+    matrix_with(ui, m, precision, context, |_| {});
+}
+
+/// [`matrix`], with more content (e.g. the comparison with the slide) inside the same block.
+pub fn matrix_with(
+    ui: &mut Ui,
+    m: &MatrixInfo,
+    precision: usize,
+    context: &str,
+    below: impl FnOnce(&mut Ui),
+) {
+    let width = matrix_width(ui, m, precision);
+    ui.allocate_ui(egui::vec2(width, 0.0), |ui| {
+        ui.set_width(width);
+        ui.vertical(|ui| {
+            ui.label(RichText::new(m.symbol).strong())
+                .on_hover_text(format!("{}: {}", m.name, m.formula));
+            let rows: Vec<Vec<f64>> = m.rows().iter().map(|r| r.to_vec()).collect();
+            grid(ui, &format!("{context}/{}", m.key), &rows, precision);
+            ui.add(egui::Label::new(RichText::new(&m.formula).small().weak()).wrap());
+            below(ui);
+        });
     });
 }
 
@@ -119,5 +159,5 @@ pub fn vec3(ui: &mut Ui, label: &str, names: [&str; 3], v: &mut [f64; 3], speed:
 
 /// A coloured tag, e.g. "behind the camera".
 pub fn tag(ui: &mut Ui, text: &str, colour: Color32) {
-    ui.label(RichText::new(text).small().color(colour));
+    ui.add(egui::Label::new(RichText::new(text).small().color(colour)).wrap());
 }

@@ -9,7 +9,7 @@ use wvp_core::{Scene, SceneError};
 
 use crate::format::{num, tuple};
 use crate::theme;
-use crate::widgets::{self, error, matrix, tag};
+use crate::widgets::{self, error, matrix, matrix_with, tag};
 
 /// What the panel shows besides the scene itself.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -75,6 +75,14 @@ fn comparison_line(ui: &mut Ui, cmp: &[Comparison], key: &str) {
     }
 }
 
+fn block(ui: &mut Ui, m: &MatrixInfo, s: Settings, cmp: &[Comparison], context: &str) {
+    matrix_with(ui, m, s.precision, context, |ui| {
+        if s.compare {
+            comparison_line(ui, cmp, m.key);
+        }
+    });
+}
+
 fn product_row(
     ui: &mut Ui,
     factors: &[MatrixInfo],
@@ -82,27 +90,40 @@ fn product_row(
     s: Settings,
     cmp: &[Comparison],
 ) {
-    // Wrapped rather than scrolled: on a narrow screen the factors flow onto the next line.
-    ui.horizontal_wrapped(|ui| {
-        for (i, f) in factors.iter().enumerate() {
-            if i > 0 {
-                ui.label(RichText::new("·").heading());
-            }
-            ui.vertical(|ui| {
-                matrix(ui, f, s.precision, result.key);
-                if s.compare {
-                    comparison_line(ui, cmp, f.key);
-                }
-            });
+    // Rows are filled greedily with blocks of known width: a matrix moves to the next line
+    // whole instead of being squeezed or cut.
+    let sign_width = 18.0;
+    let avail = ui.available_width().max(200.0);
+    let items: Vec<(&MatrixInfo, &str)> = factors
+        .iter()
+        .enumerate()
+        .map(|(i, f)| (f, if i == 0 { "" } else { "·" }))
+        .chain(std::iter::once((result, "=")))
+        .collect();
+    let mut rows: Vec<Vec<(&MatrixInfo, &str)>> = vec![Vec::new()];
+    let mut used = 0.0;
+    for (m, sign) in items {
+        let w = widgets::matrix_width(ui, m, s.precision) + sign_width;
+        if used + w > avail && rows.last().is_some_and(|r| !r.is_empty()) {
+            rows.push(Vec::new());
+            used = 0.0;
         }
-        ui.label(RichText::new("=").heading());
-        ui.vertical(|ui| {
-            matrix(ui, result, s.precision, result.key);
-            if s.compare {
-                comparison_line(ui, cmp, result.key);
+        used += w;
+        if let Some(r) = rows.last_mut() {
+            r.push((m, sign));
+        }
+    }
+    for row in rows {
+        ui.horizontal_top(|ui| {
+            for (m, sign) in row {
+                ui.add_sized(
+                    egui::vec2(sign_width, 80.0),
+                    egui::Label::new(RichText::new(sign).heading()),
+                );
+                block(ui, m, s, cmp, result.key);
             }
         });
-    });
+    }
 }
 
 fn notes_about(ui: &mut Ui, notes: &[SeedNote], topic: Topic) {
@@ -302,14 +323,7 @@ fn results(ui: &mut Ui, t: &Trace, s: Settings, notes: &[SeedNote]) {
     product_row(ui, &m.view_factors, &m.view_from_world, s, &cmp);
     ui.separator();
     ui.heading("Step III · Projection");
-    ui.horizontal_top(|ui| {
-        ui.vertical(|ui| {
-            matrix(ui, &m.clip_from_view, s.precision, "projection");
-            if s.compare {
-                comparison_line(ui, &cmp, m.clip_from_view.key);
-            }
-        });
-    });
+    block(ui, &m.clip_from_view, s, &cmp, "projection");
     notes_about(ui, notes, Topic::Projection);
     ui.separator();
     ui.heading("Steps I-II-III · World-View-Projection");
