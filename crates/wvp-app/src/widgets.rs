@@ -7,32 +7,10 @@ use wvp_core::pipeline::MatrixInfo;
 use crate::format::num;
 use crate::theme;
 
-/// A 4×4 (or 3×3) grid of numbers, right-aligned, in a monospace font.
-pub fn grid(ui: &mut Ui, id: &str, rows: &[Vec<f64>], precision: usize) {
-    egui::Grid::new(id)
-        .spacing([GRID_SPACING, 1.0])
-        .min_col_width(GRID_MIN_COL)
-        .show(ui, |ui| {
-            for row in rows {
-                for v in row {
-                    ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-                        ui.label(RichText::new(num(*v, precision)).monospace());
-                    });
-                }
-                ui.end_row();
-            }
-        });
-}
-
-/// The width a [`matrix`] block needs: four of its widest cell, the spacing between them, and
-/// room for the symbol. Known before drawing, so a wrapping layout can move the block to the
-/// next line instead of squeezing it.
-#[must_use]
-pub fn matrix_width(ui: &Ui, m: &MatrixInfo, precision: usize) -> f32 {
+/// The width of the widest number of `rows` as shown, at least [`GRID_MIN_COL`].
+fn cell_width(ui: &Ui, rows: &[Vec<f64>], precision: usize) -> f32 {
     let font = egui::TextStyle::Monospace.resolve(ui.style());
-    let widest = m
-        .rows()
-        .iter()
+    rows.iter()
         .flatten()
         .map(|v| {
             ui.painter()
@@ -40,9 +18,37 @@ pub fn matrix_width(ui: &Ui, m: &MatrixInfo, precision: usize) -> f32 {
                 .size()
                 .x
         })
-        .fold(0.0_f32, f32::max);
-    let cell = widest.max(GRID_MIN_COL);
-    (4.0 * cell + 3.0 * GRID_SPACING + 8.0).max(90.0)
+        .fold(GRID_MIN_COL, f32::max)
+}
+
+/// A grid of numbers, right-aligned in columns of one fixed width, in a monospace font.
+pub fn grid(ui: &mut Ui, id: &str, rows: &[Vec<f64>], precision: usize) {
+    let cell = cell_width(ui, rows, precision);
+    let height = ui.text_style_height(&egui::TextStyle::Monospace);
+    egui::Grid::new(id)
+        .spacing([GRID_SPACING, 1.0])
+        .min_col_width(cell)
+        .max_col_width(cell)
+        .show(ui, |ui| {
+            for row in rows {
+                for v in row {
+                    ui.allocate_ui_with_layout(
+                        egui::vec2(cell, height),
+                        egui::Layout::right_to_left(egui::Align::Center),
+                        |ui| ui.label(RichText::new(num(*v, precision)).monospace()),
+                    );
+                }
+                ui.end_row();
+            }
+        });
+}
+
+/// The width a [`matrix`] block takes: four columns of its widest number and the spacing
+/// between them. Known before drawing, so a row of blocks can be laid out without squeezing one.
+#[must_use]
+pub fn matrix_width(ui: &Ui, m: &MatrixInfo, precision: usize) -> f32 {
+    let rows: Vec<Vec<f64>> = m.rows().iter().map(|r| r.to_vec()).collect();
+    4.0 * cell_width(ui, &rows, precision) + 3.0 * GRID_SPACING + 8.0
 }
 
 const GRID_MIN_COL: f32 = 28.0;
