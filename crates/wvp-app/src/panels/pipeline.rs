@@ -103,7 +103,12 @@ fn product_row(
     let mut rows: Vec<Vec<(&MatrixInfo, &str)>> = vec![Vec::new()];
     let mut used = 0.0;
     for (m, sign) in items {
-        let w = widgets::matrix_width(ui, m, s.precision) + sign_width;
+        // Each item is a sign and a block, each followed by the layout's item spacing; 5 % spare
+        // covers the labels' rounding.
+        let w = (widgets::matrix_width(ui, m, s.precision)
+            + sign_width
+            + 2.0 * ui.spacing().item_spacing.x)
+            * 1.05;
         if used + w > avail && rows.last().is_some_and(|r| !r.is_empty()) {
             rows.push(Vec::new());
             used = 0.0;
@@ -285,7 +290,9 @@ pub fn ui(
                 });
         });
     egui::CentralPanel::default().show(ui, |ui| {
-        egui::ScrollArea::both().show(ui, |ui| match trace {
+        // Vertical only: a horizontally scrolling area reports last frame's content width as
+        // available, and the rows of matrices would never wrap. Wide tables scroll on their own.
+        egui::ScrollArea::vertical().show(ui, |ui| match trace {
             Err(e) => {
                 error(ui, &format!("The scene cannot be traced: {e}"));
                 ui.label("Change the highlighted input, or reset to the slide's values.");
