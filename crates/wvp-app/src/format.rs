@@ -28,3 +28,22 @@ pub fn tuple(v: &[f64], precision: usize) -> String {
     let parts: Vec<String> = v.iter().map(|x| num(*x, precision)).collect();
     format!("({})", parts.join(", "))
 }
+
+/// "a + bi − cj + dk" with each component rounded and signs folded in.
+#[must_use]
+pub fn quaternion(q: wvp_core::Quaternion, precision: usize) -> String {
+    let term = |v: f64| {
+        if v < 0.0 {
+            format!(" − {}", num(-v, precision))
+        } else {
+            format!(" + {}", num(v, precision))
+        }
+    };
+    format!(
+        "{}{}i{}j{}k",
+        num(q.a, precision),
+        term(q.b),
+        term(q.c),
+        term(q.d)
+    )
+}

@@ -41,10 +41,6 @@ fn switching_to_the_slides_pixel_convention_changes_the_pixel_stage() {
         "the table follows the input"
     );
     assert!(h.query_by_label("(343, 275)").is_none());
-    if let Ok(img) = h.render() {
-        let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
-        img.save(dir.join("pipeline.png")).unwrap();
-    }
 }
 
 #[test]

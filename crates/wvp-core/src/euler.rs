@@ -8,7 +8,7 @@
 //! Pitch = ±90° is gimbal lock: roll's axis is turned onto yaw's, and only yaw ∓ roll (for
 //! ±90°) survives in the matrix.
 
-use glam::{DMat3, DVec3};
+use glam::DMat3;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{MathError, finite};
@@ -322,15 +322,4 @@ pub fn wrap_angle(a: f64) -> f64 {
     let tau = std::f64::consts::TAU;
     let r = a.rem_euclid(tau);
     if r > std::f64::consts::PI { r - tau } else { r }
-}
-
-/// Unit basis vector helpers the slides use as rotation axes.
-#[must_use]
-pub fn axis(name: char) -> Option<DVec3> {
-    match name {
-        'x' => Some(DVec3::X),
-        'y' => Some(DVec3::Y),
-        'z' => Some(DVec3::Z),
-        _ => None,
-    }
 }

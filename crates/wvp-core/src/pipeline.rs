@@ -458,66 +458,69 @@ fn view_matrices(view: &View) -> Result<Vec<MatrixInfo>, SceneError> {
 }
 
 fn projection_matrix(p: &Projection, depth: DepthRange) -> Result<MatrixInfo, SceneError> {
-    let (kind, fov, size, aspect, near, far) = match *p {
+    // One match gives each variant's matrix, labels and leading formula term.
+    let (kind, symbol, name, result, lead, aspect, near, far) = match *p {
         Projection::Perspective {
             fov_y_deg,
             aspect,
             near,
             far,
-        } => ("perspective", Some(fov_y_deg), None, aspect, near, far),
+        } => (
+            "perspective",
+            "M_P-Persp",
+            "Perspective projection",
+            perspective(fov_y_deg.to_radians(), aspect, near, far, depth),
+            format!("fovy = {}", deg(fov_y_deg)),
+            aspect,
+            near,
+            far,
+        ),
         Projection::Parallel {
             half_height,
             aspect,
             near,
             far,
-        } => ("parallel", None, Some(half_height), aspect, near, far),
-    };
-    let field = |name: &str| format!("camera.projection.{kind}.{name}");
-    let result = match size {
-        Some(h) => parallel(h, aspect, near, far, depth),
-        None => perspective(
-            fov.unwrap_or(f64::NAN).to_radians(),
+        } => (
+            "parallel",
+            "M_P-Ort",
+            "Parallel projection",
+            parallel(half_height, aspect, near, far, depth),
+            format!("h = {}", fmt_num(half_height)),
             aspect,
             near,
             far,
-            depth,
         ),
     };
     let m = result.map_err(|e| {
-        let name = match &e {
-            MathError::FovOutOfRange { .. } => "fov_y_deg",
-            MathError::HalfHeightNotPositive { .. } => "half_height",
-            MathError::AspectNotPositive { .. } => "aspect",
-            MathError::NearNotPositive { .. } | MathError::NearNotLessThanFar { .. } => "near",
-            MathError::NonFinite { what, .. } => match *what {
+        let param = match &e {
+            MathError::FovOutOfRange { .. } => Some("fov_y_deg"),
+            MathError::HalfHeightNotPositive { .. } => Some("half_height"),
+            MathError::AspectNotPositive { .. } => Some("aspect"),
+            MathError::NearNotPositive { .. } | MathError::NearNotLessThanFar { .. } => {
+                Some("near")
+            }
+            MathError::NonFinite { what, .. } => Some(match *what {
                 "fov" => "fov_y_deg",
                 "half height" => "half_height",
                 "aspect" => "aspect",
                 "near" => "near",
                 _ => "far",
-            },
-            _ => "",
+            }),
+            _ => None,
         };
-        SceneError::invalid(field(name), e)
+        let field = match param {
+            Some(param) => format!("camera.projection.{kind}.{param}"),
+            None => format!("camera.projection.{kind}"),
+        };
+        SceneError::invalid(field, e)
     })?;
-    let params = format!(
-        "a = {}, n = {}, f = {}), {}",
+    let formula = format!(
+        "{kind}({lead}, a = {}, n = {}, f = {}), {}",
         fmt_num(aspect),
         fmt_num(near),
         fmt_num(far),
         depth.label()
     );
-    let formula = match size {
-        Some(h) => format!("parallel(h = {}, {params}", fmt_num(h)),
-        None => format!(
-            "perspective(fovy = {}, {params}",
-            deg(fov.unwrap_or(f64::NAN))
-        ),
-    };
-    let (symbol, name) = match fov {
-        Some(_) => ("M_P-Persp", "Perspective projection"),
-        None => ("M_P-Ort", "Parallel projection"),
-    };
     Ok(MatrixInfo::new("clip_from_view", symbol, name, formula, m))
 }
 

@@ -8,7 +8,7 @@ use wvp_core::incremental::{self, Space};
 use wvp_core::notes::{SeedNote, Topic};
 use wvp_core::{EulerAngles, Quaternion, glm};
 
-use crate::format::num;
+use crate::format::{num, quaternion};
 use crate::theme;
 use crate::widgets::{self, grid, number};
 
@@ -37,17 +37,6 @@ impl Default for State {
             problem: None,
         }
     }
-}
-
-fn qs(q: Quaternion, p: usize) -> String {
-    let t = |v: f64| {
-        if v < 0.0 {
-            format!(" − {}", num(-v, p))
-        } else {
-            format!(" + {}", num(v, p))
-        }
-    };
-    format!("{}{}i{}j{}k", num(q.a, p), t(q.b), t(q.c), t(q.d))
 }
 
 fn degs(a: EulerAngles, p: usize) -> String {
@@ -94,15 +83,15 @@ pub fn ui(ui: &mut Ui, s: &mut State, precision: usize, notes: &[SeedNote]) {
             ui.add_space(16.0);
             egui::Grid::new("euler_q").striped(true).show(ui, |ui| {
                 ui.label("q = qy · qx · qz");
-                ui.label(RichText::new(qs(q, p + 2)).monospace().color(theme::OK));
+                ui.label(RichText::new(quaternion(q, p + 2)).monospace().color(theme::OK));
                 ui.end_row();
                 ui.label("slide's expanded formula");
                 let printed = e.to_quaternion_as_printed();
-                ui.label(RichText::new(format!("{} (norm {})", qs(printed, p + 2), num(printed.norm(), p + 2))).monospace().color(theme::WARN));
+                ui.label(RichText::new(format!("{} (norm {})", quaternion(printed, p + 2), num(printed.norm(), p + 2))).monospace().color(theme::WARN));
                 ui.end_row();
                 ui.label("glm::quat(vec3(pitch, yaw, roll))");
                 let g = glm::quat_from_euler_vec3(e.pitch, e.yaw, e.roll);
-                ui.label(RichText::new(format!("{} = qz · qy · qx", qs(g, p + 2))).monospace());
+                ui.label(RichText::new(format!("{} = qz · qy · qx", quaternion(g, p + 2))).monospace());
                 ui.end_row();
             });
         });
@@ -159,7 +148,7 @@ pub fn ui(ui: &mut Ui, s: &mut State, precision: usize, notes: &[SeedNote]) {
         match incremental::delta(axis, s.delta_deg.to_radians()) {
             Err(err) => widgets::error(ui, &err.to_string()),
             Ok(dq) => {
-                ui.label(RichText::new(format!("Δq = {}", qs(dq, 4))).monospace());
+                ui.label(RichText::new(format!("Δq = {}", quaternion(dq, 4))).monospace());
                 ui.horizontal(|ui| {
                     for (label, space) in [("Apply in world space", Space::World), ("Apply in local space", Space::Local)] {
                         if ui.button(label).clicked() {
@@ -177,11 +166,11 @@ pub fn ui(ui: &mut Ui, s: &mut State, precision: usize, notes: &[SeedNote]) {
                     }
                 });
                 let q = s.orientation;
-                ui.label(RichText::new(format!("q = {}", qs(q, p + 2))).monospace());
+                ui.label(RichText::new(format!("q = {}", quaternion(q, p + 2))).monospace());
                 if let Ok(x) = extract_course_order(q.to_mat3()) {
                     ui.label(format!("as Euler angles: {}", degs(x.primary(), p)));
                 }
-                let preview = |space| incremental::apply(q, dq, space).map_or_else(|e| e.to_string(), |r| qs(r, p + 2));
+                let preview = |space| incremental::apply(q, dq, space).map_or_else(|e| e.to_string(), |r| quaternion(r, p + 2));
                 ui.label(format!("next world step: {}", preview(Space::World)));
                 ui.label(format!("next local step: {}", preview(Space::Local)));
             }

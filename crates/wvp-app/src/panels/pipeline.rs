@@ -268,7 +268,7 @@ pub fn ui(
                 });
                 ui.checkbox(&mut settings.compare, "Compare with the slide");
                 ui.separator();
-                if let Some(p) = editor_ui(ui, scene, trace.as_ref().err()) {
+                if let Some(p) = super::editor::ui(ui, scene, trace.as_ref().err()) {
                     *conversion_problem = Some(p);
                 }
                 if let Some(p) = conversion_problem.as_ref() {
@@ -300,10 +300,6 @@ pub fn ui(
             Ok(t) => results(ui, t, *settings, notes),
         });
     });
-}
-
-fn editor_ui(ui: &mut Ui, scene: &mut Scene, err: Option<&SceneError>) -> Option<String> {
-    super::editor::ui(ui, scene, err)
 }
 
 fn results(ui: &mut Ui, t: &Trace, s: Settings, notes: &[SeedNote]) {

@@ -6,7 +6,7 @@ use wvp_core::glam::DVec3;
 use wvp_core::notes::{SeedNote, Topic};
 use wvp_core::quaternion::Basis;
 
-use crate::format::{num, tuple};
+use crate::format::{num, quaternion, tuple};
 use crate::theme;
 use crate::widgets::{self, grid, number, vec3};
 
@@ -64,23 +64,8 @@ fn row(ui: &mut Ui, label: &str, value: String) {
 
 fn q_text(r: Result<Quaternion, wvp_core::MathError>, p: usize) -> String {
     match r {
-        Ok(q) => format!("{}", Qf(q, p)),
+        Ok(q) => quaternion(q, p),
         Err(e) => format!("Error: {e}"),
-    }
-}
-
-struct Qf(Quaternion, usize);
-impl std::fmt::Display for Qf {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let Qf(q, p) = *self;
-        let t = |v: f64| {
-            if v < 0.0 {
-                format!(" − {}", num(-v, p))
-            } else {
-                format!(" + {}", num(v, p))
-            }
-        };
-        write!(f, "{}{}i{}j{}k", num(q.a, p), t(q.b), t(q.c), t(q.d))
     }
 }
 
@@ -151,7 +136,7 @@ pub fn ui(ui: &mut Ui, s: &mut State, precision: usize, notes: &[SeedNote]) {
         match Quaternion::from_axis_angle(DVec3::from_array(s.axis), s.angle_deg.to_radians()) {
             Err(e) => widgets::error(ui, &e.to_string()),
             Ok(q) => {
-                ui.label(RichText::new(format!("q = cos(θ/2) + sin(θ/2)(ix + jy + kz) = {}", Qf(q, p))).monospace());
+                ui.label(RichText::new(format!("q = cos(θ/2) + sin(θ/2)(ix + jy + kz) = {}", quaternion(q, p))).monospace());
                 let rows = |m: wvp_core::glam::DMat3| -> Vec<Vec<f64>> { (0..3).map(|r| (0..3).map(|c| m.col(c)[r]).collect()).collect() };
                 ui.horizontal_top(|ui| {
                     ui.vertical(|ui| {
