@@ -78,7 +78,7 @@ pub fn camera_view_ui(ui: &mut egui::Ui, frame: WireframeFrame, screen_aspect: f
     let (rect, _response) =
         ui.allocate_exact_size(egui::vec2(width, width / aspect), egui::Sense::hover());
     ui.painter()
-        .rect_filled(rect, 0.0, crate::theme::BACKGROUND);
+        .rect_filled(rect, 0.0, crate::theme::of(ui).plot_bg);
 
     if !RENDERER_REGISTERED.load(Ordering::Relaxed) {
         ui.put(

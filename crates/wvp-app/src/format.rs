@@ -1,4 +1,5 @@
-//! Rounding for display only: the core's values are never changed.
+//! Rounding for display only, and the texts copied to the clipboard: the core's values are
+//! never changed.
 
 /// `v` with `precision` decimals and a real minus sign; "−0.00" is shown as "0.00".
 #[must_use]
@@ -20,6 +21,30 @@ pub fn num(v: f64, precision: usize) -> String {
     } else {
         s.replace('-', "−")
     }
+}
+
+/// A number short enough for an input field: up to six decimals, trailing zeros dropped, and
+/// exponent notation for very large or small magnitudes (`1e308`, `2.5e-7`).
+#[must_use]
+pub fn short(v: f64) -> String {
+    if !v.is_finite() {
+        return format!("{v}");
+    }
+    let a = v.abs();
+    if a != 0.0 && !(1e-4..1e7).contains(&a) {
+        let s = format!("{v:.3e}");
+        // 1.000e308 → 1e308, 2.500e-7 → 2.5e-7
+        return match s.split_once('e') {
+            Some((m, e)) => {
+                let m = m.trim_end_matches('0').trim_end_matches('.');
+                format!("{m}e{e}")
+            }
+            None => s,
+        };
+    }
+    let s = format!("{v:.6}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" { "0".into() } else { s.into() }
 }
 
 /// "(x, y, z)" with each component rounded.
@@ -46,4 +71,111 @@ pub fn quaternion(q: wvp_core::Quaternion, precision: usize) -> String {
         term(q.c),
         term(q.d)
     )
+}
+
+/// A number as a spreadsheet or a compiler reads it: ASCII minus, full precision (the shortest
+/// text that reads back as the same f64).
+#[must_use]
+pub fn plain(v: f64) -> String {
+    let s = format!("{v:?}");
+    let s = s.strip_suffix(".0").unwrap_or(&s);
+    if s == "-0" { "0".into() } else { s.into() }
+}
+
+/// The rows of a matrix separated by tabs and line breaks: pastes into a spreadsheet as
+/// sixteen number cells.
+#[must_use]
+pub fn copy_plain(rows: &[[f64; 4]; 4]) -> String {
+    rows.iter()
+        .map(|r| r.iter().map(|v| plain(*v)).collect::<Vec<_>>().join("\t"))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// The rows of a matrix as CSV.
+#[must_use]
+pub fn copy_csv(rows: &[[f64; 4]; 4]) -> String {
+    rows.iter()
+        .map(|r| r.iter().map(|v| plain(*v)).collect::<Vec<_>>().join(","))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// A `glm::mat4` initializer of the matrix: GLM's constructor takes the sixteen values column
+/// by column, so the rows as printed are transposed here.
+#[must_use]
+pub fn copy_glm(name: &str, symbol: &str, rows: &[[f64; 4]; 4]) -> String {
+    let ident: String = symbol
+        .chars()
+        .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+        .collect();
+    let columns: Vec<String> = (0..4)
+        .map(|c| {
+            let col: Vec<String> = (0..4).map(|r| plain(rows[r][c])).collect();
+            format!("    {}", col.join(", "))
+        })
+        .collect();
+    format!(
+        "// {name} ({symbol}). glm::mat4 takes its values column by column: each line below is\n\
+         // one column of the matrix as printed (translation in the last one).\n\
+         glm::mat4 {ident} = glm::mat4(\n{}\n);",
+        columns.join(",\n")
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn short_numbers_fit_an_input_field() {
+        assert_eq!(short(1e308), "1e308");
+        assert_eq!(short(-2.5e-7), "-2.5e-7");
+        assert_eq!(short(1e20), "1e20");
+        assert_eq!(short(120.0), "120");
+        assert_eq!(short(-0.5), "-0.5");
+        assert_eq!(short(0.1 + 0.2), "0.3");
+        assert_eq!(short(-0.0), "0");
+        assert_eq!(short(1_234_567.0), "1234567");
+        assert_eq!(short(12_345_678.0), "1.235e7");
+        for v in [1e308, -2.5e-7, 120.0, 9_999_999.0, 0.000_123_4] {
+            assert!(short(v).chars().count() <= 10, "{v}: {}", short(v));
+        }
+    }
+
+    #[test]
+    fn copies_are_plain_ascii_numbers() {
+        let rows = [
+            [-0.5, 0.25, 0.0, 3.0],
+            [0.0, 1.0, -0.0, -1.0],
+            [1e-20, 0.0, 1.0, -5.0],
+            [0.0, 0.0, 0.0, 1.0],
+        ];
+        let t = copy_plain(&rows);
+        assert!(t.is_ascii());
+        assert_eq!(t.lines().next(), Some("-0.5\t0.25\t0\t3"));
+        let csv = copy_csv(&rows);
+        assert_eq!(csv.lines().nth(2), Some("1e-20,0,1,-5"));
+        for line in csv.lines() {
+            for cell in line.split(',') {
+                assert!(cell.parse::<f64>().is_ok(), "{cell}");
+            }
+        }
+    }
+
+    #[test]
+    fn glm_code_lists_the_columns() {
+        let rows = [
+            [1.0, 0.0, 0.0, 3.0],
+            [0.0, 1.0, 0.0, -1.0],
+            [0.0, 0.0, 1.0, -5.0],
+            [0.0, 0.0, 0.0, 1.0],
+        ];
+        let code = copy_glm("Translation", "T", &rows);
+        assert!(code.is_ascii());
+        assert!(code.contains("glm::mat4 T = glm::mat4("));
+        // The last column holds the translation.
+        assert!(code.contains("    3, -1, -5, 1\n);"), "{code}");
+        assert!(code.contains("    1, 0, 0, 0,"));
+    }
 }

@@ -1,77 +1,158 @@
 //! # wvp-app: the explorer's egui interface
 //!
-//! The app renders data that `wvp-core` computed and does no maths of its own: each frame it
-//! traces the scene being edited and shows the result (immediate mode, one copy of the state).
-//! The 3D camera view is drawn by `wvp-render` from the same `clip_from_object` the tables show.
+//! The app renders data that `wvp-core` computed and does no maths of its own. All the user's
+//! choices live in one [`AppState`] (scene, display settings, tab, panel inputs), which the URL
+//! fragment ([`link`]), the page's JavaScript API, scene files and the panels read and write; the
+//! trace of the scene is computed once per change of the scene, not once per frame.
 //!
-//! It runs natively (`cargo run -p wvp-app`) and on the web through the `wvp-web` crate.
+//! It runs natively (`cargo run -p wvp-app`) and on the web through the `wvp-web` crate, which
+//! bridges [`Hooks`] and [`PageInput`] to the browser.
 
 mod camera_view;
 pub mod format;
+pub mod layout;
+pub mod link;
+pub mod page;
 pub mod panels;
+pub mod state;
 pub mod theme;
+mod toolbar;
 pub mod widgets;
+
+use std::cell::RefCell;
+use std::rc::Rc;
 
 use wvp_core::notes::SeedNote;
 use wvp_core::pipeline::Trace;
+use wvp_core::seed::{self, Comparison};
 use wvp_core::{Scene, SceneError};
 use wvp_render::WireframeFrame;
 
-use panels::pipeline::Settings;
+pub use page::PageInput;
+pub use state::{AppState, Display, Tab, ThemeChoice};
 
-/// Receives the trace JSON.
-pub type TraceCallback = Box<dyn FnMut(&str)>;
+/// Receives a text, e.g. the trace JSON.
+pub type TextCallback = Box<dyn FnMut(&str)>;
+
+/// Something the app asks of the page that embeds it.
+#[derive(Debug, Clone)]
+pub enum PageRequest {
+    /// Let the user pick a scene file; answer with [`ExplorerApp::scene_file_loaded`].
+    OpenSceneFile,
+    /// Read a file dropped on the page; answer with [`ExplorerApp::scene_file_loaded`].
+    ReadDroppedFile(egui::DroppedFileHandle),
+    /// Offer `bytes` as a download called `file_name`.
+    Download {
+        /// The suggested file name.
+        file_name: String,
+        /// Its MIME type.
+        mime: &'static str,
+        /// The contents.
+        bytes: Vec<u8>,
+    },
+    /// Offer an RGBA image (rows top to bottom) as a PNG download called `file_name`.
+    DownloadImage {
+        /// The suggested file name.
+        file_name: String,
+        /// Width in pixels.
+        width: usize,
+        /// Height in pixels.
+        height: usize,
+        /// Tightly packed RGBA8.
+        rgba: Vec<u8>,
+    },
+    /// Show the trace as HTML tables, outside the canvas.
+    ShowTextView,
+    /// Give the keyboard focus back to the page (Esc).
+    ReleaseFocus,
+}
 
 /// Callbacks for the page that embeds the app (the web entry exposes them as `window.wvp`).
 #[derive(Default)]
 pub struct Hooks {
-    /// Called with the current trace JSON whenever it changes (and once at start).
-    pub trace_changed: Option<TraceCallback>,
+    /// Called with the current trace JSON whenever the scene changes (and once at start).
+    pub trace_changed: Option<TextCallback>,
+    /// Called with the link fragment of the state whenever the state changes (and once at start).
+    pub state_changed: Option<TextCallback>,
+    /// Called with the scene JSON whenever the scene changes (and once at start).
+    pub scene_changed: Option<TextCallback>,
     /// Called once, after the first frame has been rendered.
     pub first_frame: Option<Box<dyn FnOnce()>>,
+    /// Things the app asks the page to do; without it, those menu items are not shown.
+    pub request: Option<Box<dyn FnMut(PageRequest)>>,
+    /// Written after every frame, for the page's event handlers.
+    pub page_input: Option<Rc<RefCell<PageInput>>>,
+    /// The page's address without the fragment, for "Copy link".
+    pub base_url: Option<String>,
 }
 
-/// The explorer's panels.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Tab {
-    /// The starship example, every matrix and stage.
-    #[default]
-    Pipeline,
-    /// Quaternion algebra and R(q).
-    Quaternions,
-    /// Euler angles, extraction, gimbal lock, world/local increments.
-    Euler,
-    /// Every seed note.
-    Notes,
+/// How the app was opened: the page address's query and fragment (`location.search`,
+/// `location.hash`), with or without their `?` and `#`.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct StartOptions {
+    /// E.g. `panel=quaternions&ui=compact`.
+    pub query: String,
+    /// E.g. `ship.rotation.euler.yaw_deg=90`.
+    pub fragment: String,
 }
 
-impl Tab {
-    const ALL: [(Self, &'static str); 4] = [
-        (Self::Pipeline, "Starship pipeline"),
-        (Self::Quaternions, "Quaternions"),
-        (Self::Euler, "Euler angles"),
-        (Self::Notes, "Seed notes"),
-    ];
+/// A message shown under the tab bar until dismissed.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Notice {
+    /// The text.
+    pub text: String,
+    /// Whether it reports a problem (shown in the error colour) or just information.
+    pub problem: bool,
+}
+
+/// The trace of the current scene and its comparison with the slide, computed when the scene
+/// changes.
+pub struct Computed {
+    /// The scene they were computed from.
+    pub scene: Scene,
+    /// Its trace, or why it has none.
+    pub trace: Result<Trace, SceneError>,
+    /// Every printed number of the slide next to the computed one (empty without a trace).
+    pub comparisons: Vec<Comparison>,
+    /// The trace as the export JSON, or `{"error": …, "field": …}`.
+    pub json: String,
+}
+
+impl Computed {
+    fn of(scene: &Scene) -> Self {
+        let trace = wvp_core::trace(scene);
+        let comparisons = trace
+            .as_ref()
+            .map(|t| seed::compare(t, t.screen.pixel_y))
+            .unwrap_or_default();
+        let json = match &trace {
+            Ok(t) => t.to_json(),
+            Err(e) => serde_json::json!({ "error": e.to_string(), "field": e.field() }).to_string(),
+        };
+        Self {
+            scene: scene.clone(),
+            trace,
+            comparisons,
+            json,
+        }
+    }
 }
 
 /// The explorer.
 pub struct ExplorerApp {
-    /// The scene being edited.
-    pub scene: Scene,
-    /// Display settings of the pipeline panel.
-    pub settings: Settings,
-    /// The selected panel.
-    pub tab: Tab,
-    quaternions: panels::quaternions::State,
-    euler: panels::euler::State,
+    /// Everything the user chose.
+    pub state: AppState,
+    computed: Computed,
     notes: Vec<SeedNote>,
+    notice: Option<Notice>,
     conversion_problem: Option<String>,
     hooks: Hooks,
-    last_reported: Option<Scene>,
+    reported: Option<AppState>,
     frames: u64,
+    ui_state: panels::UiState,
 }
 
-/// The eframe options the app needs on the web: a depth buffer for the camera view.
+/// The eframe options the app needs on the web.
 #[cfg(target_arch = "wasm32")]
 #[must_use]
 pub fn web_options() -> eframe::WebOptions {
@@ -97,7 +178,7 @@ pub fn native_options() -> eframe::NativeOptions {
 /// The data the GPU draws: the trace's `gpu.clip_from_object` (f32, column-major), the model's
 /// vertices and edges. A conversion of types, not of values.
 #[must_use]
-pub fn camera_frame(t: &Trace) -> WireframeFrame {
+pub fn camera_frame(t: &Trace, palette: &theme::Palette) -> WireframeFrame {
     WireframeFrame {
         clip_from_object: t.gpu.clip_from_object.as_mat4().to_cols_array_2d(),
         vertices: t
@@ -110,8 +191,8 @@ pub fn camera_frame(t: &Trace) -> WireframeFrame {
             .iter()
             .filter_map(|[a, b]| Some([u32::try_from(*a).ok()?, u32::try_from(*b).ok()?]))
             .collect(),
-        line_color: theme::rgba(theme::EDGE),
-        vertex_color: theme::rgba(theme::VERTEX),
+        line_color: theme::rgba(palette.edge),
+        vertex_color: theme::rgba(palette.vertex),
         marker_px: 7.0,
     }
 }
@@ -127,25 +208,46 @@ fn install_fonts(ctx: &egui::Context) {
     ctx.set_fonts(fonts);
 }
 
+fn theme_preference(choice: ThemeChoice) -> egui::ThemePreference {
+    match choice {
+        ThemeChoice::System => egui::ThemePreference::System,
+        ThemeChoice::Light => egui::ThemePreference::Light,
+        ThemeChoice::Dark => egui::ThemePreference::Dark,
+    }
+}
+
 impl ExplorerApp {
-    /// Creates the app; registers the wgpu renderer when eframe runs on wgpu.
+    /// Creates the app in the state that `start` describes; registers the wgpu renderer when
+    /// eframe runs on wgpu.
     #[must_use]
-    pub fn new(cc: &eframe::CreationContext<'_>, hooks: Hooks) -> Self {
+    pub fn new(cc: &eframe::CreationContext<'_>, hooks: Hooks, start: &StartOptions) -> Self {
         if let Some(rs) = cc.wgpu_render_state.as_ref() {
             camera_view::init(rs);
         }
         install_fonts(&cc.egui_ctx);
+        theme::install(&cc.egui_ctx);
+        let decoded = link::decode(&start.query, &start.fragment);
+        let notice = link::describe(&decoded.ignored).map(|text| Notice {
+            text,
+            problem: true,
+        });
+        let mut app = Self::with_state(decoded.state, hooks);
+        app.notice = notice;
+        app.apply_display(&cc.egui_ctx);
+        app
+    }
+
+    fn with_state(state: AppState, hooks: Hooks) -> Self {
         Self {
-            scene: Scene::starship(),
-            settings: Settings::default(),
-            tab: Tab::Pipeline,
-            quaternions: panels::quaternions::State::default(),
-            euler: panels::euler::State::default(),
+            computed: Computed::of(&state.scene),
+            state,
             notes: wvp_core::notes::all(),
+            notice: None,
             conversion_problem: None,
             hooks,
-            last_reported: None,
+            reported: None,
             frames: 0,
+            ui_state: panels::UiState::default(),
         }
     }
 
@@ -153,65 +255,216 @@ impl ExplorerApp {
     ///
     /// # Errors
     /// The scene's [`SceneError`], shown to the user in the panel.
-    pub fn trace(&self) -> Result<Trace, SceneError> {
-        wvp_core::trace(&self.scene)
+    pub fn trace(&self) -> Result<&Trace, &SceneError> {
+        self.computed.trace.as_ref()
     }
 
-    /// The current trace as the export JSON, or a JSON object `{"error": …}`.
+    /// The current trace as the export JSON, or a JSON object `{"error": …, "field": …}`.
     #[must_use]
-    pub fn trace_json(&self) -> String {
-        match self.trace() {
-            Ok(t) => t.to_json(),
-            Err(e) => serde_json::json!({ "error": e.to_string(), "field": e.field() }).to_string(),
+    pub fn trace_json(&self) -> &str {
+        &self.computed.json
+    }
+
+    /// The current scene as JSON, in the scene file format.
+    #[must_use]
+    pub fn scene_json(&self) -> String {
+        self.state.scene.to_json()
+    }
+
+    /// The link fragment (without `#`) of the current state.
+    #[must_use]
+    pub fn state_fragment(&self) -> String {
+        link::encode(&self.state)
+    }
+
+    /// The message shown under the tab bar, if any.
+    #[must_use]
+    pub fn notice(&self) -> Option<&Notice> {
+        self.notice.as_ref()
+    }
+
+    /// Replaces the scene with one given as JSON (a scene file, or `wvp.setScene`).
+    ///
+    /// # Errors
+    /// The [`SceneError`] that names the field when the text is not a scene; the scene is then
+    /// left as it was. A scene that parses but cannot be traced (e.g. near = 0) is accepted and
+    /// shows its error where the field is, as when the user types it.
+    pub fn load_scene_text(&mut self, text: &str) -> Result<(), SceneError> {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let scene = Scene::from_json(text)?;
+        self.set_scene(scene);
+        Ok(())
+    }
+
+    /// Replaces the scene.
+    pub fn set_scene(&mut self, scene: Scene) {
+        self.state.scene = scene;
+        self.conversion_problem = None;
+        self.refresh();
+    }
+
+    /// Replaces the whole state with the one a link fragment describes, and says what of it was
+    /// ignored (also as the page's notice).
+    pub fn load_fragment(&mut self, fragment: &str) -> Vec<link::Ignored> {
+        let decoded = link::decode("", fragment);
+        self.state = decoded.state;
+        self.notice = link::describe(&decoded.ignored).map(|text| Notice {
+            text,
+            problem: true,
+        });
+        self.refresh();
+        decoded.ignored
+    }
+
+    /// Shows a message under the tab bar.
+    pub fn set_notice(&mut self, notice: Option<Notice>) {
+        self.notice = notice;
+    }
+
+    /// Recomputes the trace if the scene changed since it was computed.
+    fn refresh(&mut self) {
+        if self.computed.scene != self.state.scene {
+            self.computed = Computed::of(&self.state.scene);
         }
     }
 
+    fn apply_display(&self, ctx: &egui::Context) {
+        let d = self.state.display;
+        ctx.set_theme(theme_preference(d.theme));
+        if (ctx.zoom_factor() - d.scale).abs() > 1e-4 {
+            ctx.set_zoom_factor(d.scale);
+        }
+    }
+
+    /// Tells the page what changed since the last frame.
     fn report(&mut self) {
-        if self.last_reported.as_ref() != Some(&self.scene) {
-            self.last_reported = Some(self.scene.clone());
-            let json = self.trace_json();
+        if self.reported.as_ref() == Some(&self.state) {
+            return;
+        }
+        let scene_changed = self
+            .reported
+            .as_ref()
+            .is_none_or(|r| r.scene != self.state.scene);
+        self.reported = Some(self.state.clone());
+        if scene_changed {
             if let Some(cb) = self.hooks.trace_changed.as_mut() {
-                cb(&json);
+                cb(&self.computed.json);
             }
+            if let Some(cb) = self.hooks.scene_changed.as_mut() {
+                cb(&self.state.scene.to_json());
+            }
+        }
+        let fragment = link::encode(&self.state);
+        if let Some(cb) = self.hooks.state_changed.as_mut() {
+            cb(&fragment);
+        }
+    }
+
+    fn handle_dropped_files(&mut self, ctx: &egui::Context) {
+        let dropped = ctx.input(|i| i.raw.dropped_files.clone());
+        for file in dropped {
+            // A browser reads files asynchronously: the page reads it and calls back.
+            #[cfg(target_arch = "wasm32")]
+            self.request(PageRequest::ReadDroppedFile(file));
+            #[cfg(not(target_arch = "wasm32"))]
+            {
+                let name = file.path().display().to_string();
+                let text = file
+                    .bytes()
+                    .and_then(|b| String::from_utf8(b).map_err(|_| "it is not UTF-8 text".into()));
+                self.scene_file_loaded(&name, text);
+            }
+        }
+    }
+
+    /// Loads a scene file's text (or reports why it could not be read) and says so in the
+    /// notice: for the page's file picker and dropped files.
+    pub fn scene_file_loaded(&mut self, name: &str, text: Result<String, String>) {
+        let result = text.and_then(|t| self.load_scene_text(&t).map_err(|e| e.to_string()));
+        self.notice = Some(match result {
+            Ok(()) => Notice {
+                text: format!("Loaded the scene {name}"),
+                problem: false,
+            },
+            Err(e) => Notice {
+                text: format!("{name} is not a scene file: {e}"),
+                problem: true,
+            },
+        });
+    }
+
+    /// Asks the page to do something; false when there is no page to ask.
+    fn request(&mut self, r: PageRequest) -> bool {
+        match self.hooks.request.as_mut() {
+            Some(cb) => {
+                cb(r);
+                true
+            }
+            None => false,
         }
     }
 }
 
 impl eframe::App for ExplorerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
-        egui::Panel::top("tabs").show(ui, |ui| {
-            ui.horizontal(|ui| {
-                ui.heading("wvp-explorer");
-                ui.separator();
-                for (tab, label) in Tab::ALL {
-                    ui.selectable_value(&mut self.tab, tab, label);
-                }
-            });
-        });
-        let trace = self.trace();
-        egui::CentralPanel::default().show(ui, |ui| match self.tab {
-            Tab::Pipeline => panels::pipeline::ui(
-                ui,
-                &mut self.scene,
-                &mut self.settings,
-                &trace,
-                &self.notes,
-                &mut self.conversion_problem,
-            ),
-            Tab::Quaternions => {
-                panels::quaternions::ui(
+        let ctx = ui.ctx().clone();
+        page::begin_frame(&ctx);
+        self.handle_dropped_files(&ctx);
+        // egui's own zoom keys (Ctrl +/−) change the zoom factor: keep the state in step.
+        let zoom = ctx.zoom_factor();
+        if (zoom - self.state.display.scale).abs() > 1e-4 && self.frames > 0 {
+            self.state.display.scale = zoom;
+        }
+        if ctx.input(|i| i.key_pressed(egui::Key::Escape)) && ctx.memory(|m| m.focused().is_none())
+        {
+            self.request(PageRequest::ReleaseFocus);
+        }
+
+        let actions = toolbar::ui(
+            ui,
+            &mut self.state,
+            self.notice.as_ref(),
+            self.hooks.request.is_some(),
+        );
+        self.perform(&ctx, actions);
+
+        self.refresh();
+        let editable = !self.state.display.readonly;
+        egui::CentralPanel::default().show(ui, |ui| {
+            let display = self.state.display;
+            match self.state.tab {
+                Tab::Pipeline => panels::pipeline::ui(
                     ui,
-                    &mut self.quaternions,
-                    self.settings.precision,
+                    &mut panels::pipeline::Cx {
+                        scene: &mut self.state.scene,
+                        display,
+                        computed: &self.computed,
+                        notes: &self.notes,
+                        conversion_problem: &mut self.conversion_problem,
+                        editable,
+                        ui_state: &mut self.ui_state,
+                    },
+                ),
+                Tab::Quaternions => panels::quaternions::ui(
+                    ui,
+                    &mut self.state.quaternions,
+                    display,
                     &self.notes,
-                );
+                    editable,
+                ),
+                Tab::Euler => {
+                    panels::euler::ui(ui, &mut self.state.euler, display, &self.notes, editable);
+                }
+                Tab::Notes => panels::notes::ui(ui, &self.notes),
             }
-            Tab::Euler => {
-                panels::euler::ui(ui, &mut self.euler, self.settings.precision, &self.notes)
-            }
-            Tab::Notes => panels::notes::ui(ui, &self.notes),
         });
+        self.state.display = self.state.display.clamped();
+        self.apply_display(&ctx);
+        self.refresh();
         self.report();
+        if let Some(page) = &self.hooks.page_input {
+            *page.borrow_mut() = page::end_frame(&ctx);
+        }
         self.frames += 1;
         if self.frames == 1
             && let Some(cb) = self.hooks.first_frame.take()
@@ -224,5 +477,76 @@ impl eframe::App for ExplorerApp {
     #[cfg(target_arch = "wasm32")]
     fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
         Some(&mut *self)
+    }
+}
+
+impl ExplorerApp {
+    fn perform(&mut self, ctx: &egui::Context, actions: Vec<toolbar::Action>) {
+        for action in actions {
+            match action {
+                toolbar::Action::DismissNotice => self.notice = None,
+                toolbar::Action::CopyLink => {
+                    let fragment = link::encode(&self.state);
+                    let base = self.hooks.base_url.clone().unwrap_or_default();
+                    let url = if fragment.is_empty() {
+                        base
+                    } else {
+                        format!("{base}#{fragment}")
+                    };
+                    ctx.copy_text(url);
+                    self.notice = Some(Notice {
+                        text: "Copied the link to this view".into(),
+                        problem: false,
+                    });
+                }
+                toolbar::Action::OpenScene => {
+                    self.request(PageRequest::OpenSceneFile);
+                }
+                toolbar::Action::SaveScene => {
+                    let bytes = self.state.scene.to_json().into_bytes();
+                    self.request(PageRequest::Download {
+                        file_name: "scene.json".into(),
+                        mime: "application/json",
+                        bytes,
+                    });
+                }
+                toolbar::Action::ExportCsv => {
+                    let csv = match &self.computed.trace {
+                        Ok(t) => Ok(panels::export::trace_csv(t)),
+                        Err(e) => Err(e.to_string()),
+                    };
+                    match csv {
+                        Ok(text) => {
+                            self.request(PageRequest::Download {
+                                file_name: "trace.csv".into(),
+                                mime: "text/csv",
+                                bytes: text.into_bytes(),
+                            });
+                        }
+                        Err(e) => {
+                            self.notice = Some(Notice {
+                                text: format!("There is no trace to export: {e}"),
+                                problem: true,
+                            });
+                        }
+                    }
+                }
+                toolbar::Action::SavePlot => self.ui_state.screenshot_requested = true,
+                toolbar::Action::TextView => {
+                    self.request(PageRequest::ShowTextView);
+                }
+                toolbar::Action::ResetAll => {
+                    let display = self.state.display;
+                    self.state = AppState {
+                        display,
+                        ..AppState::default()
+                    };
+                    self.conversion_problem = None;
+                }
+            }
+        }
+        if let Some(image) = panels::export::take_screenshot(ctx, &mut self.ui_state) {
+            self.request(image);
+        }
     }
 }

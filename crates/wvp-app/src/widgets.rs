@@ -3,13 +3,45 @@
 use egui::{Color32, RichText, Ui};
 use wvp_core::notes::SeedNote;
 use wvp_core::pipeline::MatrixInfo;
+use wvp_core::seed::Comparison;
 
-use crate::format::num;
+use crate::format::{num, short};
 use crate::theme;
+
+/// How a cell compares with the slide's printed value.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Mark {
+    /// The slide prints nothing here (or comparing is off).
+    #[default]
+    None,
+    /// The computed value rounds to the printed one.
+    Same,
+    /// It does not: the cell gets the "differs" background.
+    Differs,
+}
+
+/// Per-cell marks of a table of `rows` × `cols` from the comparisons of table `key`.
+#[must_use]
+pub fn marks(cmp: &[Comparison], key: &str, rows: usize, cols: usize) -> Vec<Vec<Mark>> {
+    let mut m = vec![vec![Mark::None; cols]; rows];
+    for c in cmp.iter().filter(|c| c.table == key) {
+        if let Some(cell) = m.get_mut(c.row).and_then(|r| r.get_mut(c.col)) {
+            *cell = if c.matches { Mark::Same } else { Mark::Differs };
+        }
+    }
+    m
+}
 
 /// The width of the widest number of `rows` as shown, at least [`GRID_MIN_COL`].
 fn cell_width(ui: &Ui, rows: &[Vec<f64>], precision: usize) -> f32 {
     let font = egui::TextStyle::Monospace.resolve(ui.style());
+    // At least as wide as a one-digit negative number, so that matrices with and without
+    // minus signs line up alike.
+    let narrowest = ui
+        .painter()
+        .layout_no_wrap(num(-1.0, precision), font.clone(), Color32::WHITE)
+        .size()
+        .x;
     rows.iter()
         .flatten()
         .map(|v| {
@@ -18,24 +50,39 @@ fn cell_width(ui: &Ui, rows: &[Vec<f64>], precision: usize) -> f32 {
                 .size()
                 .x
         })
-        .fold(GRID_MIN_COL, f32::max)
+        .fold(GRID_MIN_COL.max(narrowest), f32::max)
 }
 
-/// A grid of numbers, right-aligned in columns of one fixed width, in a monospace font.
-pub fn grid(ui: &mut Ui, id: &str, rows: &[Vec<f64>], precision: usize) {
-    let cell = cell_width(ui, rows, precision);
+/// A grid of numbers, right-aligned in columns of one fixed width, in a monospace font; cells
+/// marked [`Mark::Differs`] get the palette's "differs" background.
+pub fn grid(ui: &mut Ui, id: &str, rows: &[Vec<f64>], precision: usize, marks: &[Vec<Mark>]) {
+    let cell = cell_width(ui, rows, precision) + 2.0 * CELL_PAD;
     let height = ui.text_style_height(&egui::TextStyle::Monospace);
+    let p = theme::of(ui);
     egui::Grid::new(id)
         .spacing([GRID_SPACING, 1.0])
         .min_col_width(cell)
         .max_col_width(cell)
         .show(ui, |ui| {
-            for row in rows {
-                for v in row {
-                    ui.allocate_ui_with_layout(
-                        egui::vec2(cell, height),
-                        egui::Layout::right_to_left(egui::Align::Center),
-                        |ui| ui.label(RichText::new(num(*v, precision)).monospace()),
+            for (r, row) in rows.iter().enumerate() {
+                for (c, v) in row.iter().enumerate() {
+                    let mark = marks
+                        .get(r)
+                        .and_then(|m| m.get(c))
+                        .copied()
+                        .unwrap_or_default();
+                    let (rect, _) =
+                        ui.allocate_exact_size(egui::vec2(cell, height), egui::Sense::hover());
+                    if mark == Mark::Differs {
+                        ui.painter().rect_filled(rect, 2.0, p.diff_bg);
+                    }
+                    let text = num(*v, precision);
+                    ui.painter().text(
+                        rect.right_center() - egui::vec2(CELL_PAD, 0.0),
+                        egui::Align2::RIGHT_CENTER,
+                        &text,
+                        egui::TextStyle::Monospace.resolve(ui.style()),
+                        p.text,
                     );
                 }
                 ui.end_row();
@@ -48,82 +95,195 @@ pub fn grid(ui: &mut Ui, id: &str, rows: &[Vec<f64>], precision: usize) {
 #[must_use]
 pub fn matrix_width(ui: &Ui, m: &MatrixInfo, precision: usize) -> f32 {
     let rows: Vec<Vec<f64>> = m.rows().iter().map(|r| r.to_vec()).collect();
-    4.0 * cell_width(ui, &rows, precision) + 3.0 * GRID_SPACING + 8.0
+    4.0 * (cell_width(ui, &rows, precision) + 2.0 * CELL_PAD) + 3.0 * GRID_SPACING + 8.0
 }
 
 const GRID_MIN_COL: f32 = 28.0;
-const GRID_SPACING: f32 = 6.0;
+const GRID_SPACING: f32 = 4.0;
+const CELL_PAD: f32 = 2.0;
 
-/// A matrix with its symbol, name and formula above it, in a block of [`matrix_width`].
-pub fn matrix(ui: &mut Ui, m: &MatrixInfo, precision: usize, context: &str) {
-    matrix_with(ui, m, precision, context, |_| {});
-}
-
-/// [`matrix`], with more content (e.g. the comparison with the slide) inside the same block.
-pub fn matrix_with(
-    ui: &mut Ui,
-    m: &MatrixInfo,
-    precision: usize,
-    context: &str,
-    below: impl FnOnce(&mut Ui),
-) {
+/// A matrix with its symbol, name and formula above it, in a block of [`matrix_width`]; with
+/// `cmp`, the cells that differ from the slide are marked and a line says how it compares.
+pub fn matrix(ui: &mut Ui, m: &MatrixInfo, precision: usize, context: &str, cmp: &[Comparison]) {
     let width = matrix_width(ui, m, precision);
     ui.allocate_ui(egui::vec2(width, 0.0), |ui| {
         ui.set_width(width);
         ui.vertical(|ui| {
-            ui.label(RichText::new(m.symbol).strong())
-                .on_hover_text(format!("{}: {}", m.name, m.formula));
+            ui.horizontal(|ui| {
+                ui.label(RichText::new(m.symbol).strong())
+                    .on_hover_text(format!("{}: {}", m.name, m.formula));
+                copy_menu(ui, m);
+            });
             let rows: Vec<Vec<f64>> = m.rows().iter().map(|r| r.to_vec()).collect();
-            grid(ui, &format!("{context}/{}", m.key), &rows, precision);
+            let marks = marks(cmp, m.key, 4, 4);
+            grid(
+                ui,
+                &format!("{context}/{}", m.key),
+                &rows,
+                precision,
+                &marks,
+            );
             ui.add(egui::Label::new(RichText::new(&m.formula).small().weak()).wrap());
-            below(ui);
+            comparison(ui, cmp, m.key, "values");
         });
     });
 }
 
+/// A small menu that copies a matrix as plain numbers, CSV or GLM code.
+fn copy_menu(ui: &mut Ui, m: &MatrixInfo) {
+    let rows = m.rows();
+    ui.menu_button(RichText::new("Copy").small(), |ui| {
+        let items = [
+            (
+                "Copy numbers (for a spreadsheet)",
+                crate::format::copy_plain(&rows),
+            ),
+            ("Copy as CSV", crate::format::copy_csv(&rows)),
+            (
+                "Copy as GLM code",
+                crate::format::copy_glm(m.name, m.symbol, &rows),
+            ),
+        ];
+        for (label, text) in items {
+            if ui.button(label).clicked() {
+                ui.ctx().copy_text(text);
+                ui.close();
+            }
+        }
+    })
+    .response
+    .on_hover_text(format!("Copy {}", m.symbol));
+}
+
+/// "Matches the slide" or "N of M differ from the slide" for table `key`; nothing when the
+/// slide prints no such table or comparing is off (no comparisons).
+pub fn comparison(ui: &mut Ui, cmp: &[Comparison], key: &str, what: &str) {
+    let cells: Vec<&Comparison> = cmp.iter().filter(|c| c.table == key).collect();
+    if cells.is_empty() {
+        return;
+    }
+    let p = theme::of(ui);
+    let differ = cells.iter().filter(|c| !c.matches).count();
+    if differ == 0 {
+        tag(
+            ui,
+            &format!("matches the slide ({} {what})", cells.len()),
+            p.ok,
+        );
+    } else {
+        tag(
+            ui,
+            &format!(
+                "{differ} of {} {what} differ from the slide (marked)",
+                cells.len()
+            ),
+            p.warn,
+        );
+    }
+}
+
+/// A section that opens and closes, whose title wraps instead of running off a narrow panel
+/// (egui's `CollapsingHeader` keeps its title on one line).
+pub fn collapsing(
+    ui: &mut Ui,
+    id: impl egui::AsIdSalt,
+    title: RichText,
+    default_open: bool,
+    body: impl FnOnce(&mut Ui),
+) {
+    let id = ui.make_persistent_id(id);
+    egui::collapsing_header::CollapsingState::load_with_default_open(ui.ctx(), id, default_open)
+        .show_header(ui, |ui| {
+            let r = ui.add(egui::Label::new(title).wrap().sense(egui::Sense::click()));
+            if r.clicked() {
+                let mut state = egui::collapsing_header::CollapsingState::load_with_default_open(
+                    ui.ctx(),
+                    id,
+                    default_open,
+                );
+                state.toggle(ui);
+                state.store(ui.ctx());
+            }
+        })
+        .body(body);
+}
+
 /// A seed note, collapsed to its title.
 pub fn note(ui: &mut Ui, n: &SeedNote) {
-    egui::CollapsingHeader::new(
-        RichText::new(format!("Seed note · {} · {}", n.severity.label(), n.title))
-            .color(theme::NOTE),
-    )
-    .id_salt(n.id)
-    .show(ui, |ui| note_body(ui, n));
+    let p = theme::of(ui);
+    let title =
+        RichText::new(format!("Seed note · {} · {}", n.severity.label(), n.title)).color(p.note);
+    collapsing(ui, ("note", n.id), title, false, |ui| note_body(ui, n));
 }
 
 /// The body of a note: what the slide says, what is right, why, and the evidence.
 pub fn note_body(ui: &mut Ui, n: &SeedNote) {
-    ui.label(RichText::new(n.location).weak());
-    ui.label(RichText::new("Slide says").strong());
-    ui.label(&n.slide_says);
-    ui.label(RichText::new("Correct").strong());
-    ui.label(&n.correct);
-    ui.label(&n.explanation);
+    let p = theme::of(ui);
+    let para = |ui: &mut Ui, t: RichText| {
+        ui.add(egui::Label::new(t).wrap());
+    };
+    para(ui, RichText::new(n.location).weak());
+    para(ui, RichText::new("Slide says").strong());
+    para(ui, RichText::new(&n.slide_says));
+    para(ui, RichText::new("Correct").strong());
+    para(ui, RichText::new(&n.correct));
+    para(ui, RichText::new(&n.explanation));
     if !n.evidence.is_empty() {
-        egui::Grid::new(("evidence", n.id))
-            .striped(true)
+        egui::ScrollArea::horizontal()
+            .id_salt(("evidence_scroll", n.id))
             .show(ui, |ui| {
-                ui.label(RichText::new("Evidence").strong());
-                ui.label(RichText::new("Following the slide").strong());
-                ui.label(RichText::new("Correct").strong());
-                ui.end_row();
-                for e in &n.evidence {
-                    ui.label(&e.label);
-                    ui.label(RichText::new(&e.slide).monospace());
-                    ui.label(RichText::new(&e.correct).monospace().color(theme::OK));
-                    ui.end_row();
-                }
+                egui::Grid::new(("evidence", n.id))
+                    .striped(true)
+                    .show(ui, |ui| {
+                        ui.label(RichText::new("Evidence").strong());
+                        ui.label(RichText::new("Following the slide").strong());
+                        ui.label(RichText::new("Correct").strong());
+                        ui.end_row();
+                        for e in &n.evidence {
+                            ui.label(&e.label);
+                            ui.label(RichText::new(&e.slide).monospace());
+                            ui.label(RichText::new(&e.correct).monospace().color(p.ok));
+                            ui.end_row();
+                        }
+                    });
             });
     }
 }
 
-/// A red message where the user is looking.
+/// A message in the error colour, framed, where the user is looking.
 pub fn error(ui: &mut Ui, text: &str) {
+    let p = theme::of(ui);
     egui::Frame::group(ui.style())
-        .stroke(egui::Stroke::new(1.0, theme::ERROR))
+        .stroke(egui::Stroke::new(1.0, p.error))
         .show(ui, |ui| {
-            ui.colored_label(theme::ERROR, text);
+            ui.add(egui::Label::new(RichText::new(text).color(p.error)).wrap());
         });
+}
+
+/// The width of every number input: long numbers are shown short (1e308), so an input never
+/// widens the panel.
+pub const INPUT_WIDTH: f32 = 76.0;
+
+/// A drag-or-type number field of fixed width that accepts `1e-3`, `−2` and the like.
+pub fn drag<'a>(value: &'a mut f64, speed: f64, suffix: &str) -> egui::DragValue<'a> {
+    let suffix = suffix.to_string();
+    egui::DragValue::new(value)
+        .speed(speed)
+        .custom_formatter(move |v, _| format!("{}{suffix}", short(v)))
+        .custom_parser(|text| {
+            let t = text.trim().trim_end_matches('°').replace('−', "-");
+            t.trim().parse::<f64>().ok()
+        })
+}
+
+fn add_input(
+    ui: &mut Ui,
+    input: egui::DragValue<'_>,
+    width: f32,
+    label: egui::Id,
+) -> egui::Response {
+    let h = ui.spacing().interact_size.y;
+    ui.add_sized([width, h], input).labelled_by(label)
 }
 
 /// A number input with a label that screen readers and UI tests can find.
@@ -136,34 +296,56 @@ pub fn number(
 ) -> egui::Response {
     ui.horizontal(|ui| {
         let l = ui.label(label);
-        ui.add(
-            egui::DragValue::new(value)
-                .speed(speed)
-                .max_decimals(6)
-                .suffix(suffix),
-        )
-        .labelled_by(l.id)
+        add_input(ui, drag(value, speed, suffix), INPUT_WIDTH, l.id)
     })
     .inner
 }
 
-/// Three labelled inputs on one row, e.g. x, y, z of a position.
+/// A row of a two-column input grid: the label, then the input; call `end_row` after it (or
+/// after an error under the input).
+pub fn number_row(
+    ui: &mut Ui,
+    label: &str,
+    value: &mut f64,
+    speed: f64,
+    suffix: &str,
+) -> egui::Response {
+    let l = ui.label(label);
+    add_input(ui, drag(value, speed, suffix), INPUT_WIDTH, l.id)
+}
+
+/// Three labelled inputs, e.g. x, y, z of a position: the label on its own line, the three
+/// inputs below it sharing the width, so they fit a narrow side panel.
 pub fn vec3(ui: &mut Ui, label: &str, names: [&str; 3], v: &mut [f64; 3], speed: f64) -> bool {
     let mut changed = false;
+    ui.label(label);
     ui.horizontal(|ui| {
-        ui.label(label);
+        let font = egui::TextStyle::Body.resolve(ui.style());
+        let names_w: f32 = names
+            .iter()
+            .map(|n| {
+                ui.painter()
+                    .layout_no_wrap((*n).to_string(), font.clone(), Color32::WHITE)
+                    .size()
+                    .x
+            })
+            .sum();
+        let gaps = 6.0 * ui.spacing().item_spacing.x;
+        let width = ((ui.available_width() - names_w - gaps) / 3.0).clamp(44.0, INPUT_WIDTH + 10.0);
         for (name, c) in names.iter().zip(v.iter_mut()) {
             let l = ui.label(RichText::new(*name).weak());
-            changed |= ui
-                .add(egui::DragValue::new(c).speed(speed).max_decimals(6))
-                .labelled_by(l.id)
-                .changed();
+            changed |= add_input(ui, drag(c, speed, ""), width, l.id).changed();
         }
     });
     changed
 }
 
-/// A coloured tag, e.g. "behind the camera".
+/// A coloured short text that wraps, e.g. "behind the camera".
 pub fn tag(ui: &mut Ui, text: &str, colour: Color32) {
     ui.add(egui::Label::new(RichText::new(text).small().color(colour)).wrap());
+}
+
+/// A caption: a formula or a convention under an input or a table.
+pub fn caption(ui: &mut Ui, text: &str) {
+    ui.add(egui::Label::new(RichText::new(text).small().weak()).wrap());
 }

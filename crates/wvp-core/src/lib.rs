@@ -28,6 +28,7 @@ pub use glam;
 pub mod camera;
 pub mod error;
 pub mod euler;
+pub mod export;
 pub mod glm;
 pub mod incremental;
 pub mod notes;
@@ -36,6 +37,7 @@ pub mod projection;
 pub mod quaternion;
 pub mod scene;
 pub mod seed;
+pub mod steps;
 pub mod transform;
 
 pub use error::{MathError, SceneError};

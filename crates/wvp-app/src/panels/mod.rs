@@ -1,8 +1,23 @@
-//! One panel per file.
+//! One panel per file; each shows data the core computed and edits its part of the state.
 
 pub mod editor;
 pub mod euler;
+pub mod export;
 pub mod notes;
 pub mod pipeline;
 pub mod quaternions;
 pub mod screen_plot;
+pub mod stages;
+
+/// What the panels remember between frames that is not a user choice (it is not in the link).
+#[derive(Debug, Clone, Default)]
+pub struct UiState {
+    /// Whether the inputs' side panel is closed (medium layout).
+    pub inputs_closed: bool,
+    /// The camera image's rect on the last frame, in points (for "Save camera image").
+    pub plot_rect: Option<egui::Rect>,
+    /// "Save camera image" was chosen.
+    pub screenshot_requested: bool,
+    /// The screenshot asked for, once the painter delivers it.
+    pub screenshot: Option<export::PendingShot>,
+}

@@ -8,18 +8,34 @@ use crate::widgets::note_body;
 
 /// Lists all notes, the ones that change numbers first.
 pub fn ui(ui: &mut Ui, notes: &[SeedNote]) {
-    egui::ScrollArea::vertical().show(ui, |ui| {
-        ui.heading("Where the slides are wrong or easy to misread");
-        ui.label("Each note shows what the slide printed, what is correct, and numbers computed by the explorer that show the difference.");
-        for sev in [Severity::ChangesNumbers, Severity::Clarification, Severity::Notation] {
+    crate::page::scroll(ui, egui::ScrollArea::vertical().id_salt("notes"), |ui| {
+        ui.add(
+            egui::Label::new(
+                RichText::new("Where the slides are wrong or easy to misread").heading(),
+            )
+            .wrap(),
+        );
+        ui.add(egui::Label::new("Each note shows what the slide printed, what is correct, and numbers computed by the explorer that show the difference").wrap());
+        for sev in [
+            Severity::ChangesNumbers,
+            Severity::Clarification,
+            Severity::Notation,
+        ] {
             let group: Vec<&SeedNote> = notes.iter().filter(|n| n.severity == sev).collect();
             ui.add_space(8.0);
-            ui.label(RichText::new(format!("{} ({})", sev.label(), group.len())).heading().color(theme::NOTE));
+            ui.label(
+                RichText::new(format!("{} ({})", sev.label(), group.len()))
+                    .heading()
+                    .color(theme::of(ui).note),
+            );
             for n in group {
-                egui::CollapsingHeader::new(RichText::new(n.title).strong())
-                    .id_salt(("notes_tab", n.id))
-                    .default_open(sev == Severity::ChangesNumbers)
-                    .show(ui, |ui| note_body(ui, n));
+                crate::widgets::collapsing(
+                    ui,
+                    ("notes_tab", n.id),
+                    RichText::new(n.title).strong(),
+                    sev == Severity::ChangesNumbers,
+                    |ui| note_body(ui, n),
+                );
             }
         }
     });

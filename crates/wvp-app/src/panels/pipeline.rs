@@ -1,111 +1,196 @@
 //! "Starship pipeline": every matrix and every stage of every vertex, following the inputs live.
+//!
+//! Three regions — the inputs, the views (what the camera sees) and the tables — arranged by
+//! [`Layout`]: three columns when wide, the inputs in a side panel that can be closed when
+//! medium, one column (inputs, views, tables) when narrow.
 
 use egui::{RichText, Ui};
 use wvp_core::notes::{SeedNote, Topic};
 use wvp_core::pipeline::{MatrixInfo, Trace};
-use wvp_core::scene::PixelY;
-use wvp_core::seed::{self, Comparison};
+use wvp_core::seed::Comparison;
 use wvp_core::{Scene, SceneError};
 
-use crate::format::{num, tuple};
-use crate::theme;
-use crate::widgets::{self, error, matrix, matrix_with, tag};
+use super::UiState;
+use crate::layout::{self, Layout};
+use crate::state::Display;
+use crate::widgets::{self, error, matrix};
+use crate::{Computed, page};
 
-/// What the panel shows besides the scene itself.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Settings {
-    /// Decimals shown (the slides show 2).
-    pub precision: usize,
-    /// Whether to compare with the slide's printed values.
-    pub compare: bool,
+/// What the panel reads and edits.
+pub struct Cx<'a> {
+    /// The scene, edited by the inputs.
+    pub scene: &'a mut Scene,
+    /// How things are shown.
+    pub display: Display,
+    /// The trace of the scene and its comparison with the slide.
+    pub computed: &'a Computed,
+    /// The seed notes, shown beside the tables they concern.
+    pub notes: &'a [SeedNote],
+    /// A failed conversion between representations (e.g. quaternion to Euler angles).
+    pub conversion_problem: &'a mut Option<String>,
+    /// Whether the inputs can be edited (not in a read-only embed).
+    pub editable: bool,
+    /// What the panel remembers between frames.
+    pub ui_state: &'a mut UiState,
 }
 
-impl Default for Settings {
-    fn default() -> Self {
-        Self {
-            precision: 2,
-            compare: true,
+impl Cx<'_> {
+    fn comparisons(&self) -> &[Comparison] {
+        if self.display.compare {
+            &self.computed.comparisons
+        } else {
+            &[]
         }
     }
 }
 
-/// The seed's tables apply when the scene is the starship (either pixel-y convention).
-fn is_seed_scene(scene: &Scene) -> bool {
-    let mut s = scene.clone();
-    s.screen.pixel_y = PixelY::Down;
-    s == Scene::starship()
+/// The whole panel.
+pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
+    let width = ui.available_width();
+    match Layout::for_width(width) {
+        Layout::Wide => {
+            egui::Panel::left("inputs")
+                .resizable(true)
+                .default_size(layout::inputs_width(width))
+                .size_range(240.0..=480.0)
+                .show(ui, |ui| {
+                    page::scroll(
+                        ui,
+                        egui::ScrollArea::vertical().id_salt("inputs_scroll"),
+                        |ui| {
+                            inputs(ui, cx, false);
+                        },
+                    );
+                });
+            egui::Panel::right("views")
+                .resizable(true)
+                .default_size(layout::views_width(width))
+                .size_range(300.0..=1000.0)
+                .show(ui, |ui| {
+                    page::scroll(
+                        ui,
+                        egui::ScrollArea::vertical().id_salt("views_scroll"),
+                        |ui| {
+                            views(ui, cx);
+                        },
+                    );
+                });
+            egui::CentralPanel::default().show(ui, |ui| {
+                // Vertical only: a horizontally scrolling area reports last frame's content width
+                // as available, and rows of matrices would never wrap. Wide tables scroll on
+                // their own.
+                page::scroll(
+                    ui,
+                    egui::ScrollArea::vertical().id_salt("tables_scroll"),
+                    |ui| {
+                        tables(ui, cx);
+                    },
+                );
+            });
+        }
+        Layout::Medium => {
+            let closed = cx.ui_state.inputs_closed;
+            let mut open = !closed;
+            egui::Panel::left("inputs")
+                .resizable(true)
+                .default_size(layout::inputs_width(width))
+                .size_range(240.0..=420.0)
+                .show_collapsible(ui, &mut open, |ui| {
+                    page::scroll(
+                        ui,
+                        egui::ScrollArea::vertical().id_salt("inputs_scroll"),
+                        |ui| {
+                            inputs(ui, cx, false);
+                        },
+                    );
+                });
+            cx.ui_state.inputs_closed = !open;
+            egui::CentralPanel::default().show(ui, |ui| {
+                let label = if closed {
+                    "Show the inputs"
+                } else {
+                    "Hide the inputs"
+                };
+                if ui.button(label).clicked() {
+                    cx.ui_state.inputs_closed = !closed;
+                }
+                page::scroll(
+                    ui,
+                    egui::ScrollArea::vertical().id_salt("centre_scroll"),
+                    |ui| {
+                        views(ui, cx);
+                        ui.separator();
+                        tables(ui, cx);
+                    },
+                );
+            });
+        }
+        Layout::Narrow => {
+            page::scroll(
+                ui,
+                egui::ScrollArea::vertical().id_salt("column_scroll"),
+                |ui| {
+                    egui::CollapsingHeader::new(RichText::new("Inputs").heading())
+                        .id_salt("inputs_header")
+                        .default_open(true)
+                        .show(ui, |ui| inputs(ui, cx, true));
+                    ui.separator();
+                    views(ui, cx);
+                    ui.separator();
+                    tables(ui, cx);
+                },
+            );
+        }
+    }
 }
 
-fn comparison_line(ui: &mut Ui, cmp: &[Comparison], key: &str) {
-    let cells: Vec<&Comparison> = cmp.iter().filter(|c| c.table == key).collect();
-    if cells.is_empty() {
-        return;
-    }
-    let bad: Vec<&&Comparison> = cells.iter().filter(|c| !c.matches).collect();
-    if bad.is_empty() {
-        tag(
-            ui,
-            &format!("matches the slide ({} values)", cells.len()),
-            theme::OK,
-        );
-    } else {
-        let list: Vec<String> = bad
-            .iter()
-            .take(4)
-            .map(|c| {
-                format!(
-                    "[{},{}] slide {} vs {}",
-                    c.row + 1,
-                    c.col + 1,
-                    c.printed,
-                    c.computed.map_or("—".into(), |v| num(v, 4))
-                )
-            })
-            .collect();
-        tag(
-            ui,
-            &format!(
-                "{} of {} differ from the slide: {}",
-                bad.len(),
-                cells.len(),
-                list.join("; ")
-            ),
-            theme::WARN,
-        );
-    }
-}
-
-fn block(ui: &mut Ui, m: &MatrixInfo, s: Settings, cmp: &[Comparison], context: &str) {
-    matrix_with(ui, m, s.precision, context, |ui| {
-        if s.compare {
-            comparison_line(ui, cmp, m.key);
+fn inputs(ui: &mut Ui, cx: &mut Cx<'_>, compact: bool) {
+    ui.add_enabled_ui(cx.editable, |ui| {
+        ui.horizontal_wrapped(|ui| {
+            if ui.button("Reset to the slide's values").clicked() {
+                *cx.scene = Scene::starship();
+                *cx.conversion_problem = None;
+            }
+        });
+        let err = cx.computed.trace.as_ref().err();
+        if let Some(p) = super::editor::ui(ui, cx.scene, err, compact) {
+            *cx.conversion_problem = Some(p);
+        }
+        if let Some(p) = cx.conversion_problem.as_ref() {
+            error(ui, p);
         }
     });
 }
 
+fn notes_about(ui: &mut Ui, notes: &[SeedNote], topic: Topic) {
+    for n in notes.iter().filter(|n| n.topic == topic) {
+        widgets::note(ui, n);
+    }
+}
+
+/// A product of matrices, `A · B · … = M`, in rows of whole blocks: a block that does not fit
+/// moves to the next row instead of being squeezed or cut.
 fn product_row(
     ui: &mut Ui,
-    factors: &[MatrixInfo],
+    factors: &[&MatrixInfo],
     result: &MatrixInfo,
-    s: Settings,
+    precision: usize,
     cmp: &[Comparison],
 ) {
-    // Rows are filled greedily with blocks of known width: a matrix moves to the next line
-    // whole instead of being squeezed or cut.
-    let sign_width = 18.0;
-    let avail = ui.available_width().max(200.0);
+    let sign_width = 16.0;
+    let avail = ui.available_width().max(150.0);
     let items: Vec<(&MatrixInfo, &str)> = factors
         .iter()
         .enumerate()
-        .map(|(i, f)| (f, if i == 0 { "" } else { "·" }))
+        .map(|(i, f)| (*f, if i == 0 { "" } else { "·" }))
         .chain(std::iter::once((result, "=")))
         .collect();
     let mut rows: Vec<Vec<(&MatrixInfo, &str)>> = vec![Vec::new()];
     let mut used = 0.0;
     for (m, sign) in items {
-        // Each item is a sign and a block, each followed by the layout's item spacing; 5 % spare
-        // covers the labels' rounding.
-        let w = (widgets::matrix_width(ui, m, s.precision)
+        // A sign and a block, each followed by the layout's item spacing; 5 % spare covers the
+        // labels' rounding.
+        let w = (widgets::matrix_width(ui, m, precision)
             + sign_width
             + 2.0 * ui.spacing().item_spacing.x)
             * 1.05;
@@ -125,253 +210,111 @@ fn product_row(
                     egui::vec2(sign_width, 80.0),
                     egui::Label::new(RichText::new(sign).heading()),
                 );
-                block(ui, m, s, cmp, result.key);
+                matrix(ui, m, precision, result.key, cmp);
             }
         });
     }
 }
 
-fn notes_about(ui: &mut Ui, notes: &[SeedNote], topic: Topic) {
-    for n in notes.iter().filter(|n| n.topic == topic) {
-        widgets::note(ui, n);
-    }
-}
-
-/// The stage table: a row per stage, a column per vertex.
-fn stage_table(ui: &mut Ui, t: &Trace, s: Settings) {
-    let p = s.precision;
-    egui::ScrollArea::horizontal()
-        .id_salt("stages")
-        .show(ui, |ui| {
-            egui::Grid::new("stage_table")
-                .striped(true)
-                .spacing([14.0, 4.0])
-                .show(ui, |ui| {
-                    ui.label(RichText::new("Step").strong());
-                    ui.label(RichText::new("Stage").strong());
-                    for v in &t.vertices {
-                        ui.label(RichText::new(&v.name).strong());
-                    }
-                    ui.end_row();
-                    for st in &t.stages {
-                        ui.label(st.step);
-                        ui.label(st.name)
-                            .on_hover_text(format!("{}\n{}", st.formula, st.convention));
-                        for v in &t.vertices {
-                            let text = match st.key {
-                                "object" => tuple(&v.object.to_array(), p),
-                                "local" => tuple(&v.local.to_array(), p),
-                                "world" => tuple(&v.world.to_array(), p),
-                                "view" => tuple(&v.view.to_array(), p),
-                                "clip" => tuple(&v.clip.to_array(), p),
-                                "ndc" => match &v.ndc {
-                                    Ok(n) => tuple(&n.to_array(), p),
-                                    Err(_) => "—".into(),
-                                },
-                                "pixel" => {
-                                    v.pixel.map_or("—".into(), |q| tuple(&q.to_array(), p))
-                                }
-                                "pixel_y_up" => {
-                                    v.pixel_y_up.map_or("—".into(), |q| tuple(&q.to_array(), p))
-                                }
-                                _ => String::new(),
-                            };
-                            let selected = matches!(
-                                (st.key, t.screen.pixel_y),
-                                ("pixel", PixelY::Down) | ("pixel_y_up", PixelY::Up)
-                            );
-                            let rt = RichText::new(text).monospace();
-                            ui.label(if selected {
-                                rt.strong().color(theme::VERTEX)
-                            } else {
-                                rt
-                            });
-                        }
-                        ui.end_row();
-                    }
-                    ui.label("Step V");
-                    ui.label("Closest pixel");
-                    for v in &t.vertices {
-                        let text = v
-                            .pixel_rounded(t.screen.pixel_y)
-                            .map_or("—".into(), |q| format!("({}, {})", q[0], q[1]));
-                        ui.label(RichText::new(text).monospace().strong());
-                    }
-                    ui.end_row();
-                    ui.label("");
-                    ui.label("Flags");
-                    for v in &t.vertices {
-                        ui.vertical(|ui| {
-                            if v.inside {
-                                tag(ui, "inside", theme::OK);
-                            }
-                            if !v.outside.is_empty() {
-                                let planes: Vec<&str> =
-                                    v.outside.iter().map(|pl| pl.name()).collect();
-                                tag(ui, &format!("outside: {}", planes.join(", ")), theme::WARN);
-                            }
-                            if v.behind_camera {
-                                tag(ui, "behind the camera", theme::WARN);
-                            }
-                            if let Err(e) = &v.ndc {
-                                tag(ui, &e.to_string(), theme::ERROR);
-                            }
-                        });
-                    }
-                    ui.end_row();
-                });
-        });
-    let formula = t
-        .stages
-        .iter()
-        .find(|st| {
-            st.key
-                == if t.screen.pixel_y == PixelY::Down {
-                    "pixel"
-                } else {
-                    "pixel_y_up"
-                }
-        })
-        .map(|st| st.formula)
-        .unwrap_or_default();
-    ui.label(
-        RichText::new(format!("Highlighted: {formula}"))
-            .small()
-            .weak(),
-    );
-}
-
-/// The whole panel: editor on the left, results in the centre.
-pub fn ui(
-    ui: &mut Ui,
-    scene: &mut Scene,
-    settings: &mut Settings,
-    trace: &Result<Trace, SceneError>,
-    notes: &[SeedNote],
-    conversion_problem: &mut Option<String>,
-) {
-    egui::Panel::left("scene_editor")
-        .resizable(true)
-        .default_size(300.0)
-        .show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| {
-                ui.horizontal(|ui| {
-                    if ui.button("Reset to the slide's values").clicked() {
-                        *scene = Scene::starship();
-                        *conversion_problem = None;
-                    }
-                });
-                ui.horizontal(|ui| {
-                    let l = ui.label("Decimals");
-                    ui.add(egui::Slider::new(&mut settings.precision, 0..=8))
-                        .labelled_by(l.id);
-                });
-                ui.checkbox(&mut settings.compare, "Compare with the slide");
-                ui.separator();
-                if let Some(p) = super::editor::ui(ui, scene, trace.as_ref().err()) {
-                    *conversion_problem = Some(p);
-                }
-                if let Some(p) = conversion_problem.as_ref() {
-                    error(ui, p);
-                }
-            });
-        });
-    egui::Panel::right("views")
-        .resizable(true)
-        .default_size(380.0)
-        .show(ui, |ui| {
-            egui::ScrollArea::vertical()
-                .id_salt("views_scroll")
-                .show(ui, |ui| match trace {
-                    Ok(t) => views(ui, t, *settings, notes),
-                    Err(_) => {
-                        ui.label("The views return when the scene can be traced.");
-                    }
-                });
-        });
-    egui::CentralPanel::default().show(ui, |ui| {
-        // Vertical only: a horizontally scrolling area reports last frame's content width as
-        // available, and the rows of matrices would never wrap. Wide tables scroll on their own.
-        egui::ScrollArea::vertical().show(ui, |ui| match trace {
-            Err(e) => {
-                error(ui, &format!("The scene cannot be traced: {e}"));
-                ui.label("Change the highlighted input, or reset to the slide's values.");
-            }
-            Ok(t) => results(ui, t, *settings, notes),
-        });
-    });
-}
-
-fn results(ui: &mut Ui, t: &Trace, s: Settings, notes: &[SeedNote]) {
-    let seed_scene = is_seed_scene(&t.scene);
-    let cmp = if s.compare && seed_scene {
-        seed::compare(t, t.screen.pixel_y)
-    } else {
-        Vec::new()
+fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
+    let p = cx.display.decimals;
+    let cmp = cx.comparisons();
+    let t = match &cx.computed.trace {
+        Err(e) => {
+            error(ui, &format!("The scene cannot be traced: {e}"));
+            ui.add(
+                egui::Label::new("Change the highlighted input, or reset to the slide's values")
+                    .wrap(),
+            );
+            return;
+        }
+        Ok(t) => t,
     };
-    if s.compare && !seed_scene {
-        ui.label(
-            RichText::new(
-                "The inputs differ from the slide's, so its printed values no longer apply.",
-            )
-            .weak(),
-        );
-    }
     let m = &t.matrices;
-    ui.heading("Step I · World matrix");
-    product_row(ui, &m.world_factors, &m.world_from_object, s, &cmp);
-    notes_about(ui, notes, Topic::WorldMatrix);
+    heading(ui, "Step I · World matrix");
+    let world: Vec<&MatrixInfo> = m.world_factors.iter().collect();
+    product_row(ui, &world, &m.world_from_object, p, cmp);
+    notes_about(ui, cx.notes, Topic::WorldMatrix);
     ui.separator();
-    ui.heading("Step II · View matrix");
-    product_row(ui, &m.view_factors, &m.view_from_world, s, &cmp);
+    heading(ui, "Step II · View matrix");
+    let view: Vec<&MatrixInfo> = m.view_factors.iter().collect();
+    product_row(ui, &view, &m.view_from_world, p, cmp);
     ui.separator();
-    ui.heading("Step III · Projection");
-    block(ui, &m.clip_from_view, s, &cmp, "projection");
-    notes_about(ui, notes, Topic::Projection);
+    heading(ui, "Step III · Projection");
+    matrix(ui, &m.clip_from_view, p, "projection", cmp);
+    notes_about(ui, cx.notes, Topic::Projection);
     ui.separator();
-    ui.heading("Steps I-II-III · World-View-Projection");
+    heading(ui, "Steps I-II-III · World-View-Projection");
     product_row(
         ui,
-        &[
-            m.clip_from_view.clone(),
-            m.view_from_world.clone(),
-            m.world_from_object.clone(),
-        ],
+        &[&m.clip_from_view, &m.view_from_world, &m.world_from_object],
         &m.clip_from_object,
-        s,
-        &cmp,
+        p,
+        cmp,
     );
-    notes_about(ui, notes, Topic::Wvp);
+    notes_about(ui, cx.notes, Topic::Wvp);
     ui.separator();
-    ui.heading("Every vertex through every stage");
-    stage_table(ui, t, s);
-    if s.compare {
-        for key in ["clip", "ndc", "pixel_y_up_rounded"] {
-            ui.horizontal(|ui| {
-                ui.label(RichText::new(key).small().monospace());
-                comparison_line(ui, &cmp, key);
-            });
-        }
+    heading(ui, "Every vertex through every stage");
+    super::stages::ui(ui, t, p, cmp, None);
+    super::stages::pixel_comparison(ui, t, cmp);
+    for key in ["clip", "ndc"] {
+        widgets::comparison(ui, cmp, key, &format!("{key} values"));
     }
-    notes_about(ui, notes, Topic::Pixels);
+    notes_about(ui, cx.notes, Topic::Pixels);
 }
 
-/// The screen plot and the GPU's camera view, beside the tables so both follow every edit.
-fn views(ui: &mut Ui, t: &Trace, s: Settings, notes: &[SeedNote]) {
-    ui.heading("Screen plot");
-    super::screen_plot::ui(ui, t);
-    notes_about(ui, notes, Topic::Screen);
+fn heading(ui: &mut Ui, text: &str) {
+    ui.add(egui::Label::new(RichText::new(text).heading()).wrap());
+}
+
+/// What the camera sees: the screen plot and the GPU's image.
+fn views(ui: &mut Ui, cx: &mut Cx<'_>) {
+    let t: &Trace = match &cx.computed.trace {
+        Ok(t) => t,
+        Err(_) => {
+            ui.add(egui::Label::new("The views return when the scene can be traced").wrap());
+            return;
+        }
+    };
+    heading(ui, "Screen plot");
+    let rect = super::screen_plot::ui(ui, t);
+    cx.ui_state.plot_rect = Some(rect);
+    notes_about(ui, cx.notes, Topic::Screen);
     ui.separator();
-    ui.heading("Camera view (wgpu)");
+    heading(ui, "Camera view (wgpu)");
     let aspect = t.screen.width as f32 / t.screen.height.max(1) as f32;
-    crate::camera_view::camera_view_ui(ui, crate::camera_frame(t), aspect);
-    ui.label(
-        RichText::new(format!(
+    let palette = crate::theme::of(ui);
+    crate::camera_view::camera_view_ui(ui, crate::camera_frame(t, palette), aspect);
+    widgets::caption(
+        ui,
+        &format!(
             "The GPU gets C_wgpu · M_WVP, where C_wgpu is {}",
             t.gpu.conversion.formula
-        ))
-        .small()
-        .weak(),
+        ),
     );
-    matrix(ui, &t.gpu.conversion, s.precision, "gpu");
+    matrix(ui, &t.gpu.conversion, cx.display.decimals, "gpu", &[]);
+}
+
+/// Whether an error concerns the field at `path` (the near/far pair is shown on both fields).
+#[must_use]
+pub fn error_concerns(e: &SceneError, path: &str) -> bool {
+    let Some(field) = e.field() else {
+        return false;
+    };
+    let under = |f: &str, p: &str| {
+        f == p
+            || f.strip_prefix(p)
+                .is_some_and(|rest| rest.starts_with(['[', '.']))
+    };
+    if under(&field, path) {
+        return true;
+    }
+    let near_far = matches!(
+        e,
+        SceneError::Invalid {
+            error: wvp_core::MathError::NearNotLessThanFar { .. },
+            ..
+        }
+    );
+    near_far && field.ends_with(".near") && path == format!("{}.far", &field[..field.len() - 5])
 }

@@ -1,17 +1,22 @@
-//! "Quaternions": the algebra, axis-angle rotations, and R(q) next to the slide's printed matrix.
+//! "Quaternions": the algebra, axis-angle rotations, the sandwich product q·v·q* beside R(q)·v,
+//! and R(q) next to the slide's printed matrix.
 
 use egui::{RichText, Ui};
+use serde::{Deserialize, Serialize};
 use wvp_core::Quaternion;
-use wvp_core::glam::DVec3;
+use wvp_core::glam::{DMat3, DVec3};
 use wvp_core::notes::{SeedNote, Topic};
 use wvp_core::quaternion::Basis;
+use wvp_core::steps;
 
 use crate::format::{num, quaternion, tuple};
+use crate::state::Display;
 use crate::theme;
-use crate::widgets::{self, grid, number, vec3};
+use crate::widgets::{self, caption, grid, number, vec3};
 
 /// The panel's inputs.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct State {
     /// First operand.
     pub q1: Quaternion,
@@ -25,6 +30,8 @@ pub struct State {
     pub axis: [f64; 3],
     /// Angle for the axis-angle builder, degrees.
     pub angle_deg: f64,
+    /// The vector the rotation is applied to.
+    pub vector: [f64; 3],
 }
 
 impl Default for State {
@@ -36,12 +43,13 @@ impl Default for State {
             alpha: 0.5,
             axis: [30f64.to_radians().cos(), 30f64.to_radians().sin(), 0.0],
             angle_deg: 90.0,
+            vector: [1.0, 0.0, 0.0],
         }
     }
 }
 
 fn quat_input(ui: &mut Ui, label: &str, q: &mut Quaternion) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label(RichText::new(label).strong());
         for (name, v) in [
             ("a", &mut q.a),
@@ -49,16 +57,14 @@ fn quat_input(ui: &mut Ui, label: &str, q: &mut Quaternion) {
             ("c", &mut q.c),
             ("d", &mut q.d),
         ] {
-            let l = ui.label(RichText::new(format!("{label} {name}")).weak());
-            ui.add(egui::DragValue::new(v).speed(0.01).max_decimals(6))
-                .labelled_by(l.id);
+            number(ui, &format!("{label} {name}"), v, 0.01, "");
         }
     });
 }
 
 fn row(ui: &mut Ui, label: &str, value: String) {
     ui.label(label);
-    ui.label(RichText::new(value).monospace());
+    ui.add(egui::Label::new(RichText::new(value).monospace()).wrap());
     ui.end_row();
 }
 
@@ -69,96 +75,185 @@ fn q_text(r: Result<Quaternion, wvp_core::MathError>, p: usize) -> String {
     }
 }
 
-/// Shows the panel.
-pub fn ui(ui: &mut Ui, s: &mut State, precision: usize, notes: &[SeedNote]) {
-    let p = precision.max(3);
-    egui::ScrollArea::vertical().show(ui, |ui| {
-        ui.heading("Quaternion algebra");
-        ui.label("q = a + ib + jc + kd, with i² = j² = k² = ijk = −1");
-        quat_input(ui, "q1", &mut s.q1);
-        quat_input(ui, "q2", &mut s.q2);
-        ui.horizontal(|ui| {
-            number(ui, "Scalar s", &mut s.scalar, 0.1, "");
-            number(ui, "Exponent α", &mut s.alpha, 0.05, "");
-        });
-        let (q1, q2) = (s.q1, s.q2);
-        egui::Grid::new("algebra").striped(true).show(ui, |ui| {
-            row(ui, "q1 + q2", q_text(Ok(q1 + q2), p));
-            row(ui, "s · q1", q_text(Ok(q1.scale(s.scalar)), p));
-            row(ui, "q1 · q2", q_text(Ok(q1 * q2), p));
-            row(ui, "q2 · q1 (not commutative)", q_text(Ok(q2 * q1), p));
-            row(ui, "‖q1‖", num(q1.norm(), p));
-            row(ui, "phase θ of q1", q1.phase().map_or_else(|e| format!("Error: {e}"), |t| format!("{} rad = {}°", num(t, p), num(t.to_degrees(), p))));
-            row(ui, "q1^α", q_text(q1.powf(s.alpha), p));
-            row(ui, "conjugate q1*", q_text(Ok(q1.conjugate()), p));
-            row(ui, "inverse q1⁻¹", q_text(q1.try_inverse(), p));
-            row(ui, "normalize(q1)", q_text(q1.try_normalize(), p));
-            row(ui, "dot(q1, q2)", num(q1.dot(q2), p));
-        });
-        notes_for(ui, notes, Topic::Algebra);
+fn m3(m: DMat3) -> Vec<Vec<f64>> {
+    (0..3)
+        .map(|r| (0..3).map(|c| m.col(c)[r]).collect())
+        .collect()
+}
 
-        ui.separator();
-        ui.heading("Products of the basis");
-        egui::Grid::new("basis").striped(true).show(ui, |ui| {
-            ui.label("·");
-            for b in Basis::ALL {
-                ui.label(RichText::new(b.symbol()).strong());
-            }
-            ui.end_row();
-            for a in Basis::ALL {
-                ui.label(RichText::new(a.symbol()).strong());
+fn heading(ui: &mut Ui, text: &str) {
+    ui.add(egui::Label::new(RichText::new(text).heading()).wrap());
+}
+
+/// Shows the panel.
+pub fn ui(ui: &mut Ui, s: &mut State, display: Display, notes: &[SeedNote], editable: bool) {
+    let p = display.decimals.max(3);
+    crate::page::scroll(
+        ui,
+        egui::ScrollArea::vertical().id_salt("quaternions"),
+        |ui| {
+            heading(ui, "Quaternion algebra");
+            ui.label("q = a + ib + jc + kd, with i² = j² = k² = ijk = −1");
+            ui.add_enabled_ui(editable, |ui| {
+                quat_input(ui, "q1", &mut s.q1);
+                quat_input(ui, "q2", &mut s.q2);
+                ui.horizontal_wrapped(|ui| {
+                    number(ui, "Scalar s", &mut s.scalar, 0.1, "");
+                    number(ui, "Exponent α", &mut s.alpha, 0.05, "");
+                });
+            });
+            let (q1, q2) = (s.q1, s.q2);
+            egui::Grid::new("algebra").striped(true).show(ui, |ui| {
+                row(ui, "q1 + q2", q_text(Ok(q1 + q2), p));
+                row(ui, "s · q1", q_text(Ok(q1.scale(s.scalar)), p));
+                row(ui, "q1 · q2", q_text(Ok(q1 * q2), p));
+                row(ui, "q2 · q1 (not commutative)", q_text(Ok(q2 * q1), p));
+                row(ui, "‖q1‖", num(q1.norm(), p));
+                row(
+                    ui,
+                    "phase θ of q1",
+                    q1.phase().map_or_else(
+                        |e| format!("Error: {e}"),
+                        |t| format!("{} rad = {}°", num(t, p), num(t.to_degrees(), p)),
+                    ),
+                );
+                row(ui, "q1^α", q_text(q1.powf(s.alpha), p));
+                row(ui, "conjugate q1*", q_text(Ok(q1.conjugate()), p));
+                row(ui, "inverse q1⁻¹", q_text(q1.try_inverse(), p));
+                row(ui, "normalize(q1)", q_text(q1.try_normalize(), p));
+                row(ui, "dot(q1, q2)", num(q1.dot(q2), p));
+            });
+            notes_for(ui, notes, Topic::Algebra);
+
+            ui.separator();
+            heading(ui, "Products of the basis");
+            egui::Grid::new("basis").striped(true).show(ui, |ui| {
+                ui.label("·");
                 for b in Basis::ALL {
-                    let (sign, c) = a.product(b);
-                    ui.label(RichText::new(format!("{}{}", if sign < 0 { "−" } else { "" }, c.symbol())).monospace());
+                    ui.label(RichText::new(b.symbol()).strong());
                 }
                 ui.end_row();
-            }
-        });
-
-        ui.separator();
-        ui.heading("Rotation from axis and angle");
-        vec3(ui, "Axis", ["x", "y", "z"], &mut s.axis, 0.01);
-        number(ui, "Angle", &mut s.angle_deg, 1.0, "°");
-        ui.horizontal(|ui| {
-            if ui.button("90° about (cos 30°, sin 30°, 0)").clicked() {
-                s.axis = [30f64.to_radians().cos(), 30f64.to_radians().sin(), 0.0];
-                s.angle_deg = 90.0;
-            }
-            if ui.button("30° about B − A = (−3, 0, 0)").clicked() {
-                s.axis = [-3.0, 0.0, 0.0];
-                s.angle_deg = 30.0;
-            }
-            if ui.button("Δq: 6° about y").clicked() {
-                s.axis = [0.0, 1.0, 0.0];
-                s.angle_deg = 6.0;
-            }
-        });
-        match Quaternion::from_axis_angle(DVec3::from_array(s.axis), s.angle_deg.to_radians()) {
-            Err(e) => widgets::error(ui, &e.to_string()),
-            Ok(q) => {
-                ui.label(RichText::new(format!("q = cos(θ/2) + sin(θ/2)(ix + jy + kz) = {}", quaternion(q, p))).monospace());
-                let rows = |m: wvp_core::glam::DMat3| -> Vec<Vec<f64>> { (0..3).map(|r| (0..3).map(|c| m.col(c)[r]).collect()).collect() };
-                ui.horizontal_top(|ui| {
-                    ui.vertical(|ui| {
-                        ui.label(RichText::new("R(q), column vectors (correct)").strong().color(theme::OK));
-                        grid(ui, "rq", &rows(q.to_mat3()), p);
-                        ui.label(format!("R(q)·x = {}", tuple(&q.rotate(DVec3::X).to_array(), p)));
-                    });
-                    ui.add_space(20.0);
-                    ui.vertical(|ui| {
-                        ui.label(RichText::new("R(q) as the slide prints it").strong().color(theme::WARN));
-                        grid(ui, "rq_printed", &rows(q.to_mat3_as_printed()), p);
-                        ui.label(format!("R(q)·x = {}", tuple(&q.rotate_as_printed(DVec3::X).to_array(), p)));
-                    });
-                });
-                let (q1n, q2n) = (s.q1.try_normalize(), s.q2.try_normalize());
-                if let (Ok(a), Ok(b)) = (q1n, q2n) {
-                    let diff = a.composition_error(b);
-                    ui.label(format!("M1·M2 ⇔ q1·q2: largest difference between R(q1·q2) and R(q1)·R(q2) for the normalized q1, q2 above: {}", num(diff, 12)));
+                for a in Basis::ALL {
+                    ui.label(RichText::new(a.symbol()).strong());
+                    for b in Basis::ALL {
+                        let (sign, c) = a.product(b);
+                        let sign = if sign < 0 { "−" } else { "" };
+                        ui.label(RichText::new(format!("{sign}{}", c.symbol())).monospace());
+                    }
+                    ui.end_row();
                 }
+            });
+
+            ui.separator();
+            heading(ui, "Rotation from axis and angle");
+            ui.add_enabled_ui(editable, |ui| {
+                vec3(ui, "Axis", ["x", "y", "z"], &mut s.axis, 0.01);
+                number(ui, "Angle", &mut s.angle_deg, 1.0, "°");
+                vec3(ui, "Vector v", ["vx", "vy", "vz"], &mut s.vector, 0.05);
+                ui.horizontal_wrapped(|ui| {
+                    if ui.button("90° about (cos 30°, sin 30°, 0)").clicked() {
+                        s.axis = [30f64.to_radians().cos(), 30f64.to_radians().sin(), 0.0];
+                        s.angle_deg = 90.0;
+                    }
+                    if ui.button("30° about B − A = (−3, 0, 0)").clicked() {
+                        s.axis = [-3.0, 0.0, 0.0];
+                        s.angle_deg = 30.0;
+                    }
+                    if ui.button("Δq: 6° about y").clicked() {
+                        s.axis = [0.0, 1.0, 0.0];
+                        s.angle_deg = 6.0;
+                    }
+                });
+            });
+            match steps::axis_angle(DVec3::from_array(s.axis), s.angle_deg.to_radians()) {
+                Err(e) => widgets::error(ui, &e.to_string()),
+                Ok(aa) => axis_angle(ui, &aa, DVec3::from_array(s.vector), p),
             }
+            notes_for(ui, notes, Topic::QuaternionMatrix);
+            let (q1n, q2n) = (s.q1.try_normalize(), s.q2.try_normalize());
+            if let (Ok(a), Ok(b)) = (q1n, q2n) {
+                let diff = a.composition_error(b);
+                ui.add(
+                    egui::Label::new(format!(
+                        "M1·M2 ⇔ q1·q2: the largest difference between R(q1·q2) and R(q1)·R(q2) \
+                     for the normalized q1, q2 above is {}",
+                        num(diff, 12)
+                    ))
+                    .wrap(),
+                );
+            }
+        },
+    );
+}
+
+fn axis_angle(ui: &mut Ui, aa: &steps::AxisAngle, v: DVec3, p: usize) {
+    let pal = theme::of(ui);
+    if aa.normalized() {
+        caption(
+            ui,
+            &format!(
+                "The axis {} has length {}: the formula needs a unit vector, so it is divided by \
+                 its length, v = {}",
+                tuple(&aa.axis.to_array(), p),
+                num(aa.length, p),
+                tuple(&aa.unit_axis.to_array(), p)
+            ),
+        );
+    }
+    let q = aa.q;
+    ui.add(
+        egui::Label::new(
+            RichText::new(format!(
+                "q = cos(θ/2) + sin(θ/2)(ix + jy + kz) = {} + {}·({}) = {}",
+                num(aa.cos_half, p),
+                num(aa.sin_half, p),
+                tuple(&aa.unit_axis.to_array(), p),
+                quaternion(q, p)
+            ))
+            .monospace(),
+        )
+        .wrap(),
+    );
+    match steps::sandwich(q, v) {
+        Err(e) => widgets::error(ui, &e.to_string()),
+        Ok(sw) => {
+            egui::Grid::new("sandwich").striped(true).show(ui, |ui| {
+                row(ui, "p = 0 + v", quaternion(sw.p, p));
+                row(ui, "q · p", quaternion(sw.qp, p));
+                row(ui, "q*", quaternion(sw.q_conjugate, p));
+                row(ui, "q · p · q*", quaternion(sw.qpq, p));
+                row(ui, "v' (vector part)", tuple(&sw.rotated.to_array(), p));
+                row(ui, "R(q) · v", tuple(&sw.by_matrix.to_array(), p));
+            });
+            widgets::tag(
+                ui,
+                &format!("q·v·q* and R(q)·v agree to {}", num(sw.difference(), 15)),
+                pal.ok,
+            );
         }
-        notes_for(ui, notes, Topic::QuaternionMatrix);
+    }
+    ui.horizontal_wrapped(|ui| {
+        ui.vertical(|ui| {
+            ui.label(
+                RichText::new("R(q), column vectors (correct)")
+                    .strong()
+                    .color(pal.ok),
+            );
+            grid(ui, "rq", &m3(q.to_mat3()), p, &[]);
+        });
+        ui.add_space(16.0);
+        ui.vertical(|ui| {
+            ui.label(
+                RichText::new("R(q) as the slide prints it")
+                    .strong()
+                    .color(pal.warn),
+            );
+            grid(ui, "rq_printed", &m3(q.to_mat3_as_printed()), p, &[]);
+            ui.label(format!(
+                "as printed · v = {}",
+                tuple(&q.rotate_as_printed(v).to_array(), p)
+            ));
+        });
     });
 }
 

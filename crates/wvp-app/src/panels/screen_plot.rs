@@ -7,14 +7,15 @@ use wvp_core::scene::PixelY;
 
 use crate::theme;
 
-/// Draws the plot, filling the available width at the screen's aspect ratio.
-pub fn ui(ui: &mut Ui, t: &Trace) {
+/// Draws the plot, filling the available width at the screen's aspect ratio; returns its rect.
+pub fn ui(ui: &mut Ui, t: &Trace) -> egui::Rect {
+    let pal = theme::of(ui);
     let (w, h) = (f64::from(t.screen.width), f64::from(t.screen.height));
     let width = ui.available_width().max(100.0);
     let height = (width * (h / w) as f32).clamp(40.0, 2000.0);
     let (rect, _) = ui.allocate_exact_size(Vec2::new(width, height), Sense::hover());
     let painter = ui.painter_at(rect);
-    painter.rect_filled(rect, 0.0, theme::BACKGROUND);
+    painter.rect_filled(rect, 0.0, pal.plot_bg);
     let y_up = t.screen.pixel_y == PixelY::Up;
     // Pixel coordinates to points on the widget: a linear map for drawing only. With y up the
     // chart's origin is at the bottom-left, as on the slide's spreadsheet chart.
@@ -33,7 +34,7 @@ pub fn ui(ui: &mut Ui, t: &Trace) {
     while gx <= w {
         painter.line_segment(
             [to_screen(gx, 0.0), to_screen(gx, h - 1.0)],
-            Stroke::new(1.0, theme::GRID),
+            Stroke::new(1.0, pal.plot_grid),
         );
         gx += step;
     }
@@ -41,14 +42,14 @@ pub fn ui(ui: &mut Ui, t: &Trace) {
     while gy <= h {
         painter.line_segment(
             [to_screen(0.0, gy), to_screen(w - 1.0, gy)],
-            Stroke::new(1.0, theme::GRID),
+            Stroke::new(1.0, pal.plot_grid),
         );
         gy += step;
     }
     painter.rect_stroke(
         rect,
         0.0,
-        Stroke::new(1.0, theme::FRAME),
+        Stroke::new(1.0, pal.plot_frame),
         egui::StrokeKind::Inside,
     );
     let pts: Vec<Option<Pos2>> = t
@@ -58,32 +59,29 @@ pub fn ui(ui: &mut Ui, t: &Trace) {
         .collect();
     for [a, b] in &t.edges {
         if let (Some(Some(pa)), Some(Some(pb))) = (pts.get(*a), pts.get(*b)) {
-            painter.line_segment([*pa, *pb], Stroke::new(1.5, theme::EDGE));
+            painter.line_segment([*pa, *pb], Stroke::new(1.5, pal.edge));
         }
     }
-    let font = FontId::monospace(11.0);
+    let font = FontId::monospace(13.0);
     let mut legend = Vec::new();
     for (v, p) in t.vertices.iter().zip(&pts) {
         match (p, v.pixel_rounded(t.screen.pixel_y)) {
             (Some(p), Some([x, y])) => {
                 if rect.expand(1.0).contains(*p) {
-                    painter.circle_filled(*p, 3.5, theme::VERTEX);
+                    painter.circle_filled(*p, 3.5, pal.vertex);
                     painter.text(
                         *p + Vec2::new(5.0, -3.0),
                         Align2::LEFT_BOTTOM,
                         &v.name,
                         font.clone(),
-                        theme::VERTEX,
+                        pal.vertex,
                     );
-                    legend.push((format!("{} ({x}, {y})", v.name), theme::VERTEX));
+                    legend.push((format!("{} ({x}, {y})", v.name), pal.vertex));
                 } else {
-                    legend.push((format!("{} ({x}, {y}) off screen", v.name), theme::WARN));
+                    legend.push((format!("{} ({x}, {y}) off screen", v.name), pal.warn));
                 }
             }
-            _ => legend.push((
-                format!("{} behind the camera: no pixel", v.name),
-                theme::WARN,
-            )),
+            _ => legend.push((format!("{} behind the camera: no pixel", v.name), pal.warn)),
         }
     }
     let corner = |x: f64, y: f64, align| {
@@ -91,8 +89,8 @@ pub fn ui(ui: &mut Ui, t: &Trace) {
             to_screen(x, y),
             align,
             format!("({}, {})", x as i64, y as i64),
-            FontId::monospace(9.0),
-            theme::FRAME,
+            FontId::monospace(theme::MIN_TEXT_SIZE),
+            pal.plot_text,
         );
     };
     let (top, bottom) = if y_up { (h - 1.0, 0.0) } else { (0.0, h - 1.0) };
@@ -103,4 +101,5 @@ pub fn ui(ui: &mut Ui, t: &Trace) {
             ui.label(egui::RichText::new(item).monospace().color(colour));
         }
     });
+    rect
 }

@@ -1,0 +1,210 @@
+//! Being a good guest on a course page: what the embedding page needs to know about the last
+//! frame to route its keyboard and wheel events (the web entry reads [`PageInput`]).
+//!
+//! - The mouse wheel scrolls the host page unless the pointer is over an area of the explorer
+//!   that can itself scroll further that way (a scroll area, a zoomable view).
+//! - Tab past the last control, or Shift+Tab past the first, leaves the explorer instead of
+//!   wrapping around inside it.
+
+use egui::{Id, Pos2, Rect, Ui, Vec2};
+
+/// An area that consumes the wheel: where it is and how far it can still scroll.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WheelZone {
+    /// Its rect, in points.
+    pub rect: Rect,
+    /// How far it can scroll towards the top/left (positive) and the bottom/right (positive).
+    /// A zoomable view can always "scroll": infinite both ways.
+    pub room_before: Vec2,
+    /// See [`Self::room_before`].
+    pub room_after: Vec2,
+}
+
+/// Where the keyboard focus is among the explorer's controls.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FocusPlace {
+    /// No control has the focus.
+    #[default]
+    None,
+    /// The first control in Tab order.
+    First,
+    /// The last control in Tab order.
+    Last,
+    /// The only control.
+    Only,
+    /// Any other control.
+    Between,
+}
+
+/// What the page's event handlers need to know, updated after each frame.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct PageInput {
+    /// Areas that consume the wheel, innermost last.
+    pub zones: Vec<WheelZone>,
+    /// The pointer, in points, if it is over the explorer.
+    pub pointer: Option<Pos2>,
+    /// Where the keyboard focus is.
+    pub focus: FocusPlace,
+}
+
+impl PageInput {
+    /// Whether a wheel event of `delta` (egui's sign: positive scrolls towards the top/left)
+    /// belongs to the explorer; otherwise the host page should scroll.
+    #[must_use]
+    pub fn wants_wheel(&self, delta: Vec2) -> bool {
+        let Some(p) = self.pointer else {
+            return false;
+        };
+        self.zones.iter().any(|z| {
+            z.rect.contains(p) && {
+                let can = |d: f32, before: f32, after: f32| {
+                    (d > 0.0 && before > 0.5) || (d < 0.0 && after > 0.5)
+                };
+                can(delta.y, z.room_before.y, z.room_after.y)
+                    || can(delta.x, z.room_before.x, z.room_after.x)
+            }
+        })
+    }
+
+    /// Whether Tab (or Shift+Tab with `backwards`) should move the focus out of the explorer.
+    #[must_use]
+    pub fn tab_leaves(&self, backwards: bool) -> bool {
+        match self.focus {
+            FocusPlace::Only => true,
+            FocusPlace::Last => !backwards,
+            FocusPlace::First => backwards,
+            FocusPlace::None | FocusPlace::Between => false,
+        }
+    }
+}
+
+fn zones_id() -> Id {
+    Id::unique("wvp-wheel-zones")
+}
+
+/// Forgets last frame's zones; call at the start of a frame.
+pub fn begin_frame(ctx: &egui::Context) {
+    ctx.data_mut(|d| d.remove_temp::<Vec<WheelZone>>(zones_id()));
+}
+
+/// Records an area that consumes the wheel this frame.
+pub fn add_zone(ctx: &egui::Context, zone: WheelZone) {
+    ctx.data_mut(|d| {
+        d.get_temp_mut_or_default::<Vec<WheelZone>>(zones_id())
+            .push(zone);
+    });
+}
+
+/// Records a view that zooms with the wheel: it always consumes it.
+pub fn add_zoom_zone(ctx: &egui::Context, rect: Rect) {
+    add_zone(
+        ctx,
+        WheelZone {
+            rect,
+            room_before: Vec2::splat(f32::INFINITY),
+            room_after: Vec2::splat(f32::INFINITY),
+        },
+    );
+}
+
+/// Shows `area` and records it as a wheel zone with the room it has left.
+pub fn scroll<R>(
+    ui: &mut Ui,
+    area: egui::ScrollArea,
+    add_contents: impl FnOnce(&mut Ui) -> R,
+) -> R {
+    let out = area.show(ui, add_contents);
+    let offset = out.state.clamped_offset();
+    let max = (out.content_size - out.inner_rect.size()).max(Vec2::ZERO);
+    add_zone(
+        ui.ctx(),
+        WheelZone {
+            rect: out.inner_rect,
+            room_before: offset,
+            room_after: max - offset,
+        },
+    );
+    out.inner
+}
+
+/// The state after a frame: the zones recorded, the pointer and the focus.
+#[must_use]
+pub fn end_frame(ctx: &egui::Context) -> PageInput {
+    let zones = ctx.data(|d| d.get_temp::<Vec<WheelZone>>(zones_id()).unwrap_or_default());
+    let pointer = ctx.input(|i| i.pointer.latest_pos());
+    let focused = ctx.memory(|m| m.focused());
+    let focus = focused.map_or(FocusPlace::None, |id| {
+        // Tab order is the order in which widgets interested in focus were added: the order of
+        // the focusable widgets of the page's layer.
+        let order: Vec<Id> = ctx.viewport(|vp| {
+            vp.this_pass
+                .widgets
+                .get_layer(egui::LayerId::background())
+                .filter(|w| w.enabled && w.sense.is_focusable())
+                .map(|w| w.id)
+                .collect()
+        });
+        match (order.first(), order.last()) {
+            (Some(first), Some(last)) if *first == id && *last == id => FocusPlace::Only,
+            (Some(first), _) if *first == id => FocusPlace::First,
+            (_, Some(last)) if *last == id => FocusPlace::Last,
+            _ => FocusPlace::Between,
+        }
+    });
+    PageInput {
+        zones,
+        pointer,
+        focus,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn zone(before: f32, after: f32) -> WheelZone {
+        WheelZone {
+            rect: Rect::from_min_size(Pos2::ZERO, Vec2::splat(100.0)),
+            room_before: Vec2::new(0.0, before),
+            room_after: Vec2::new(0.0, after),
+        }
+    }
+
+    #[test]
+    fn the_wheel_goes_to_the_explorer_only_where_it_can_scroll_that_way() {
+        let mut p = PageInput {
+            zones: vec![zone(0.0, 300.0)],
+            pointer: Some(Pos2::new(50.0, 50.0)),
+            focus: FocusPlace::None,
+        };
+        let down = Vec2::new(0.0, -40.0);
+        let up = Vec2::new(0.0, 40.0);
+        assert!(p.wants_wheel(down), "room below: the area scrolls");
+        assert!(!p.wants_wheel(up), "at the top: the host page scrolls");
+        p.zones = vec![zone(300.0, 0.0)];
+        assert!(!p.wants_wheel(down), "at the bottom: the host page scrolls");
+        p.pointer = Some(Pos2::new(150.0, 50.0));
+        p.zones = vec![zone(300.0, 300.0)];
+        assert!(
+            !p.wants_wheel(up),
+            "outside every area: the host page scrolls"
+        );
+        p.pointer = None;
+        assert!(!p.wants_wheel(up));
+    }
+
+    #[test]
+    fn tab_leaves_from_the_ends_only() {
+        let at = |focus| PageInput {
+            focus,
+            ..PageInput::default()
+        };
+        assert!(at(FocusPlace::Last).tab_leaves(false));
+        assert!(!at(FocusPlace::Last).tab_leaves(true));
+        assert!(at(FocusPlace::First).tab_leaves(true));
+        assert!(!at(FocusPlace::First).tab_leaves(false));
+        assert!(at(FocusPlace::Only).tab_leaves(false));
+        assert!(!at(FocusPlace::Between).tab_leaves(false));
+        assert!(!at(FocusPlace::None).tab_leaves(false));
+    }
+}

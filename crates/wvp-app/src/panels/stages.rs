@@ -1,0 +1,251 @@
+//! The stage table: every vertex through every stage, laid out as the slides lay out their
+//! "Points", "Clipping Coordinates" and "Pixel Coordinates" tables — one column per vertex, one
+//! row per coordinate — so four vertices fit in about 500 points.
+
+use egui::{Color32, RichText, Ui};
+use wvp_core::pipeline::{Trace, VertexTrace};
+use wvp_core::scene::PixelY;
+use wvp_core::seed::Comparison;
+
+use crate::format::num;
+use crate::page;
+use crate::theme;
+use crate::widgets::{self, Mark, marks, tag};
+
+/// The comparison key of the seed table a stage row is printed in, if any.
+fn seed_table(stage: &str) -> Option<&'static str> {
+    match stage {
+        "clip" => Some("clip"),
+        "ndc" => Some("ndc"),
+        _ => None,
+    }
+}
+
+/// The stage's components of one vertex; `None` where it has no value (NDC and pixels for a
+/// vertex behind the camera).
+fn components(v: &VertexTrace, stage: &str) -> Option<Vec<f64>> {
+    wvp_core::export::stage_values(v, stage).and_then(Result::ok)
+}
+
+const COMPONENTS: [&str; 4] = ["x", "y", "z", "w"];
+
+/// What the table shows; returns the key of a stage the user clicked, if any.
+pub fn ui(
+    ui: &mut Ui,
+    t: &Trace,
+    precision: usize,
+    cmp: &[Comparison],
+    highlight: Option<&str>,
+) -> Option<&'static str> {
+    let p = theme::of(ui);
+    let selected_pixels = match t.screen.pixel_y {
+        PixelY::Down => "pixel",
+        PixelY::Up => "pixel_y_up",
+    };
+    let mono = egui::TextStyle::Monospace.resolve(ui.style());
+    let value_width = t
+        .vertices
+        .iter()
+        .flat_map(|v| {
+            t.stages
+                .iter()
+                .filter_map(|s| components(v, s.key))
+                .flatten()
+        })
+        .map(|x| {
+            ui.painter()
+                .layout_no_wrap(num(x, precision), mono.clone(), Color32::WHITE)
+                .size()
+                .x
+        })
+        .fold(44.0_f32, f32::max)
+        + 6.0;
+    let label_width = (ui.available_width() * 0.3).clamp(110.0, 190.0);
+
+    // Row colours: stages alternate, the stage the 3D view shows is highlighted.
+    let mut row_colours: Vec<Option<Color32>> = vec![None];
+    for (i, s) in t.stages.iter().enumerate() {
+        let n = wvp_core::export::stage_len(s.key);
+        let colour = if highlight == Some(s.key) {
+            Some(p.highlight_bg)
+        } else if i % 2 == 1 {
+            Some(p.faint)
+        } else {
+            None
+        };
+        row_colours.extend(std::iter::repeat_n(colour, n));
+    }
+    let mut clicked = None;
+    page::scroll(
+        ui,
+        egui::ScrollArea::horizontal().id_salt("stages_scroll"),
+        |ui| {
+            egui::Grid::new("stage_table")
+                .num_columns(2 + t.vertices.len())
+                .spacing([8.0, 2.0])
+                .min_col_width(value_width)
+                .with_row_color(move |row, _| row_colours.get(row).copied().flatten())
+                .show(ui, |ui| {
+                    ui.label(RichText::new("Stage").strong());
+                    ui.label("");
+                    for v in &t.vertices {
+                        ui.label(RichText::new(&v.name).strong());
+                    }
+                    ui.end_row();
+                    for st in &t.stages {
+                        let n = wvp_core::export::stage_len(st.key);
+                        let table = seed_table(st.key);
+                        let m = table.map(|k| marks(cmp, k, n, t.vertices.len()));
+                        for (c, comp) in COMPONENTS.iter().take(n).enumerate() {
+                            if c == 0 {
+                                let text = RichText::new(format!("{} · {}", st.step, st.name));
+                                let text = if st.key == selected_pixels {
+                                    text.strong().color(p.vertex)
+                                } else {
+                                    text
+                                };
+                                let r = ui
+                                    .allocate_ui(egui::vec2(label_width, 0.0), |ui| {
+                                        ui.set_width(label_width);
+                                        ui.add(
+                                            egui::Label::new(text)
+                                                .wrap()
+                                                .sense(egui::Sense::click()),
+                                        )
+                                    })
+                                    .inner
+                                    .on_hover_text(format!("{}\n{}", st.formula, st.convention));
+                                if r.clicked() {
+                                    clicked = Some(st.key);
+                                }
+                            } else {
+                                ui.label("");
+                            }
+                            ui.label(RichText::new(*comp).monospace().weak());
+                            for (vi, v) in t.vertices.iter().enumerate() {
+                                let mark = m
+                                    .as_ref()
+                                    .and_then(|m| m.get(c).and_then(|r| r.get(vi)))
+                                    .copied()
+                                    .unwrap_or_default();
+                                let text = components(v, st.key)
+                                    .and_then(|x| x.get(c).copied())
+                                    .map_or_else(|| "—".to_string(), |x| num(x, precision));
+                                value_cell(ui, &text, value_width, mark, st.key == selected_pixels);
+                            }
+                            ui.end_row();
+                        }
+                    }
+                    // The slide's last table: the closest integer pixel.
+                    let m = marks(cmp, "pixel_y_up_rounded", 2, t.vertices.len());
+                    for (c, comp) in ["x", "y"].iter().enumerate() {
+                        if c == 0 {
+                            ui.label(RichText::new("Step V · Closest pixel").strong());
+                        } else {
+                            ui.label("");
+                        }
+                        ui.label(RichText::new(*comp).monospace().weak());
+                        for (vi, v) in t.vertices.iter().enumerate() {
+                            let text = v
+                                .pixel_rounded(t.screen.pixel_y)
+                                .map_or_else(|| "—".to_string(), |q| q[c].to_string());
+                            let mark = m[c].get(vi).copied().unwrap_or_default();
+                            value_cell(ui, &text, value_width, mark, true);
+                        }
+                        ui.end_row();
+                    }
+                    ui.label("Flags");
+                    ui.label("");
+                    for v in &t.vertices {
+                        ui.vertical(|ui| {
+                            ui.set_max_width(value_width.max(90.0));
+                            flags(ui, v);
+                        });
+                    }
+                    ui.end_row();
+                });
+        },
+    );
+    // The pixels of each vertex as a text the tests and screen readers can find.
+    ui.horizontal_wrapped(|ui| {
+        for v in &t.vertices {
+            if let Some(q) = v.pixel_rounded(t.screen.pixel_y) {
+                ui.label(RichText::new(format!("{} ({}, {})", v.name, q[0], q[1])).monospace());
+            }
+        }
+    });
+    clicked
+}
+
+fn value_cell(ui: &mut Ui, text: &str, width: f32, mark: Mark, strong: bool) {
+    let p = theme::of(ui);
+    let h = ui.text_style_height(&egui::TextStyle::Monospace);
+    let (rect, _) = ui.allocate_exact_size(egui::vec2(width, h), egui::Sense::hover());
+    if mark == Mark::Differs {
+        ui.painter().rect_filled(rect, 2.0, p.diff_bg);
+    }
+    let colour = if strong { p.vertex } else { p.text };
+    ui.painter().text(
+        rect.right_center() - egui::vec2(3.0, 0.0),
+        egui::Align2::RIGHT_CENTER,
+        text,
+        egui::TextStyle::Monospace.resolve(ui.style()),
+        colour,
+    );
+}
+
+/// A vertex's flags, in the colours the 3D views use for them.
+pub fn flags(ui: &mut Ui, v: &VertexTrace) {
+    let p = theme::of(ui);
+    if v.inside {
+        tag(ui, "inside", p.ok);
+    }
+    if !v.outside.is_empty() {
+        let planes: Vec<&str> = v.outside.iter().map(|pl| pl.name()).collect();
+        tag(ui, &format!("outside: {}", planes.join(", ")), p.warn);
+    }
+    if v.behind_camera {
+        tag(ui, "behind the camera", p.error);
+    }
+    if let Err(e) = &v.ndc {
+        tag(ui, &e.to_string(), p.error);
+    }
+}
+
+/// The comparison of the pixel rows with the slide's table, in words.
+pub fn pixel_comparison(ui: &mut Ui, t: &Trace, cmp: &[Comparison]) {
+    let cells: Vec<&Comparison> = cmp
+        .iter()
+        .filter(|c| c.table == "pixel_y_up_rounded")
+        .collect();
+    if cells.is_empty() {
+        return;
+    }
+    let p = theme::of(ui);
+    let differ_y = cells.iter().filter(|c| !c.matches && c.row == 1).count();
+    let differ_x = cells.iter().filter(|c| !c.matches && c.row == 0).count();
+    let n = cells.len() / 2;
+    let convention = match t.screen.pixel_y {
+        PixelY::Down => "y down, as the formula",
+        PixelY::Up => "y up, as the slide's table",
+    };
+    let text = if differ_x == 0 && differ_y == 0 {
+        format!("Closest pixels ({convention}) vs the slide's table: all {n} vertices match")
+    } else if differ_x == 0 && t.screen.pixel_y == PixelY::Down {
+        format!(
+            "Closest pixel y ({convention}) vs the slide's table: {differ_y} of {n} differ, \
+             because the table uses y up; see the note below"
+        )
+    } else {
+        format!(
+            "Closest pixels ({convention}) vs the slide's table: x differs for {differ_x} and y for \
+             {differ_y} of {n} vertices (marked)"
+        )
+    };
+    let colour = if differ_x == 0 && differ_y == 0 {
+        p.ok
+    } else {
+        p.warn
+    };
+    widgets::tag(ui, &text, colour);
+}
