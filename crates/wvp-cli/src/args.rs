@@ -1,20 +1,159 @@
-//! Hand-rolled argument parsing: four commands with a handful of flags do not need a parser
-//! dependency, and the build stays small.
+//! The command line, declared once with clap's derive: the parser, `--help`, `--version`, the
+//! suggestions for misspelt flags and the shell completions all come from this declaration.
 //!
 //! Flags take their value as the next argument (`--format json`) or after `=`
-//! (`--format=json`). A flag given twice is an error rather than "last one wins", so a typo in a
-//! script is not silently ignored.
+//! (`--format=json`). A flag given twice is an error rather than "last one wins" (clap's rule for
+//! single values), so a typo in a script is not silently ignored. Usage errors exit with 2, help
+//! and version with 0.
 
 use std::ffi::OsString;
 use std::path::PathBuf;
 
+use clap::error::{ContextValue, ErrorKind};
+use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum, ValueHint};
 use wvp_core::PixelY;
 
-use crate::error::CliError;
+use crate::text::escape_controls;
 
 /// The largest `--precision`: f64 carries about 17 significant digits, more decimals would only
 /// print noise.
-pub const MAX_PRECISION: usize = 17;
+pub const MAX_PRECISION: u8 = 17;
+
+const EXIT_STATUS: &str = "Exit status: 0 success, 2 usage error or bad scene file, 1 output error";
+
+/// `wvp`: the parsed command line.
+#[derive(Debug, Parser)]
+#[command(
+    name = "wvp",
+    bin_name = "wvp",
+    version,
+    about = "The World-View-Projection pipeline of the slides' starship example, step by step",
+    after_help = EXIT_STATUS,
+    subcommand_required = true
+)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// What to do.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Every matrix and every vertex through every stage (default: the seed's starship)
+    #[command(
+        long_about = "Traces a scene through the pipeline: Step I (world), II (view), III (clip), \
+                      IV (NDC), V (pixels)"
+    )]
+    Trace(TraceArgs),
+    /// Print the starship as a scene file, to edit and feed back with trace --scene
+    #[command(long_about = SCENE_ABOUT, after_long_help = SCENE_FIELDS)]
+    Scene,
+    /// Where the slides are wrong or easy to misread, with computed evidence
+    #[command(long_about = NOTES_ABOUT)]
+    Notes(NotesArgs),
+    /// Compare every number the seed's complete example prints with the computed trace
+    #[command(long_about = CHECK_ABOUT)]
+    Check,
+    /// Print a shell completion script
+    #[command(after_long_help = COMPLETIONS_HELP)]
+    Completions(CompletionsArgs),
+    /// Print the version (as --version does)
+    #[command(hide = true)]
+    Version,
+}
+
+const SCENE_ABOUT: &str = "\
+Prints the seed's starship as a scene file (JSON): a starting point for your own scenes
+  wvp scene > my.json      edit my.json, then
+  wvp trace --scene my.json";
+
+const SCENE_FIELDS: &str = "\
+Fields (angles in degrees; unknown fields are rejected)
+  model.vertices     [{\"name\": \"A\", \"position\": [x, y, z]}, ...]  local coordinates
+  model.edges        [[\"A\", \"B\"], ...]  pairs of vertex names
+  ship.position      [x, y, z]  world units
+  ship.rotation      {\"euler\": {\"yaw_deg\", \"pitch_deg\", \"roll_deg\"}}  R = Ry · Rx · Rz
+                     or {\"quaternion\": {\"a\", \"b\", \"c\", \"d\"}}  a + ib + jc + kd, normalized
+  ship.scale         [sx, sy, sz]
+  camera.view        {\"look_in_direction\": {\"position\", \"yaw_deg\", \"pitch_deg\", \"roll_deg\"}}
+                     or {\"look_at\": {\"eye\", \"target\", \"up\"}}
+  camera.projection  {\"perspective\": {\"fov_y_deg\", \"aspect\", \"near\", \"far\"}}
+                     or {\"parallel\": {\"half_height\", \"aspect\", \"near\", \"far\"}}
+  camera.depth       \"negative_one_to_one\" (OpenGL) or \"zero_to_one\" (Vulkan, WebGPU)
+  screen             {\"width\", \"height\"} in pixels (at least 2), \"pixel_y\": \"down\" or \"up\"
+
+A scene file is UTF-8 JSON (a byte order mark is allowed), a regular file or standard input, of at
+most 256 MiB.";
+
+const NOTES_ABOUT: &str = "\
+Lists where the seed disagrees with itself, with GLM or with the mathematics: id, severity,
+location, what the slide says, what is correct, why, and evidence computed by the core";
+
+const CHECK_ABOUT: &str = "\
+Compares every number the seed's complete example prints (matrices, clipping coordinates,
+NDC, pixels) with the starship's computed trace, once reading the pixel table with y up and
+once with y down, and lists the mismatches. Always exits 0: mismatches are findings, not
+failures";
+
+const COMPLETIONS_HELP: &str = "\
+Install
+  bash  wvp completions bash > ~/.local/share/bash-completion/completions/wvp
+  zsh   wvp completions zsh > ~/.zfunc/_wvp   (with fpath+=(~/.zfunc) before compinit in ~/.zshrc)
+  fish  wvp completions fish > ~/.config/fish/completions/wvp.fish";
+
+/// The options of `wvp trace`.
+#[derive(Debug, Clone, PartialEq, Eq, Args)]
+pub struct TraceArgs {
+    /// The scene file (JSON, see `wvp scene`); - reads standard input [default: the seed's
+    /// starship]
+    #[arg(long, value_name = "FILE", value_hint = ValueHint::FilePath)]
+    pub scene: Option<PathBuf>,
+    /// The output format
+    #[arg(long, value_enum, value_name = "FORMAT", default_value_t)]
+    pub format: TraceFormat,
+    /// Decimals in the table, 0 to 17 (the slides print 2)
+    #[arg(
+        long,
+        value_name = "N",
+        default_value_t = 2,
+        value_parser = clap::value_parser!(u8).range(0..=i64::from(MAX_PRECISION))
+    )]
+    pub precision: u8,
+    /// The pixel convention to select [default: the scene's screen.pixel_y]
+    ///
+    /// Both are always computed; this selects one (JSON: screen.pixel_y).
+    #[arg(long, value_enum, value_name = "Y")]
+    pub pixel_y: Option<PixelYArg>,
+}
+
+impl TraceArgs {
+    /// Where the scene comes from.
+    #[must_use]
+    pub fn source(&self) -> SceneSource {
+        match &self.scene {
+            None => SceneSource::Starship,
+            Some(path) if path.as_os_str() == "-" => SceneSource::Stdin,
+            Some(path) => SceneSource::File(path.clone()),
+        }
+    }
+}
+
+/// The options of `wvp notes`.
+#[derive(Debug, Clone, PartialEq, Eq, Args)]
+pub struct NotesArgs {
+    /// The output format
+    #[arg(long, value_enum, value_name = "FORMAT", default_value_t)]
+    pub format: NotesFormat,
+}
+
+/// The options of `wvp completions`.
+#[derive(Debug, Clone, PartialEq, Eq, Args)]
+pub struct CompletionsArgs {
+    /// The shell to complete in
+    #[arg(value_enum)]
+    pub shell: Shell,
+}
 
 /// Where the scene comes from.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -28,301 +167,134 @@ pub enum SceneSource {
 }
 
 /// `wvp trace`'s output format.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
 pub enum TraceFormat {
-    /// For people: matrices and per-stage tables, rounded.
+    /// For people: matrices and per-stage tables, rounded to --precision decimals
     #[default]
     Table,
-    /// `Trace::to_json()`, full precision.
+    /// Trace::to_json(), full precision; the documented export shape
     Json,
-    /// One CSV table of vertex stages and matrix rows, full precision.
+    /// Columns kind,name,stage_or_row,x,y,z,w: a row per vertex and stage, then a row per matrix
+    /// row; full precision
     Csv,
 }
 
 /// `wvp notes`' output format.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
 pub enum NotesFormat {
-    /// For people.
+    /// For people
     #[default]
     Table,
-    /// The serialized `Vec<SeedNote>`.
+    /// The list of notes, serialized
     Json,
 }
 
-/// The options of `wvp trace`.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct TraceOptions {
-    /// The scene to trace.
-    pub scene: SceneSource,
-    /// The output format.
-    pub format: TraceFormat,
-    /// Decimals in the table format.
-    pub precision: usize,
-    /// Overrides the scene's `screen.pixel_y` when given.
-    pub pixel_y: Option<PixelY>,
+/// `--pixel-y`: the core's [`PixelY`], named for the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum PixelYArg {
+    /// The Step V formula: row 0 at the top
+    Down,
+    /// The slide's pixel table: row 0 at the bottom
+    Up,
 }
 
-/// What to do.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum Command {
-    /// Print the trace of a scene.
-    Trace(TraceOptions),
-    /// Print the starship scene file.
-    Scene,
-    /// Print the seed notes.
-    Notes(NotesFormat),
-    /// Compare the seed's printed numbers with the computed trace.
-    Check,
-    /// Print the help, for one command or for all.
-    Help(Option<HelpTopic>),
-    /// Print the version.
-    Version,
-}
-
-/// A command with its own help text.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum HelpTopic {
-    /// `wvp trace`.
-    Trace,
-    /// `wvp scene`.
-    Scene,
-    /// `wvp notes`.
-    Notes,
-    /// `wvp check`.
-    Check,
-}
-
-impl HelpTopic {
-    fn from_name(name: &str) -> Option<Self> {
-        match name {
-            "trace" => Some(Self::Trace),
-            "scene" => Some(Self::Scene),
-            "notes" => Some(Self::Notes),
-            "check" => Some(Self::Check),
-            _ => None,
+impl From<PixelYArg> for PixelY {
+    fn from(y: PixelYArg) -> Self {
+        match y {
+            PixelYArg::Down => Self::Down,
+            PixelYArg::Up => Self::Up,
         }
     }
 }
 
-fn usage(message: impl Into<String>) -> CliError {
-    CliError::Usage(message.into())
+/// The shells `wvp completions` writes scripts for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Shell {
+    Bash,
+    Zsh,
+    Fish,
 }
 
-fn utf8(arg: OsString) -> Result<String, CliError> {
-    arg.into_string()
-        .map_err(|a| usage(format!("the argument {a:?} is not valid UTF-8")))
-}
-
-/// The arguments after the command name, one flag at a time.
-struct Flags {
-    args: std::vec::IntoIter<OsString>,
-    command: &'static str,
-}
-
-/// One flag, split from its inline `=value` if it had one.
-struct Flag {
-    name: String,
-    inline: Option<String>,
-}
-
-impl Flags {
-    fn next_flag(&mut self) -> Result<Option<Flag>, CliError> {
-        let Some(arg) = self.args.next() else {
-            return Ok(None);
-        };
-        let arg = utf8(arg)?;
-        if !arg.starts_with('-') || arg == "-" {
-            return Err(usage(format!(
-                "wvp {} takes no argument {arg:?} (flags start with --)",
-                self.command
-            )));
-        }
-        Ok(Some(match arg.split_once('=') {
-            Some((name, value)) if name.starts_with("--") => Flag {
-                name: name.to_string(),
-                inline: Some(value.to_string()),
-            },
-            _ => Flag {
-                name: arg,
-                inline: None,
-            },
-        }))
-    }
-
-    fn value(&mut self, flag: &Flag) -> Result<OsString, CliError> {
-        if let Some(v) = &flag.inline {
-            return Ok(v.into());
-        }
-        self.args
-            .next()
-            .ok_or_else(|| usage(format!("{} needs a value", flag.name)))
-    }
-
-    fn text_value(&mut self, flag: &Flag) -> Result<String, CliError> {
-        utf8(self.value(flag)?)
-    }
-
-    fn unknown(&self, flag: &Flag) -> CliError {
-        usage(format!(
-            "wvp {} has no flag {} (see wvp help {})",
-            self.command, flag.name, self.command
-        ))
-    }
-}
-
-fn once<T>(slot: &mut Option<T>, flag: &Flag, value: T) -> Result<(), CliError> {
-    if slot.is_some() {
-        return Err(usage(format!("{} is given more than once", flag.name)));
-    }
-    *slot = Some(value);
-    Ok(())
-}
-
-fn is_help(flag: &Flag) -> bool {
-    flag.inline.is_none() && (flag.name == "--help" || flag.name == "-h")
-}
-
-fn bad_value(flag: &Flag, value: &str, expected: &str) -> CliError {
-    usage(format!(
-        "{} {value:?} is not valid: expected {expected}",
-        flag.name
-    ))
-}
-
-fn parse_trace(mut flags: Flags) -> Result<Command, CliError> {
-    let mut scene = None;
-    let mut format = None;
-    let mut precision = None;
-    let mut pixel_y = None;
-    while let Some(flag) = flags.next_flag()? {
-        match flag.name.as_str() {
-            _ if is_help(&flag) => return Ok(Command::Help(Some(HelpTopic::Trace))),
-            "--scene" => {
-                let value = flags.value(&flag)?;
-                let source = if value.is_empty() {
-                    return Err(bad_value(&flag, "", "a file name, or - for stdin"));
-                } else if value == "-" {
-                    SceneSource::Stdin
-                } else {
-                    SceneSource::File(PathBuf::from(value))
-                };
-                once(&mut scene, &flag, source)?;
-            }
-            "--format" => {
-                let value = flags.text_value(&flag)?;
-                let f = match value.as_str() {
-                    "table" => TraceFormat::Table,
-                    "json" => TraceFormat::Json,
-                    "csv" => TraceFormat::Csv,
-                    _ => return Err(bad_value(&flag, &value, "table, json or csv")),
-                };
-                once(&mut format, &flag, f)?;
-            }
-            "--precision" => {
-                let value = flags.text_value(&flag)?;
-                let expected = format!("a whole number from 0 to {MAX_PRECISION}");
-                let n = value
-                    .parse::<usize>()
-                    .ok()
-                    .filter(|n| *n <= MAX_PRECISION)
-                    .ok_or_else(|| bad_value(&flag, &value, &expected))?;
-                once(&mut precision, &flag, n)?;
-            }
-            "--pixel-y" => {
-                let value = flags.text_value(&flag)?;
-                let y = match value.as_str() {
-                    "down" => PixelY::Down,
-                    "up" => PixelY::Up,
-                    _ => return Err(bad_value(&flag, &value, "down or up")),
-                };
-                once(&mut pixel_y, &flag, y)?;
-            }
-            _ => return Err(flags.unknown(&flag)),
+impl From<Shell> for clap_complete::Shell {
+    fn from(shell: Shell) -> Self {
+        match shell {
+            Shell::Bash => Self::Bash,
+            Shell::Zsh => Self::Zsh,
+            Shell::Fish => Self::Fish,
         }
     }
-    Ok(Command::Trace(TraceOptions {
-        scene: scene.unwrap_or(SceneSource::Starship),
-        format: format.unwrap_or_default(),
-        // The slides print two decimals.
-        precision: precision.unwrap_or(2),
-        pixel_y,
-    }))
 }
 
-fn parse_notes(mut flags: Flags) -> Result<Command, CliError> {
-    let mut format = None;
-    while let Some(flag) = flags.next_flag()? {
-        match flag.name.as_str() {
-            _ if is_help(&flag) => return Ok(Command::Help(Some(HelpTopic::Notes))),
-            "--format" => {
-                let value = flags.text_value(&flag)?;
-                let f = match value.as_str() {
-                    "table" => NotesFormat::Table,
-                    "json" => NotesFormat::Json,
-                    _ => return Err(bad_value(&flag, &value, "table or json")),
-                };
-                once(&mut format, &flag, f)?;
-            }
-            _ => return Err(flags.unknown(&flag)),
-        }
-    }
-    Ok(Command::Notes(format.unwrap_or_default()))
-}
-
-/// A command without flags: only `--help` is accepted.
-fn parse_bare(mut flags: Flags, command: Command, topic: HelpTopic) -> Result<Command, CliError> {
-    match flags.next_flag()? {
-        None => Ok(command),
-        Some(flag) if is_help(&flag) => Ok(Command::Help(Some(topic))),
-        Some(flag) => Err(flags.unknown(&flag)),
-    }
+/// The completion script for `shell`.
+#[must_use]
+pub fn completions(shell: Shell) -> Vec<u8> {
+    let mut script = Vec::new();
+    clap_complete::generate(
+        clap_complete::Shell::from(shell),
+        &mut Cli::command(),
+        "wvp",
+        &mut script,
+    );
+    script
 }
 
 /// Parses the arguments after the program name.
 ///
 /// # Errors
-/// [`CliError::Usage`] for a missing or unknown command, an unknown flag, a missing or invalid
-/// value, a flag given twice, or an argument that is not UTF-8 where text is expected.
-pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Command, CliError> {
-    let mut args = args.into_iter();
-    let Some(first) = args.next() else {
-        return Err(usage("no command given"));
-    };
-    let first = utf8(first)?;
-    let rest: Vec<OsString> = args.collect();
-    let flags = |command| Flags {
-        args: rest.clone().into_iter(),
-        command,
-    };
-    match first.as_str() {
-        "trace" => parse_trace(flags("trace")),
-        "scene" => parse_bare(flags("scene"), Command::Scene, HelpTopic::Scene),
-        "notes" => parse_notes(flags("notes")),
-        "check" => parse_bare(flags("check"), Command::Check, HelpTopic::Check),
-        "help" | "--help" | "-h" => match rest.as_slice() {
-            [] => Ok(Command::Help(None)),
-            [topic] => {
-                let name = utf8(topic.clone())?;
-                HelpTopic::from_name(&name)
-                    .map(|t| Command::Help(Some(t)))
-                    .ok_or_else(|| usage(format!("there is no command {name:?} to explain")))
-            }
-            _ => Err(usage("help takes at most one command name")),
-        },
-        "--version" | "-V" | "version" => {
-            if rest.is_empty() {
-                Ok(Command::Version)
-            } else {
-                Err(usage(format!("{first} takes no arguments")))
-            }
-        }
-        _ if first.starts_with('-') => Err(usage(format!(
-            "unknown flag {first} (a command comes first: trace, scene, notes, check, help)"
-        ))),
-        _ => Err(usage(format!(
-            "unknown command {first:?} (commands: trace, scene, notes, check, help)"
-        ))),
+/// clap's error for a missing or unknown command, an unknown flag, a missing or invalid value, a
+/// flag given twice or an argument that is not UTF-8 where text is expected; also for `--help`
+/// and `--version` (kinds [`ErrorKind::DisplayHelp`] and [`ErrorKind::DisplayVersion`]), whose
+/// text goes to stdout. [`render_error`] writes any of them.
+pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Cli, clap::Error> {
+    Cli::try_parse_from(std::iter::once(OsString::from("wvp")).chain(args))
+}
+
+/// The user's text in `value` with its control characters escaped, or `None` for values that
+/// hold none of the user's text (numbers, the usage line, which comes from the declaration).
+fn escaped(value: &ContextValue) -> Option<ContextValue> {
+    let text = |s: &String| escape_controls(s).into_owned();
+    match value {
+        ContextValue::String(s) => Some(ContextValue::String(text(s))),
+        ContextValue::Strings(v) => Some(ContextValue::Strings(v.iter().map(text).collect())),
+        // Tips such as "to pass '--x' as a value, use '-- --x'" quote the argument.
+        ContextValue::StyledStrs(v) => Some(ContextValue::StyledStrs(
+            v.iter()
+                .map(|s| escape_controls(&s.to_string()).into_owned().into())
+                .collect(),
+        )),
+        _ => None,
     }
+}
+
+/// clap's message for `error`, with every quoted argument's control characters escaped
+/// (`unexpected argument '--x\u{1b}[2J' found`), and whether it is help or version text for
+/// stdout (exit 0) rather than an error for stderr (exit 2).
+#[must_use]
+pub fn render_error(mut error: clap::Error) -> (String, bool) {
+    let to_stdout = matches!(
+        error.kind(),
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion
+    );
+    // clap keeps what it quotes as context and builds the message from it when rendering, so
+    // escaping the context escapes every quotation while keeping clap's layout and tips.
+    let context: Vec<_> = error.context().map(|(k, v)| (k, v.clone())).collect();
+    for (kind, value) in context {
+        if let Some(value) = escaped(&value) {
+            error.insert(kind, value);
+        }
+    }
+    let text = error.render().to_string();
+    if to_stdout {
+        return (text, true);
+    }
+    // A value parser's own reason is not context; none of ours quotes input, but keep any control
+    // character other than clap's line breaks off the terminal all the same.
+    let text = text
+        .split('\n')
+        .map(|line| escape_controls(line).into_owned())
+        .collect::<Vec<_>>()
+        .join("\n");
+    (text, false)
 }
 
 #[cfg(test)]
@@ -331,21 +303,26 @@ mod tests {
 
     use super::*;
 
-    fn p(args: &[&str]) -> Result<Command, CliError> {
+    fn p(args: &[&str]) -> Result<Cli, clap::Error> {
         parse(args.iter().map(OsString::from))
     }
 
-    fn trace_opts(args: &[&str]) -> TraceOptions {
-        match p(args).unwrap() {
+    fn trace_opts(args: &[&str]) -> TraceArgs {
+        match p(args).unwrap().command {
             Command::Trace(o) => o,
             other => panic!("expected trace, got {other:?}"),
         }
     }
 
     #[test]
+    fn the_declaration_is_consistent() {
+        Cli::command().debug_assert();
+    }
+
+    #[test]
     fn trace_defaults() {
         let o = trace_opts(&["trace"]);
-        assert_eq!(o.scene, SceneSource::Starship);
+        assert_eq!(o.source(), SceneSource::Starship);
         assert_eq!(o.format, TraceFormat::Table);
         assert_eq!(o.precision, 2);
         assert_eq!(o.pixel_y, None);
@@ -362,12 +339,15 @@ mod tests {
             "4",
             "--pixel-y=up",
         ]);
-        assert_eq!(o.scene, SceneSource::Stdin);
+        assert_eq!(o.source(), SceneSource::Stdin);
         assert_eq!(o.format, TraceFormat::Csv);
         assert_eq!(o.precision, 4);
-        assert_eq!(o.pixel_y, Some(PixelY::Up));
+        assert_eq!(o.pixel_y, Some(PixelYArg::Up));
+        assert_eq!(PixelY::from(PixelYArg::Up), PixelY::Up);
         let o = trace_opts(&["trace", "--scene=a=b.json"]);
-        assert_eq!(o.scene, SceneSource::File("a=b.json".into()));
+        assert_eq!(o.source(), SceneSource::File("a=b.json".into()));
+        assert_eq!(trace_opts(&["trace", "--precision", "17"]).precision, 17);
+        assert_eq!(trace_opts(&["trace", "--precision=0"]).precision, 0);
     }
 
     #[test]
@@ -388,27 +368,64 @@ mod tests {
             &["scene", "--format", "json"],
             &["notes", "--format", "csv"],
             &["check", "-x"],
+            &["completions"],
+            &["completions", "tcsh"],
             &["help", "nothing"],
-            &["--version", "extra"],
         ] {
-            let r = p(args);
-            assert!(matches!(r, Err(CliError::Usage(_))), "{args:?} gave {r:?}");
+            let e = p(args).expect_err(&format!("{args:?} parsed"));
+            assert!(e.use_stderr(), "{args:?} gave {:?}", e.kind());
+            assert_eq!(e.exit_code(), 2, "{args:?}");
+            assert!(!render_error(e).1, "{args:?}");
         }
     }
 
     #[test]
-    fn help_and_version() {
-        assert_eq!(p(&["--help"]).unwrap(), Command::Help(None));
-        assert_eq!(p(&["help"]).unwrap(), Command::Help(None));
-        assert_eq!(
-            p(&["help", "trace"]).unwrap(),
-            Command::Help(Some(HelpTopic::Trace))
+    fn help_and_version_are_for_stdout() {
+        for args in [
+            &["--help"][..],
+            &["-h"],
+            &["help"],
+            &["help", "trace"],
+            &["notes", "--help"],
+            &["--version"],
+            &["-V"],
+        ] {
+            let e = p(args).expect_err(&format!("{args:?} parsed"));
+            assert_eq!(e.exit_code(), 0, "{args:?}");
+            assert!(render_error(e).1, "{args:?}");
+        }
+        assert!(matches!(p(&["version"]).unwrap().command, Command::Version));
+    }
+
+    #[test]
+    fn clap_errors_escape_what_they_quote() {
+        let (text, to_stdout) = render_error(p(&["trace", "--x\u{1b}[2J\nfake=1"]).unwrap_err());
+        assert!(!to_stdout);
+        assert!(text.contains("'--x\\u{1b}[2J\\nfake'"), "{text}");
+        assert!(!text.contains('\u{1b}'), "{text}");
+        let (text, _) = render_error(p(&["trace", "--format", "j\u{1b}]0;x\u{7}"]).unwrap_err());
+        assert!(text.contains("'j\\u{1b}]0;x\\u{7}'"), "{text}");
+        assert!(!text.chars().any(|c| c.is_control() && c != '\n'), "{text}");
+    }
+
+    #[test]
+    fn help_lists_every_command() {
+        let help = Cli::command().render_long_help().to_string();
+        for command in ["trace", "scene", "notes", "check", "completions"] {
+            assert!(help.contains(command), "{command} not in {help}");
+        }
+        assert!(
+            !help.contains("version  "),
+            "the version command is hidden: {help}"
         );
-        assert_eq!(
-            p(&["notes", "--help"]).unwrap(),
-            Command::Help(Some(HelpTopic::Notes))
+    }
+
+    #[test]
+    fn scene_help_states_the_size_limit() {
+        let limit = format!("at most {} MiB", crate::input::MAX_SCENE_MIB);
+        assert!(
+            SCENE_FIELDS.replace('\n', " ").contains(&limit),
+            "{SCENE_FIELDS}"
         );
-        assert_eq!(p(&["--version"]).unwrap(), Command::Version);
-        assert_eq!(p(&["-V"]).unwrap(), Command::Version);
     }
 }

@@ -4,14 +4,13 @@ use std::io;
 
 use thiserror::Error;
 
-/// A failure of one `wvp` invocation.
+/// A failure of one `wvp` invocation once its command line parsed (clap reports usage errors).
 ///
-/// Usage and input errors exit with 2, like most Unix tools; an output error exits with 1.
+/// Input errors exit with 2, like usage errors and like most Unix tools; an output error exits
+/// with 1. Messages quote file names, keys and values as given: `main` escapes their control
+/// characters before they reach the terminal.
 #[derive(Debug, Error)]
 pub enum CliError {
-    /// The command line itself is wrong: an unknown command or flag, a missing or bad value.
-    #[error("{0}")]
-    Usage(String),
     /// The scene file could not be read at all.
     #[error("{source_name}: cannot read the scene file: {error}")]
     Read {
@@ -20,15 +19,41 @@ pub enum CliError {
         /// Why reading failed.
         error: io::Error,
     },
+    /// The path names something other than a regular file, which may never end (`/dev/zero`) or
+    /// block on opening until a writer comes (a FIFO).
+    #[error("{source_name}: not a regular file but {what}; {hint}")]
+    NotAFile {
+        /// The file as the user named it.
+        source_name: String,
+        /// What it is instead ("a directory", "a named pipe (FIFO)", …).
+        what: &'static str,
+        /// What to do instead.
+        hint: &'static str,
+    },
+    /// The scene is larger than [`MAX_SCENE_MIB`](crate::input::MAX_SCENE_MIB).
+    #[error(
+        "{source_name}: the scene is larger than {limit_mib} MiB{}, the most wvp reads",
+        .size.map_or_else(String::new, |s| format!(" ({s} bytes)"))
+    )]
+    TooLarge {
+        /// The file as the user named it.
+        source_name: String,
+        /// The limit.
+        limit_mib: u64,
+        /// The file's size where known before reading (not for standard input).
+        size: Option<u64>,
+    },
     /// The scene file's bytes are not UTF-8 text, so they cannot be JSON.
     #[error(
-        "{source_name}: the scene file is not UTF-8 text (invalid byte at offset {offset}); a scene file is JSON"
+        "{source_name}: the scene file is not UTF-8 text (invalid byte at offset {offset}); {hint}"
     )]
     NotUtf8 {
         /// The file as the user named it.
         source_name: String,
         /// Byte offset of the first invalid byte.
         offset: usize,
+        /// What to do.
+        hint: &'static str,
     },
     /// The scene file holds nothing but whitespace.
     #[error("{source_name}: the scene file is empty; `wvp scene` prints one to start from")]
@@ -49,6 +74,9 @@ pub enum CliError {
     /// Serializing the output failed (it cannot for the core's types, but it is not unwrapped).
     #[error("cannot serialize the output: {0}")]
     Serialize(#[from] serde_json::Error),
+    /// Writing the CSV into memory failed (it cannot, but it is not unwrapped).
+    #[error("cannot write the CSV: {0}")]
+    Csv(#[from] csv::Error),
     /// Writing to standard output failed for a reason other than a closed pipe.
     #[error("cannot write the output: {0}")]
     Output(io::Error),
@@ -59,18 +87,13 @@ impl CliError {
     #[must_use]
     pub fn exit_code(&self) -> u8 {
         match self {
-            Self::Usage(_)
-            | Self::Read { .. }
+            Self::Read { .. }
+            | Self::NotAFile { .. }
+            | Self::TooLarge { .. }
             | Self::NotUtf8 { .. }
             | Self::Empty { .. }
             | Self::Scene { .. } => 2,
-            Self::Serialize(_) | Self::Output(_) => 1,
+            Self::Serialize(_) | Self::Csv(_) | Self::Output(_) => 1,
         }
-    }
-
-    /// Whether the short usage text should follow the message.
-    #[must_use]
-    pub fn shows_usage(&self) -> bool {
-        matches!(self, Self::Usage(_))
     }
 }

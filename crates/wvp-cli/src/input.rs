@@ -3,13 +3,26 @@
 //! The core parses and validates; this module only reads the bytes and, when serde rejects the
 //! JSON, adds the dotted path of the field at the reported line and column (serde_json names an
 //! unknown or missing field but not where it sits, and `position` occurs in three places).
+//!
+//! Reading is bounded: a scene holds at most [`MAX_SCENE_MIB`] MiB, so `/dev/zero` or an endless
+//! pipe on standard input ends with a message rather than with the memory. A path must name a
+//! regular file, checked before opening: opening a FIFO waits for a writer, possibly forever.
 
+use std::fs::FileType;
 use std::io::Read;
+use std::path::Path;
 
 use wvp_core::{Scene, SceneError, Trace};
 
 use crate::args::SceneSource;
 use crate::error::CliError;
+
+/// The largest scene `wvp` reads, in MiB (2^20 bytes). A million vertices in `wvp scene`'s layout
+/// take about 150 MB, the scale the core is built for; the limit leaves room for that.
+pub const MAX_SCENE_MIB: u64 = 256;
+
+/// [`MAX_SCENE_MIB`] in bytes.
+const MAX_SCENE_BYTES: u64 = MAX_SCENE_MIB << 20;
 
 /// How the source is named in messages.
 #[must_use]
@@ -24,27 +37,112 @@ pub fn source_name(source: &SceneSource) -> String {
 /// Reads the scene, parsing it with the core.
 ///
 /// # Errors
-/// [`CliError::Read`], [`CliError::NotUtf8`], [`CliError::Empty`] or [`CliError::Scene`], each
-/// naming the source.
+/// [`CliError::Read`], [`CliError::NotAFile`], [`CliError::TooLarge`], [`CliError::NotUtf8`],
+/// [`CliError::Empty`] or [`CliError::Scene`], each naming the source.
 pub fn read_scene(source: &SceneSource) -> Result<Scene, CliError> {
     let name = source_name(source);
     let bytes = match source {
         SceneSource::Starship => return Ok(Scene::starship()),
-        SceneSource::Stdin => {
-            let mut buf = Vec::new();
-            std::io::stdin().lock().read_to_end(&mut buf).map(|_| buf)
-        }
-        SceneSource::File(path) => std::fs::read(path),
-    }
-    .map_err(|error| CliError::Read {
-        source_name: name.clone(),
-        error,
-    })?;
-    let text = String::from_utf8(bytes).map_err(|e| CliError::NotUtf8 {
-        source_name: name.clone(),
-        offset: e.utf8_error().valid_up_to(),
-    })?;
+        SceneSource::Stdin => read_bounded(std::io::stdin().lock(), &name)?,
+        SceneSource::File(path) => read_file(path, &name)?,
+    };
+    let text = decode(&name, bytes)?;
     parse_scene(&name, &text)
+}
+
+fn read_error(name: &str) -> impl FnOnce(std::io::Error) -> CliError + '_ {
+    move |error| CliError::Read {
+        source_name: name.into(),
+        error,
+    }
+}
+
+/// The bytes of the regular file at `path`.
+fn read_file(path: &Path, name: &str) -> Result<Vec<u8>, CliError> {
+    let meta = std::fs::metadata(path).map_err(read_error(name))?;
+    if let Some((what, hint)) = not_a_file(&meta.file_type()) {
+        return Err(CliError::NotAFile {
+            source_name: name.into(),
+            what,
+            hint,
+        });
+    }
+    if meta.len() > MAX_SCENE_BYTES {
+        return Err(CliError::TooLarge {
+            source_name: name.into(),
+            limit_mib: MAX_SCENE_MIB,
+            size: Some(meta.len()),
+        });
+    }
+    // The file may still grow between the check and the read: the read is bounded as well.
+    read_bounded(std::fs::File::open(path).map_err(read_error(name))?, name)
+}
+
+/// What a file type other than a regular file is, and what to do instead; `None` for a regular
+/// file.
+fn not_a_file(file_type: &FileType) -> Option<(&'static str, &'static str)> {
+    if file_type.is_file() {
+        return None;
+    }
+    let use_stdin = "to read a scene from a pipe or a device, give it on standard input: \
+                     wvp trace --scene - < PATH";
+    if file_type.is_dir() {
+        return Some(("a directory", "name a scene file in it"));
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt as _;
+        if file_type.is_fifo() {
+            return Some((
+                "a named pipe (FIFO), which may wait forever for a writer",
+                use_stdin,
+            ));
+        }
+        if file_type.is_char_device() || file_type.is_block_device() {
+            return Some(("a device, which may never end (like /dev/zero)", use_stdin));
+        }
+        if file_type.is_socket() {
+            return Some(("a socket", use_stdin));
+        }
+    }
+    Some(("something else", use_stdin))
+}
+
+/// Everything `reader` gives, up to [`MAX_SCENE_BYTES`].
+fn read_bounded(reader: impl Read, name: &str) -> Result<Vec<u8>, CliError> {
+    let mut bytes = Vec::new();
+    // One byte past the limit tells a scene of exactly the limit from a longer one.
+    reader
+        .take(MAX_SCENE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(read_error(name))?;
+    if u64::try_from(bytes.len()).map_or(true, |n| n > MAX_SCENE_BYTES) {
+        return Err(CliError::TooLarge {
+            source_name: name.into(),
+            limit_mib: MAX_SCENE_MIB,
+            size: None,
+        });
+    }
+    Ok(bytes)
+}
+
+/// The scene text in `bytes`, without the UTF-8 byte order mark that some Windows editors write.
+fn decode(name: &str, bytes: Vec<u8>) -> Result<String, CliError> {
+    // PowerShell's `>` writes UTF-16 with a byte order mark: say so rather than "byte 0 is bad".
+    let utf16 = bytes.starts_with(&[0xff, 0xfe]) || bytes.starts_with(&[0xfe, 0xff]);
+    let mut text = String::from_utf8(bytes).map_err(|e| CliError::NotUtf8 {
+        source_name: name.into(),
+        offset: e.utf8_error().valid_up_to(),
+        hint: if utf16 {
+            "it starts with a UTF-16 byte order mark: save it as UTF-8"
+        } else {
+            "a scene file is JSON"
+        },
+    })?;
+    if text.starts_with('\u{feff}') {
+        text.drain(..'\u{feff}'.len_utf8());
+    }
+    Ok(text)
 }
 
 /// Parses scene text that came from `name`.
