@@ -10,7 +10,7 @@ use wvp_core::pipeline::{MatrixInfo, rows};
 use wvp_core::{PixelY, Trace};
 
 use crate::text::{Align, Grid, fixed};
-use crate::values::{stage_len, stage_values};
+use wvp_core::export::{stage_len, stage_values};
 
 /// The trace as text, numbers at `precision` decimals.
 #[must_use]
