@@ -1,24 +1,31 @@
 #!/usr/bin/env bash
 # Builds the web page into dist/: dist/index.html, dist/web/, dist/pkg/wvp_web{.js,_bg.wasm}.
-# Needs what `scripts/setup.sh --web` installs.
+# Needs what `scripts/setup.sh --web` installs; wasm-bindgen runs as a library (crates/xtask).
 set -euo pipefail
 # shellcheck source=lib.sh
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 cd "$REPO_ROOT"
 
-want="$(wasm_bindgen_lock_version)"
-have="$(wasm_bindgen_installed_version)"
-[[ "$have" == "$want" ]] ||
-    die "wasm-bindgen ${have:-is not installed}, Cargo.lock wants $want: run scripts/setup.sh --web"
-
+# The bindgen tool (crates/xtask) is a host build in the dev profile, so it locks target/debug
+# while the wasm build locks target/release and target/wasm32-*/release: the two cargo runs go
+# side by side, and the xtask fills the core that the wasm build's single-threaded LTO leaves idle.
+# In scripts/test.sh, `cargo test` has built the xtask's dependencies already.
+log "Building the bindgen tool (crates/xtask, host) beside the wasm build"
+cargo build -p xtask &
+xtask_build=$!
 log "Building wvp-web (release, $WASM_TARGET)"
-cargo build --release -p wvp-web --target "$WASM_TARGET"
+if ! cargo build --release -p wvp-web --target "$WASM_TARGET"; then
+    wait "$xtask_build" || true
+    die "the wasm build failed"
+fi
+wait "$xtask_build" || die "building crates/xtask failed"
+version="$(check_bindgen_version)"
 
-log "Generating the JavaScript bindings"
+log "Generating the JavaScript bindings (wasm-bindgen $version, as a library)"
 rm -rf "$DIST_DIR/pkg" "$DIST_DIR/web" "$DIST_DIR/index.html"
 mkdir -p "$DIST_DIR"
-wasm-bindgen "$CARGO_TARGET_DIR/$WASM_TARGET/release/wvp_web.wasm" \
-    --out-dir "$DIST_DIR/pkg" --target web --no-typescript
+"$CARGO_TARGET_DIR/debug/xtask" bindgen "$CARGO_TARGET_DIR/$WASM_TARGET/release/wvp_web.wasm" \
+    "$DIST_DIR/pkg"
 # No wasm-opt: Debian's binaryen (108) produces a module that Chromium rejects, and npm's takes
 # minutes for about 10 % after compression (see shared/TOOLCHAIN.md).
 

@@ -9,7 +9,7 @@ export REPO_ROOT
 # cache, and a 2.6 GB target/ inside the clone would slow down every copy of the working tree.
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$HOME/.cache/wvp-explorer/target}"
 
-# `cargo install` puts wasm-bindgen here; CI shells do not always have it on PATH.
+# rustup puts cargo here; CI shells do not always have it on PATH.
 if [[ -d "$HOME/.cargo/bin" && ":$PATH:" != *":$HOME/.cargo/bin:"* ]]; then
     export PATH="$HOME/.cargo/bin:$PATH"
 fi
@@ -23,20 +23,27 @@ DIST_DIR="$REPO_ROOT/dist"
 log() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
 die() { printf 'error: %s\n' "$*" >&2; exit 1; }
 
-# The wasm-bindgen version in Cargo.lock: the CLI must match the library exactly.
-wasm_bindgen_lock_version() {
-    local version
-    version="$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); print; exit }' \
+# The version of package $1 in Cargo.lock; fails unless there is exactly one.
+locked_version() {
+    local versions
+    versions="$(awk -v name="$1" '
+        $0 == "name = \"" name "\"" { getline; gsub(/version = |"/, ""); print }' \
         "$REPO_ROOT/Cargo.lock")"
-    [[ -n "$version" ]] || die "no wasm-bindgen in $REPO_ROOT/Cargo.lock"
-    printf '%s\n' "$version"
+    [[ -n "$versions" ]] || die "no $1 in $REPO_ROOT/Cargo.lock"
+    [[ "$versions" != *$'\n'* ]] || die "several $1 in Cargo.lock: $(tr '\n' ' ' <<<"$versions")"
+    printf '%s\n' "$versions"
 }
 
-# `wasm-bindgen --version` prints "wasm-bindgen 0.2.130"; empty when it is not installed.
-wasm_bindgen_installed_version() {
-    if command -v wasm-bindgen >/dev/null 2>&1; then
-        wasm-bindgen --version 2>/dev/null | awk '{ print $2 }'
-    fi
+# The bindgen step (crates/xtask, wasm-bindgen-cli-support) must be the exact wasm-bindgen that
+# wvp-web links; prints that version. The xtask's tests check the same in `cargo test`.
+check_bindgen_version() {
+    local linked bindgen
+    linked="$(locked_version wasm-bindgen)"
+    bindgen="$(locked_version wasm-bindgen-cli-support)"
+    [[ "$linked" == "$bindgen" ]] ||
+        die "Cargo.lock pins wasm-bindgen $linked but wasm-bindgen-cli-support $bindgen" \
+            "(crates/xtask): give both the same =version in the workspace Cargo.toml"
+    printf '%s\n' "$linked"
 }
 
 # Bytes of a file, raw and gzip -9, as "raw gzip".

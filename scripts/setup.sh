@@ -75,14 +75,8 @@ if ! $web_only; then
     done
 fi
 
-# The CLI must be the exact version of the wasm-bindgen library in Cargo.lock.
-want="$(wasm_bindgen_lock_version)"
-have="$(wasm_bindgen_installed_version)"
-if [[ "$have" != "$want" ]]; then
-    log "Installing wasm-bindgen-cli $want (found '${have:-none}'; takes a few minutes)"
-    # Not --locked: one of the CLI's locked dependency versions is gone from the registry.
-    cargo install wasm-bindgen-cli --version "$want"
-fi
+# Nothing is `cargo install`ed: wasm-bindgen runs as a library in crates/xtask, at the version
+# Cargo.lock pins, and scripts/build-web.sh builds it beside the wasm.
 
 # --- Browser test --------------------------------------------------------------------------------
 

@@ -16,24 +16,32 @@ clippy_wasm() {
     cargo clippy --target "$WASM_TARGET" "${WASM_CRATES[@]}" --no-default-features -- -D warnings
 }
 
-# Fails when `crate`'s normal dependencies (any target) include a crate matching `pattern`.
+# Fails when the normal or build dependencies (any target) of what `cargo tree ARGS...` selects
+# include a crate matching PATTERN; WHO names the selection in messages.
+#   forbid_deps WHO PATTERN ARGS...
 forbid_deps() {
-    local crate="$1" pattern="$2" tree found
-    tree="$(cargo tree -p "$crate" -e normal --target all --prefix none)"
+    local who="$1" pattern="$2" tree found
+    shift 2
+    tree="$(cargo tree "$@" -e normal,build --target all --prefix none)"
     found="$(awk '{ print $1 }' <<<"$tree" | grep -E "^($pattern)\$" | sort -u || true)"
     if [[ -n "$found" ]]; then
-        printf '%s must not depend on: %s\n' "$crate" "$(tr '\n' ' ' <<<"$found")" >&2
-        cargo tree -p "$crate" -e normal --target all -i "$(head -n1 <<<"$found")" >&2 || true
+        printf '%s must not depend on: %s\n' "$who" "$(tr '\n' ' ' <<<"$found")" >&2
+        cargo tree "$@" -e normal,build --target all -i "$(head -n1 <<<"$found")" >&2 || true
         return 1
     fi
-    printf '%s: no %s\n' "$crate" "$pattern"
+    printf '%s: no %s\n' "$who" "$pattern"
 }
 
 dependency_direction() {
     # The core is the course's mathematics: no UI, no GPU, no browser.
-    forbid_deps wvp-core 'egui.*|eframe|wgpu.*|naga|wasm-bindgen.*|web-sys|js-sys'
+    forbid_deps wvp-core 'egui.*|eframe|wgpu.*|naga|wasm-bindgen.*|web-sys|js-sys' -p wvp-core
     # The renderer knows wgpu, not the UI toolkit.
-    forbid_deps wvp-render 'egui.*|eframe'
+    forbid_deps wvp-render 'egui.*|eframe' -p wvp-render
+    # The bindgen tool is for the host: nothing the explorer builds, for the browser or natively,
+    # pulls it (or wasm-bindgen's toolchain) in.
+    forbid_deps "every crate but xtask" 'xtask|wasm-bindgen-cli-support|walrus' --workspace --exclude xtask
+    # It needs nothing of the explorer either, so building it never waits for the explorer.
+    forbid_deps xtask 'wvp-.*' -p xtask
 }
 
 native_tests() {
