@@ -622,7 +622,11 @@ mod tests {
         };
         assert!((near - 0.25).abs() < 1e-15, "the valid pair applies");
         assert_eq!(d.state.tab, Tab::Pipeline);
-        assert_eq!(d.state.scene.ship.position, [3.0, -1.0, -5.0]);
+        let mut expected = wvp_core::Scene::starship();
+        if let Projection::Perspective { near, .. } = &mut expected.camera.projection {
+            *near = 0.25;
+        }
+        assert_eq!(d.state.scene, expected, "only near changed");
         assert_eq!(
             d.state.display.decimals,
             crate::state::Display::MAX_DECIMALS

@@ -167,3 +167,147 @@ fn every_tab_renders_at_every_size() {
         assert!(h.query_all_by_label_contains("Step III").next().is_some());
     }
 }
+
+#[test]
+fn the_pixel_comparison_says_in_words_why_y_differs() {
+    let mut h = harness();
+    h.run();
+    assert!(
+        h.query_all_by_label_contains("4 of 4 differ, because the table uses y up")
+            .next()
+            .is_some(),
+        "y down: the y values differ from the slide's table, and the reason is given"
+    );
+    assert!(
+        h.query_all_by_label_contains("pixel_y_up_rounded")
+            .next()
+            .is_none(),
+        "no raw keys"
+    );
+    h.get_by_label("y up (slide's table)").click();
+    h.run();
+    assert!(
+        h.query_all_by_label_contains("all 4 vertices match")
+            .next()
+            .is_some()
+    );
+}
+
+#[test]
+fn the_world_and_local_steps_start_from_the_angles_shown() {
+    let mut h = harness_at(egui::Vec2::new(1280.0, 1200.0), "tab=euler");
+    h.run();
+    h.get_by_label("Yaw").set_value_accesskit(30.0);
+    h.run();
+    h.get_by_label("Roll").set_value_accesskit(30.0);
+    h.run();
+    let shown = "as Euler angles: yaw 30.00°, pitch 45.00°, roll 30.00°";
+    assert!(
+        h.query_all_by_label(shown).next().is_some(),
+        "the orientation follows the angles above"
+    );
+    h.get_by_label("Apply in world space").click();
+    h.run();
+    assert!(
+        h.query_all_by_label(shown).next().is_none(),
+        "a step moves it"
+    );
+    h.get_by_label("Start again from the angles above").click();
+    h.run();
+    assert!(h.query_all_by_label(shown).next().is_some());
+}
+
+#[test]
+fn the_quaternion_tab_rotates_any_vector_both_ways_and_shows_the_normalization() {
+    let mut h = harness_at(egui::Vec2::new(1280.0, 1600.0), "tab=quaternions");
+    h.run();
+    h.get_by_label("Δq: 6° about y").click();
+    h.run();
+    h.get_by_label("vx").set_value_accesskit(2.0);
+    h.run();
+    // 6° about y turns (2, 0, 0) into 2·(cos 6°, 0, −sin 6°), by q·v·q* and by R(q)·v.
+    save(&mut h, "quaternions-vector");
+    let expected = "(1.989, 0.000, −0.209)";
+    let found: Vec<String> = h
+        .query_all_by_label_contains("1.989")
+        .map(|n| format!("{n:?}"))
+        .collect();
+    assert_eq!(
+        h.query_all_by_label(expected).count(),
+        2,
+        "v' and R(q)·v, each {expected}; found {found:?}"
+    );
+    assert!(h.query_all_by_label_contains("q · p · q*").next().is_some());
+    h.get_by_label("30° about B − A = (−3, 0, 0)").click();
+    h.run();
+    assert!(
+        h.query_all_by_label_contains("has length 3.000")
+            .next()
+            .is_some(),
+        "a non-unit axis is normalized visibly"
+    );
+}
+
+#[test]
+fn a_huge_number_keeps_its_field_short_and_the_panel_narrow() {
+    let mut h = harness_at(egui::Vec2::new(1280.0, 800.0), "");
+    h.run();
+    let before = h.get_by_label("Yaw").rect();
+    h.get_by_label("Yaw").set_value_accesskit(1e308);
+    h.run();
+    h.run();
+    let field = h.get_by_label("Yaw");
+    assert!(
+        (field.rect().width() - before.width()).abs() < 0.5,
+        "{:?} vs {before:?}",
+        field.rect()
+    );
+    assert_eq!(field.value().as_deref(), Some("1e308°"));
+    let reset = h.get_by_label("Reset to the slide's values").rect();
+    h.get_by_label("Reset to the slide's values").click();
+    h.run();
+    assert!(
+        (h.get_by_label("Reset to the slide's values").rect().width() - reset.width()).abs() < 0.5
+    );
+}
+
+#[test]
+fn copying_a_matrix_gives_plain_numbers_csv_or_glm_code() {
+    let mut h = harness();
+    h.run();
+    for (item, expected) in [
+        (
+            "Copy numbers (for a spreadsheet)",
+            "1\t0\t0\t3\n0\t1\t0\t-1\n0\t0\t1\t-5\n0\t0\t0\t1",
+        ),
+        ("Copy as CSV", "1,0,0,3\n0,1,0,-1\n0,0,1,-5\n0,0,0,1"),
+        ("Copy as GLM code", "glm::mat4 T = glm::mat4("),
+    ] {
+        // The Copy button beside the world matrix's T (the first "T" of the tables).
+        let t = h.query_all_by_label("T").next().unwrap().rect();
+        let copy = h
+            .query_all_by_label("Copy")
+            .filter(|c| {
+                (c.rect().center().y - t.center().y).abs() < 6.0 && c.rect().left() > t.left()
+            })
+            .min_by(|a, b| a.rect().left().total_cmp(&b.rect().left()))
+            .unwrap();
+        copy.click();
+        h.run();
+        h.get_by_label(item).click();
+        h.step();
+        let copied: Vec<&String> = h
+            .output()
+            .platform_output
+            .commands
+            .iter()
+            .filter_map(|c| match c {
+                egui::OutputCommand::CopyText(t) => Some(t),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(copied.len(), 1, "{item}");
+        assert!(copied[0].is_ascii(), "{item}: {}", copied[0]);
+        assert!(copied[0].contains(expected), "{item}: {}", copied[0]);
+    }
+}

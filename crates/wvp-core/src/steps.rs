@@ -175,7 +175,9 @@ mod tests {
         assert!(s.qpq.a.abs() < 1e-15, "q·p·q* is a pure quaternion");
         assert!(s.difference() < 1e-14);
         // p's scalar is zero and its vector is v.
-        assert_eq!(s.p.to_array(), [0.0, 1.0, 2.0, 3.0]);
+        for (got, want) in s.p.to_array().iter().zip([0.0, 1.0, 2.0, 3.0]) {
+            assert!((got - want).abs() < 1e-300, "{:?}", s.p);
+        }
         // 90° about z turns x into y.
         let z90 = Quaternion::from_axis_angle(DVec3::Z, std::f64::consts::FRAC_PI_2).unwrap();
         let s = sandwich(z90, DVec3::X).unwrap();

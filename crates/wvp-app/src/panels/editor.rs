@@ -27,6 +27,9 @@ fn section(ui: &mut Ui, title: &str, open: bool, add: impl FnOnce(&mut Ui)) {
     );
 }
 
+/// A projection input: label, value, drag speed, suffix and the field's key in the scene.
+type ProjectionField<'a> = (&'static str, &'a mut f64, f64, &'static str, &'static str);
+
 /// Label and input rows, aligned in two columns.
 fn rows(ui: &mut Ui, id: &str, add: impl FnOnce(&mut Ui)) {
     egui::Grid::new(("editor_rows", id))
@@ -211,37 +214,36 @@ pub fn ui(
                 scene.camera.projection = scene.camera.projection.as_parallel();
             }
         });
-        let (kind, fields): (&str, Vec<(&str, &mut f64, f64, &str, &str)>) =
-            match &mut scene.camera.projection {
-                Projection::Perspective {
-                    fov_y_deg,
-                    aspect,
-                    near,
-                    far,
-                } => (
-                    "perspective",
-                    vec![
-                        ("FovY", fov_y_deg, 0.5, "°", "fov_y_deg"),
-                        ("Aspect", aspect, 0.01, "", "aspect"),
-                        ("Near", near, 0.01, "", "near"),
-                        ("Far", far, 0.1, "", "far"),
-                    ],
-                ),
-                Projection::Parallel {
-                    half_height,
-                    aspect,
-                    near,
-                    far,
-                } => (
-                    "parallel",
-                    vec![
-                        ("Half height", half_height, 0.05, "", "half_height"),
-                        ("Aspect", aspect, 0.01, "", "aspect"),
-                        ("Near", near, 0.01, "", "near"),
-                        ("Far", far, 0.1, "", "far"),
-                    ],
-                ),
-            };
+        let (kind, fields): (&str, Vec<ProjectionField<'_>>) = match &mut scene.camera.projection {
+            Projection::Perspective {
+                fov_y_deg,
+                aspect,
+                near,
+                far,
+            } => (
+                "perspective",
+                vec![
+                    ("FovY", fov_y_deg, 0.5, "°", "fov_y_deg"),
+                    ("Aspect", aspect, 0.01, "", "aspect"),
+                    ("Near", near, 0.01, "", "near"),
+                    ("Far", far, 0.1, "", "far"),
+                ],
+            ),
+            Projection::Parallel {
+                half_height,
+                aspect,
+                near,
+                far,
+            } => (
+                "parallel",
+                vec![
+                    ("Half height", half_height, 0.05, "", "half_height"),
+                    ("Aspect", aspect, 0.01, "", "aspect"),
+                    ("Near", near, 0.01, "", "near"),
+                    ("Far", far, 0.1, "", "far"),
+                ],
+            ),
+        };
         rows(ui, "projection", |ui| {
             for (label, v, speed, suffix, key) in fields {
                 let path = format!("camera.projection.{kind}.{key}");

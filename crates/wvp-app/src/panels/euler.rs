@@ -176,7 +176,8 @@ pub fn ui(ui: &mut Ui, s: &mut State, display: Display, notes: &[SeedNote], edit
             )
             .wrap(),
         );
-        if s.started_from != s.angles_deg {
+        // A change of the input, bit for bit (not a numerical comparison).
+        if s.started_from.map(f64::to_bits) != s.angles_deg.map(f64::to_bits) {
             // New angles above: the orientation starts again from them.
             s.started_from = s.angles_deg;
             s.orientation = e.to_quaternion();

@@ -64,8 +64,19 @@ fn quat_input(ui: &mut Ui, label: &str, q: &mut Quaternion) {
 
 fn row(ui: &mut Ui, label: &str, value: String) {
     ui.label(label);
-    ui.add(egui::Label::new(RichText::new(value).monospace()).wrap());
+    ui.add(egui::Label::new(RichText::new(value).monospace()).extend());
     ui.end_row();
+}
+
+/// A table that scrolls sideways on a narrow screen instead of squeezing its cells.
+fn table(ui: &mut Ui, id: &str, add: impl FnOnce(&mut Ui)) {
+    crate::page::scroll(
+        ui,
+        egui::ScrollArea::horizontal().id_salt(("table", id)),
+        |ui| {
+            egui::Grid::new(id).striped(true).show(ui, add);
+        },
+    );
 }
 
 fn q_text(r: Result<Quaternion, wvp_core::MathError>, p: usize) -> String {
@@ -103,7 +114,7 @@ pub fn ui(ui: &mut Ui, s: &mut State, display: Display, notes: &[SeedNote], edit
                 });
             });
             let (q1, q2) = (s.q1, s.q2);
-            egui::Grid::new("algebra").striped(true).show(ui, |ui| {
+            table(ui, "algebra", |ui| {
                 row(ui, "q1 + q2", q_text(Ok(q1 + q2), p));
                 row(ui, "s · q1", q_text(Ok(q1.scale(s.scalar)), p));
                 row(ui, "q1 · q2", q_text(Ok(q1 * q2), p));
@@ -127,7 +138,7 @@ pub fn ui(ui: &mut Ui, s: &mut State, display: Display, notes: &[SeedNote], edit
 
             ui.separator();
             heading(ui, "Products of the basis");
-            egui::Grid::new("basis").striped(true).show(ui, |ui| {
+            table(ui, "basis", |ui| {
                 ui.label("·");
                 for b in Basis::ALL {
                     ui.label(RichText::new(b.symbol()).strong());
@@ -217,7 +228,7 @@ fn axis_angle(ui: &mut Ui, aa: &steps::AxisAngle, v: DVec3, p: usize) {
     match steps::sandwich(q, v) {
         Err(e) => widgets::error(ui, &e.to_string()),
         Ok(sw) => {
-            egui::Grid::new("sandwich").striped(true).show(ui, |ui| {
+            table(ui, "sandwich", |ui| {
                 row(ui, "p = 0 + v", quaternion(sw.p, p));
                 row(ui, "q · p", quaternion(sw.qp, p));
                 row(ui, "q*", quaternion(sw.q_conjugate, p));
