@@ -224,8 +224,15 @@ impl ExplorerApp {
         if let Some(rs) = cc.wgpu_render_state.as_ref() {
             camera_view::init(rs);
         }
-        install_fonts(&cc.egui_ctx);
-        theme::install(&cc.egui_ctx);
+        Self::with_context(&cc.egui_ctx, hooks, start)
+    }
+
+    /// Creates the app on an egui context without eframe (benchmarks, headless tests): the
+    /// same as [`Self::new`] but without the GPU views' renderer.
+    #[must_use]
+    pub fn with_context(ctx: &egui::Context, hooks: Hooks, start: &StartOptions) -> Self {
+        install_fonts(ctx);
+        theme::install(ctx);
         let decoded = link::decode(&start.query, &start.fragment);
         let notice = link::describe(&decoded.ignored).map(|text| Notice {
             text,
@@ -233,7 +240,7 @@ impl ExplorerApp {
         });
         let mut app = Self::with_state(decoded.state, hooks);
         app.notice = notice;
-        app.apply_display(&cc.egui_ctx);
+        app.apply_display(ctx);
         app
     }
 
@@ -407,6 +414,18 @@ impl ExplorerApp {
 
 impl eframe::App for ExplorerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        self.show(ui);
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(&mut *self)
+    }
+}
+
+impl ExplorerApp {
+    /// One frame of the whole page in `ui` (eframe's `App::ui` calls this).
+    pub fn show(&mut self, ui: &mut egui::Ui) {
         let ctx = ui.ctx().clone();
         page::begin_frame(&ctx);
         self.handle_dropped_files(&ctx);
@@ -474,13 +493,6 @@ impl eframe::App for ExplorerApp {
         }
     }
 
-    #[cfg(target_arch = "wasm32")]
-    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
-        Some(&mut *self)
-    }
-}
-
-impl ExplorerApp {
     fn perform(&mut self, ctx: &egui::Context, actions: Vec<toolbar::Action>) {
         for action in actions {
             match action {

@@ -107,21 +107,72 @@ pub fn add_zoom_zone(ctx: &egui::Context, rect: Rect) {
     );
 }
 
-/// Shows `area` and records it as a wheel zone with the room it has left.
+/// A scroll area that scrolls vertically, recorded as a wheel zone.
+pub fn scroll_vertical<R>(
+    ui: &mut Ui,
+    id: impl egui::AsIdSalt,
+    add: impl FnOnce(&mut Ui) -> R,
+) -> R {
+    scroll(ui, egui::Vec2b::new(false, true), id, add)
+}
+
+/// A scroll area that scrolls sideways (a wide table), recorded as a wheel zone.
+pub fn scroll_horizontal<R>(
+    ui: &mut Ui,
+    id: impl egui::AsIdSalt,
+    add: impl FnOnce(&mut Ui) -> R,
+) -> R {
+    scroll(ui, egui::Vec2b::new(true, false), id, add)
+}
+
+/// Shows a scroll area in the `directions` and records it as a wheel zone with the room it
+/// has left in those directions.
 pub fn scroll<R>(
     ui: &mut Ui,
-    area: egui::ScrollArea,
-    add_contents: impl FnOnce(&mut Ui) -> R,
+    directions: egui::Vec2b,
+    id: impl egui::AsIdSalt,
+    add: impl FnOnce(&mut Ui) -> R,
 ) -> R {
-    let out = area.show(ui, add_contents);
+    // A vertical bar that came and went would change the width, and so the height of content
+    // that wraps or keeps an aspect ratio: it would flicker from frame to frame. Vertical bars
+    // are always shown (a student also sees at once that the page goes on).
+    let visibility = if directions.y {
+        egui::scroll_area::ScrollBarVisibility::AlwaysVisible
+    } else {
+        egui::scroll_area::ScrollBarVisibility::VisibleWhenNeeded
+    };
+    let out = egui::ScrollArea::new(directions)
+        .id_salt(id)
+        .scroll_bar_visibility(visibility)
+        .show(ui, add);
     let offset = out.state.clamped_offset();
-    let max = (out.content_size - out.inner_rect.size()).max(Vec2::ZERO);
+    let viewport = out.inner_rect.size();
+    let max = (out.content_size - viewport).max(Vec2::ZERO);
+    let pick = |v: Vec2| {
+        Vec2::new(
+            if directions.x { v.x } else { 0.0 },
+            if directions.y { v.y } else { 0.0 },
+        )
+    };
+    // In a direction it does not scroll, the area is as large as its content.
+    let size = Vec2::new(
+        if directions.x {
+            viewport.x
+        } else {
+            viewport.x.max(out.content_size.x)
+        },
+        if directions.y {
+            viewport.y
+        } else {
+            viewport.y.max(out.content_size.y)
+        },
+    );
     add_zone(
         ui.ctx(),
         WheelZone {
-            rect: out.inner_rect,
-            room_before: offset,
-            room_after: max - offset,
+            rect: Rect::from_min_size(out.inner_rect.min, size),
+            room_before: pick(offset),
+            room_after: pick(max - offset),
         },
     );
     out.inner

@@ -229,24 +229,22 @@ pub fn note_body(ui: &mut Ui, n: &SeedNote) {
     para(ui, RichText::new(&n.correct));
     para(ui, RichText::new(&n.explanation));
     if !n.evidence.is_empty() {
-        egui::ScrollArea::horizontal()
-            .id_salt(("evidence_scroll", n.id))
-            .show(ui, |ui| {
-                egui::Grid::new(("evidence", n.id))
-                    .striped(true)
-                    .show(ui, |ui| {
-                        ui.label(RichText::new("Evidence").strong());
-                        ui.label(RichText::new("Following the slide").strong());
-                        ui.label(RichText::new("Correct").strong());
+        crate::page::scroll_horizontal(ui, ("evidence_scroll", n.id), |ui| {
+            egui::Grid::new(("evidence", n.id))
+                .striped(true)
+                .show(ui, |ui| {
+                    ui.label(RichText::new("Evidence").strong());
+                    ui.label(RichText::new("Following the slide").strong());
+                    ui.label(RichText::new("Correct").strong());
+                    ui.end_row();
+                    for e in &n.evidence {
+                        ui.label(&e.label);
+                        ui.label(RichText::new(&e.slide).monospace());
+                        ui.label(RichText::new(&e.correct).monospace().color(p.ok));
                         ui.end_row();
-                        for e in &n.evidence {
-                            ui.label(&e.label);
-                            ui.label(RichText::new(&e.slide).monospace());
-                            ui.label(RichText::new(&e.correct).monospace().color(p.ok));
-                            ui.end_row();
-                        }
-                    });
-            });
+                    }
+                });
+        });
     }
 }
 

@@ -65,7 +65,7 @@ fn m3(m: wvp_core::glam::DMat3) -> Vec<Vec<f64>> {
 /// Shows the panel.
 pub fn ui(ui: &mut Ui, s: &mut State, display: Display, notes: &[SeedNote], editable: bool) {
     let p = display.decimals.max(2);
-    crate::page::scroll(ui, egui::ScrollArea::vertical().id_salt("euler"), |ui| {
+    crate::page::scroll_vertical(ui, "euler", |ui| {
         ui.add(
             egui::Label::new(
                 RichText::new("Euler angles: R = Ry(yaw) · Rx(pitch) · Rz(roll)").heading(),

@@ -8,7 +8,7 @@ use crate::widgets::note_body;
 
 /// Lists all notes, the ones that change numbers first.
 pub fn ui(ui: &mut Ui, notes: &[SeedNote]) {
-    crate::page::scroll(ui, egui::ScrollArea::vertical().id_salt("notes"), |ui| {
+    crate::page::scroll_vertical(ui, "notes", |ui| {
         ui.add(
             egui::Label::new(
                 RichText::new("Where the slides are wrong or easy to misread").heading(),

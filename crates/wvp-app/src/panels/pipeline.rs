@@ -54,38 +54,26 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
                 .default_size(layout::inputs_width(width))
                 .size_range(240.0..=480.0)
                 .show(ui, |ui| {
-                    page::scroll(
-                        ui,
-                        egui::ScrollArea::vertical().id_salt("inputs_scroll"),
-                        |ui| {
-                            inputs(ui, cx, false);
-                        },
-                    );
+                    page::scroll_vertical(ui, "inputs_scroll", |ui| {
+                        inputs(ui, cx, false);
+                    });
                 });
             egui::Panel::right("views")
                 .resizable(true)
                 .default_size(layout::views_width(width))
                 .size_range(300.0..=1000.0)
                 .show(ui, |ui| {
-                    page::scroll(
-                        ui,
-                        egui::ScrollArea::vertical().id_salt("views_scroll"),
-                        |ui| {
-                            views(ui, cx);
-                        },
-                    );
+                    page::scroll_vertical(ui, "views_scroll", |ui| {
+                        views(ui, cx);
+                    });
                 });
             egui::CentralPanel::default().show(ui, |ui| {
                 // Vertical only: a horizontally scrolling area reports last frame's content width
                 // as available, and rows of matrices would never wrap. Wide tables scroll on
                 // their own.
-                page::scroll(
-                    ui,
-                    egui::ScrollArea::vertical().id_salt("tables_scroll"),
-                    |ui| {
-                        tables(ui, cx);
-                    },
-                );
+                page::scroll_vertical(ui, "tables_scroll", |ui| {
+                    tables(ui, cx);
+                });
             });
         }
         Layout::Medium => {
@@ -96,13 +84,9 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
                 .default_size(layout::inputs_width(width))
                 .size_range(240.0..=420.0)
                 .show_collapsible(ui, &mut open, |ui| {
-                    page::scroll(
-                        ui,
-                        egui::ScrollArea::vertical().id_salt("inputs_scroll"),
-                        |ui| {
-                            inputs(ui, cx, false);
-                        },
-                    );
+                    page::scroll_vertical(ui, "inputs_scroll", |ui| {
+                        inputs(ui, cx, false);
+                    });
                 });
             cx.ui_state.inputs_closed = !open;
             egui::CentralPanel::default().show(ui, |ui| {
@@ -114,32 +98,24 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
                 if ui.button(label).clicked() {
                     cx.ui_state.inputs_closed = !closed;
                 }
-                page::scroll(
-                    ui,
-                    egui::ScrollArea::vertical().id_salt("centre_scroll"),
-                    |ui| {
-                        views(ui, cx);
-                        ui.separator();
-                        tables(ui, cx);
-                    },
-                );
-            });
-        }
-        Layout::Narrow => {
-            page::scroll(
-                ui,
-                egui::ScrollArea::vertical().id_salt("column_scroll"),
-                |ui| {
-                    egui::CollapsingHeader::new(RichText::new("Inputs").heading())
-                        .id_salt("inputs_header")
-                        .default_open(true)
-                        .show(ui, |ui| inputs(ui, cx, true));
-                    ui.separator();
+                page::scroll_vertical(ui, "centre_scroll", |ui| {
                     views(ui, cx);
                     ui.separator();
                     tables(ui, cx);
-                },
-            );
+                });
+            });
+        }
+        Layout::Narrow => {
+            page::scroll_vertical(ui, "column_scroll", |ui| {
+                egui::CollapsingHeader::new(RichText::new("Inputs").heading())
+                    .id_salt("inputs_header")
+                    .default_open(true)
+                    .show(ui, |ui| inputs(ui, cx, true));
+                ui.separator();
+                views(ui, cx);
+                ui.separator();
+                tables(ui, cx);
+            });
         }
     }
 }

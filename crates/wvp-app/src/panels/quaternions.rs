@@ -70,13 +70,9 @@ fn row(ui: &mut Ui, label: &str, value: String) {
 
 /// A table that scrolls sideways on a narrow screen instead of squeezing its cells.
 fn table(ui: &mut Ui, id: &str, add: impl FnOnce(&mut Ui)) {
-    crate::page::scroll(
-        ui,
-        egui::ScrollArea::horizontal().id_salt(("table", id)),
-        |ui| {
-            egui::Grid::new(id).striped(true).show(ui, add);
-        },
-    );
+    crate::page::scroll_horizontal(ui, ("table", id), |ui| {
+        egui::Grid::new(id).striped(true).show(ui, add);
+    });
 }
 
 fn q_text(r: Result<Quaternion, wvp_core::MathError>, p: usize) -> String {
@@ -99,102 +95,98 @@ fn heading(ui: &mut Ui, text: &str) {
 /// Shows the panel.
 pub fn ui(ui: &mut Ui, s: &mut State, display: Display, notes: &[SeedNote], editable: bool) {
     let p = display.decimals.max(3);
-    crate::page::scroll(
-        ui,
-        egui::ScrollArea::vertical().id_salt("quaternions"),
-        |ui| {
-            heading(ui, "Quaternion algebra");
-            ui.label("q = a + ib + jc + kd, with i² = j² = k² = ijk = −1");
-            ui.add_enabled_ui(editable, |ui| {
-                quat_input(ui, "q1", &mut s.q1);
-                quat_input(ui, "q2", &mut s.q2);
-                ui.horizontal_wrapped(|ui| {
-                    number(ui, "Scalar s", &mut s.scalar, 0.1, "");
-                    number(ui, "Exponent α", &mut s.alpha, 0.05, "");
-                });
+    crate::page::scroll_vertical(ui, "quaternions", |ui| {
+        heading(ui, "Quaternion algebra");
+        ui.label("q = a + ib + jc + kd, with i² = j² = k² = ijk = −1");
+        ui.add_enabled_ui(editable, |ui| {
+            quat_input(ui, "q1", &mut s.q1);
+            quat_input(ui, "q2", &mut s.q2);
+            ui.horizontal_wrapped(|ui| {
+                number(ui, "Scalar s", &mut s.scalar, 0.1, "");
+                number(ui, "Exponent α", &mut s.alpha, 0.05, "");
             });
-            let (q1, q2) = (s.q1, s.q2);
-            table(ui, "algebra", |ui| {
-                row(ui, "q1 + q2", q_text(Ok(q1 + q2), p));
-                row(ui, "s · q1", q_text(Ok(q1.scale(s.scalar)), p));
-                row(ui, "q1 · q2", q_text(Ok(q1 * q2), p));
-                row(ui, "q2 · q1 (not commutative)", q_text(Ok(q2 * q1), p));
-                row(ui, "‖q1‖", num(q1.norm(), p));
-                row(
-                    ui,
-                    "phase θ of q1",
-                    q1.phase().map_or_else(
-                        |e| format!("Error: {e}"),
-                        |t| format!("{} rad = {}°", num(t, p), num(t.to_degrees(), p)),
-                    ),
-                );
-                row(ui, "q1^α", q_text(q1.powf(s.alpha), p));
-                row(ui, "conjugate q1*", q_text(Ok(q1.conjugate()), p));
-                row(ui, "inverse q1⁻¹", q_text(q1.try_inverse(), p));
-                row(ui, "normalize(q1)", q_text(q1.try_normalize(), p));
-                row(ui, "dot(q1, q2)", num(q1.dot(q2), p));
-            });
-            notes_for(ui, notes, Topic::Algebra);
+        });
+        let (q1, q2) = (s.q1, s.q2);
+        table(ui, "algebra", |ui| {
+            row(ui, "q1 + q2", q_text(Ok(q1 + q2), p));
+            row(ui, "s · q1", q_text(Ok(q1.scale(s.scalar)), p));
+            row(ui, "q1 · q2", q_text(Ok(q1 * q2), p));
+            row(ui, "q2 · q1 (not commutative)", q_text(Ok(q2 * q1), p));
+            row(ui, "‖q1‖", num(q1.norm(), p));
+            row(
+                ui,
+                "phase θ of q1",
+                q1.phase().map_or_else(
+                    |e| format!("Error: {e}"),
+                    |t| format!("{} rad = {}°", num(t, p), num(t.to_degrees(), p)),
+                ),
+            );
+            row(ui, "q1^α", q_text(q1.powf(s.alpha), p));
+            row(ui, "conjugate q1*", q_text(Ok(q1.conjugate()), p));
+            row(ui, "inverse q1⁻¹", q_text(q1.try_inverse(), p));
+            row(ui, "normalize(q1)", q_text(q1.try_normalize(), p));
+            row(ui, "dot(q1, q2)", num(q1.dot(q2), p));
+        });
+        notes_for(ui, notes, Topic::Algebra);
 
-            ui.separator();
-            heading(ui, "Products of the basis");
-            table(ui, "basis", |ui| {
-                ui.label("·");
+        ui.separator();
+        heading(ui, "Products of the basis");
+        table(ui, "basis", |ui| {
+            ui.label("·");
+            for b in Basis::ALL {
+                ui.label(RichText::new(b.symbol()).strong());
+            }
+            ui.end_row();
+            for a in Basis::ALL {
+                ui.label(RichText::new(a.symbol()).strong());
                 for b in Basis::ALL {
-                    ui.label(RichText::new(b.symbol()).strong());
+                    let (sign, c) = a.product(b);
+                    let sign = if sign < 0 { "−" } else { "" };
+                    ui.label(RichText::new(format!("{sign}{}", c.symbol())).monospace());
                 }
                 ui.end_row();
-                for a in Basis::ALL {
-                    ui.label(RichText::new(a.symbol()).strong());
-                    for b in Basis::ALL {
-                        let (sign, c) = a.product(b);
-                        let sign = if sign < 0 { "−" } else { "" };
-                        ui.label(RichText::new(format!("{sign}{}", c.symbol())).monospace());
-                    }
-                    ui.end_row();
+            }
+        });
+
+        ui.separator();
+        heading(ui, "Rotation from axis and angle");
+        ui.add_enabled_ui(editable, |ui| {
+            vec3(ui, "Axis", ["x", "y", "z"], &mut s.axis, 0.01);
+            number(ui, "Angle", &mut s.angle_deg, 1.0, "°");
+            vec3(ui, "Vector v", ["vx", "vy", "vz"], &mut s.vector, 0.05);
+            ui.horizontal_wrapped(|ui| {
+                if ui.button("90° about (cos 30°, sin 30°, 0)").clicked() {
+                    s.axis = [30f64.to_radians().cos(), 30f64.to_radians().sin(), 0.0];
+                    s.angle_deg = 90.0;
+                }
+                if ui.button("30° about B − A = (−3, 0, 0)").clicked() {
+                    s.axis = [-3.0, 0.0, 0.0];
+                    s.angle_deg = 30.0;
+                }
+                if ui.button("Δq: 6° about y").clicked() {
+                    s.axis = [0.0, 1.0, 0.0];
+                    s.angle_deg = 6.0;
                 }
             });
-
-            ui.separator();
-            heading(ui, "Rotation from axis and angle");
-            ui.add_enabled_ui(editable, |ui| {
-                vec3(ui, "Axis", ["x", "y", "z"], &mut s.axis, 0.01);
-                number(ui, "Angle", &mut s.angle_deg, 1.0, "°");
-                vec3(ui, "Vector v", ["vx", "vy", "vz"], &mut s.vector, 0.05);
-                ui.horizontal_wrapped(|ui| {
-                    if ui.button("90° about (cos 30°, sin 30°, 0)").clicked() {
-                        s.axis = [30f64.to_radians().cos(), 30f64.to_radians().sin(), 0.0];
-                        s.angle_deg = 90.0;
-                    }
-                    if ui.button("30° about B − A = (−3, 0, 0)").clicked() {
-                        s.axis = [-3.0, 0.0, 0.0];
-                        s.angle_deg = 30.0;
-                    }
-                    if ui.button("Δq: 6° about y").clicked() {
-                        s.axis = [0.0, 1.0, 0.0];
-                        s.angle_deg = 6.0;
-                    }
-                });
-            });
-            match steps::axis_angle(DVec3::from_array(s.axis), s.angle_deg.to_radians()) {
-                Err(e) => widgets::error(ui, &e.to_string()),
-                Ok(aa) => axis_angle(ui, &aa, DVec3::from_array(s.vector), p),
-            }
-            notes_for(ui, notes, Topic::QuaternionMatrix);
-            let (q1n, q2n) = (s.q1.try_normalize(), s.q2.try_normalize());
-            if let (Ok(a), Ok(b)) = (q1n, q2n) {
-                let diff = a.composition_error(b);
-                ui.add(
-                    egui::Label::new(format!(
-                        "M1·M2 ⇔ q1·q2: the largest difference between R(q1·q2) and R(q1)·R(q2) \
+        });
+        match steps::axis_angle(DVec3::from_array(s.axis), s.angle_deg.to_radians()) {
+            Err(e) => widgets::error(ui, &e.to_string()),
+            Ok(aa) => axis_angle(ui, &aa, DVec3::from_array(s.vector), p),
+        }
+        notes_for(ui, notes, Topic::QuaternionMatrix);
+        let (q1n, q2n) = (s.q1.try_normalize(), s.q2.try_normalize());
+        if let (Ok(a), Ok(b)) = (q1n, q2n) {
+            let diff = a.composition_error(b);
+            ui.add(
+                egui::Label::new(format!(
+                    "M1·M2 ⇔ q1·q2: the largest difference between R(q1·q2) and R(q1)·R(q2) \
                      for the normalized q1, q2 above is {}",
-                        num(diff, 12)
-                    ))
-                    .wrap(),
-                );
-            }
-        },
-    );
+                    num(diff, 12)
+                ))
+                .wrap(),
+            );
+        }
+    });
 }
 
 fn axis_angle(ui: &mut Ui, aa: &steps::AxisAngle, v: DVec3, p: usize) {

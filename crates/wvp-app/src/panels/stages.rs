@@ -76,96 +76,90 @@ pub fn ui(
         row_colours.extend(std::iter::repeat_n(colour, n));
     }
     let mut clicked = None;
-    page::scroll(
-        ui,
-        egui::ScrollArea::horizontal().id_salt("stages_scroll"),
-        |ui| {
-            egui::Grid::new("stage_table")
-                .num_columns(2 + t.vertices.len())
-                .spacing([8.0, 2.0])
-                .min_col_width(value_width)
-                .with_row_color(move |row, _| row_colours.get(row).copied().flatten())
-                .show(ui, |ui| {
-                    ui.label(RichText::new("Stage").strong());
-                    ui.label("");
-                    for v in &t.vertices {
-                        ui.label(RichText::new(&v.name).strong());
-                    }
-                    ui.end_row();
-                    for st in &t.stages {
-                        let n = wvp_core::export::stage_len(st.key);
-                        let table = seed_table(st.key);
-                        let m = table.map(|k| marks(cmp, k, n, t.vertices.len()));
-                        for (c, comp) in COMPONENTS.iter().take(n).enumerate() {
-                            if c == 0 {
-                                let text = RichText::new(format!("{} · {}", st.step, st.name));
-                                let text = if st.key == selected_pixels {
-                                    text.strong().color(p.vertex)
-                                } else {
-                                    text
-                                };
-                                let r = ui
-                                    .allocate_ui(egui::vec2(label_width, 0.0), |ui| {
-                                        ui.set_width(label_width);
-                                        ui.add(
-                                            egui::Label::new(text)
-                                                .wrap()
-                                                .sense(egui::Sense::click()),
-                                        )
-                                    })
-                                    .inner
-                                    .on_hover_text(format!("{}\n{}", st.formula, st.convention));
-                                if r.clicked() {
-                                    clicked = Some(st.key);
-                                }
-                            } else {
-                                ui.label("");
-                            }
-                            ui.label(RichText::new(*comp).monospace().weak());
-                            for (vi, v) in t.vertices.iter().enumerate() {
-                                let mark = m
-                                    .as_ref()
-                                    .and_then(|m| m.get(c).and_then(|r| r.get(vi)))
-                                    .copied()
-                                    .unwrap_or_default();
-                                let text = components(v, st.key)
-                                    .and_then(|x| x.get(c).copied())
-                                    .map_or_else(|| "—".to_string(), |x| num(x, precision));
-                                value_cell(ui, &text, value_width, mark, st.key == selected_pixels);
-                            }
-                            ui.end_row();
-                        }
-                    }
-                    // The slide's last table: the closest integer pixel.
-                    let m = marks(cmp, "pixel_y_up_rounded", 2, t.vertices.len());
-                    for (c, comp) in ["x", "y"].iter().enumerate() {
+    page::scroll_horizontal(ui, "stages_scroll", |ui| {
+        egui::Grid::new("stage_table")
+            .num_columns(2 + t.vertices.len())
+            .spacing([8.0, 2.0])
+            .min_col_width(value_width)
+            .with_row_color(move |row, _| row_colours.get(row).copied().flatten())
+            .show(ui, |ui| {
+                ui.label(RichText::new("Stage").strong());
+                ui.label("");
+                for v in &t.vertices {
+                    ui.label(RichText::new(&v.name).strong());
+                }
+                ui.end_row();
+                for st in &t.stages {
+                    let n = wvp_core::export::stage_len(st.key);
+                    let table = seed_table(st.key);
+                    let m = table.map(|k| marks(cmp, k, n, t.vertices.len()));
+                    for (c, comp) in COMPONENTS.iter().take(n).enumerate() {
                         if c == 0 {
-                            ui.label(RichText::new("Step V · Closest pixel").strong());
+                            let text = RichText::new(format!("{} · {}", st.step, st.name));
+                            let text = if st.key == selected_pixels {
+                                text.strong().color(p.vertex)
+                            } else {
+                                text
+                            };
+                            let r = ui
+                                .allocate_ui(egui::vec2(label_width, 0.0), |ui| {
+                                    ui.set_width(label_width);
+                                    ui.add(
+                                        egui::Label::new(text).wrap().sense(egui::Sense::click()),
+                                    )
+                                })
+                                .inner
+                                .on_hover_text(format!("{}\n{}", st.formula, st.convention));
+                            if r.clicked() {
+                                clicked = Some(st.key);
+                            }
                         } else {
                             ui.label("");
                         }
                         ui.label(RichText::new(*comp).monospace().weak());
                         for (vi, v) in t.vertices.iter().enumerate() {
-                            let text = v
-                                .pixel_rounded(t.screen.pixel_y)
-                                .map_or_else(|| "—".to_string(), |q| q[c].to_string());
-                            let mark = m[c].get(vi).copied().unwrap_or_default();
-                            value_cell(ui, &text, value_width, mark, true);
+                            let mark = m
+                                .as_ref()
+                                .and_then(|m| m.get(c).and_then(|r| r.get(vi)))
+                                .copied()
+                                .unwrap_or_default();
+                            let text = components(v, st.key)
+                                .and_then(|x| x.get(c).copied())
+                                .map_or_else(|| "—".to_string(), |x| num(x, precision));
+                            value_cell(ui, &text, value_width, mark, st.key == selected_pixels);
                         }
                         ui.end_row();
                     }
-                    ui.label("Flags");
-                    ui.label("");
-                    for v in &t.vertices {
-                        ui.vertical(|ui| {
-                            ui.set_max_width(value_width.max(90.0));
-                            flags(ui, v);
-                        });
+                }
+                // The slide's last table: the closest integer pixel.
+                let m = marks(cmp, "pixel_y_up_rounded", 2, t.vertices.len());
+                for (c, comp) in ["x", "y"].iter().enumerate() {
+                    if c == 0 {
+                        ui.label(RichText::new("Step V · Closest pixel").strong());
+                    } else {
+                        ui.label("");
+                    }
+                    ui.label(RichText::new(*comp).monospace().weak());
+                    for (vi, v) in t.vertices.iter().enumerate() {
+                        let text = v
+                            .pixel_rounded(t.screen.pixel_y)
+                            .map_or_else(|| "—".to_string(), |q| q[c].to_string());
+                        let mark = m[c].get(vi).copied().unwrap_or_default();
+                        value_cell(ui, &text, value_width, mark, true);
                     }
                     ui.end_row();
-                });
-        },
-    );
+                }
+                ui.label("Flags");
+                ui.label("");
+                for v in &t.vertices {
+                    ui.vertical(|ui| {
+                        ui.set_max_width(value_width.max(90.0));
+                        flags(ui, v);
+                    });
+                }
+                ui.end_row();
+            });
+    });
     // The pixels of each vertex as a text the tests and screen readers can find.
     ui.horizontal_wrapped(|ui| {
         for v in &t.vertices {

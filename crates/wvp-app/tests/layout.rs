@@ -1,0 +1,243 @@
+//! The page at the sizes its users have, checked on egui's own layout (accessibility rects) in
+//! egui_kittest: laptops and monitors, a course page's 800 × 600 iframe, a phone, and 1280 × 800
+//! at 150 % and 200 % browser zoom (the same points as an 853 or 640 wide window). Screenshots of
+//! the same sizes in Chromium come from the browser test.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)] // a panic in a test is a failed assertion
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::{By, Queryable};
+use wvp_app::{ExplorerApp, Hooks, PageInput, StartOptions};
+
+struct Page {
+    harness: Harness<'static, ExplorerApp>,
+    input: Rc<RefCell<PageInput>>,
+    size: egui::Vec2,
+}
+
+fn open(width: f32, height: f32, ppp: f32, fragment: &str) -> Page {
+    let input = Rc::new(RefCell::new(PageInput::default()));
+    let shared = Rc::clone(&input);
+    let start = StartOptions {
+        query: String::new(),
+        fragment: fragment.into(),
+    };
+    let mut harness = Harness::builder()
+        .with_size(egui::Vec2::new(width, height))
+        .with_pixels_per_point(ppp)
+        .build_eframe(move |cc| {
+            let hooks = Hooks {
+                page_input: Some(Rc::clone(&shared)),
+                ..Hooks::default()
+            };
+            ExplorerApp::new(cc, hooks, &start)
+        });
+    harness.run();
+    Page {
+        harness,
+        input,
+        size: egui::Vec2::new(width, height),
+    }
+}
+
+/// The sizes of the issue, in points (CSS pixels at the page's zoom), with the device scale.
+const SIZES: [(&str, f32, f32, f32); 8] = [
+    ("1920x1080", 1920.0, 1080.0, 1.0),
+    ("1366x768", 1366.0, 768.0, 1.0),
+    ("1280x800", 1280.0, 800.0, 1.0),
+    ("1024x768", 1024.0, 768.0, 1.0),
+    ("1280x800 at 150 %", 853.0, 533.0, 1.5),
+    ("1280x800 at 200 %", 640.0, 400.0, 2.0),
+    ("800x600 iframe", 800.0, 600.0, 1.0),
+    ("390x844 phone", 390.0, 844.0, 1.0),
+];
+
+fn label_rect(h: &Harness<'_, ExplorerApp>, text: &str) -> Option<egui::Rect> {
+    h.query_all_by_label(text).next().map(|n| n.rect())
+}
+
+/// The right edge of the area the tables are shown in: the views' column when there is one.
+fn tables_right(p: &Page) -> f32 {
+    let h = &p.harness;
+    let table_left = label_rect(h, "Step I · World matrix").unwrap().left();
+    match label_rect(h, "Screen plot") {
+        Some(views) if views.left() > table_left + 50.0 => views.left(),
+        _ => p.size.x,
+    }
+}
+
+#[test]
+fn the_stage_table_shows_every_vertex_without_sideways_scrolling_where_it_fits() {
+    for (name, w, h, ppp) in SIZES {
+        let p = open(w, h, ppp, "");
+        let found: Vec<String> = p
+            .harness
+            .query_all_by_label_contains("Stage")
+            .map(|n| format!("{n:?}"))
+            .collect();
+        let stage = label_rect(&p.harness, "Stage").unwrap_or_else(|| panic!("{name}: {found:?}"));
+        // The innermost wheel zone holding the table is its own horizontal scroll area.
+        let input = p.input.borrow();
+        let zone = input
+            .zones
+            .iter()
+            .filter(|z| z.rect.contains(stage.center()))
+            .min_by(|a, b| a.rect.area().total_cmp(&b.rect.area()))
+            .unwrap_or_else(|| panic!("{name}: no zone holds {stage:?}: {:?}", input.zones));
+        let sideways = zone.room_before.x + zone.room_after.x;
+        if w >= 1024.0 {
+            assert!(
+                sideways < 0.5,
+                "{name}: the stage table needs {sideways} points of sideways scrolling"
+            );
+            let d = p
+                .harness
+                .query_all_by_label("D")
+                .map(|n| n.rect())
+                .find(|r| (r.center().y - stage.center().y).abs() < 4.0)
+                .unwrap();
+            assert!(d.right() <= tables_right(&p), "{name}: column D at {d:?}");
+        } else {
+            // On a phone the table may scroll sideways in its own area, never cut off.
+            assert!(zone.rect.width() > 0.0, "{name}");
+        }
+    }
+}
+
+#[test]
+fn every_matrix_is_whole_and_every_note_wraps() {
+    for (name, w, h, ppp) in SIZES {
+        let p = open(w, h, ppp, "");
+        let right = tables_right(&p) + 0.5;
+        let app = p.harness.state();
+        let t = app.trace().unwrap();
+        let mut checked = 0;
+        for m in t.matrices.all() {
+            for caption in p.harness.query_all_by_label(&m.formula) {
+                let r = caption.rect();
+                assert!(
+                    r.right() <= right && r.left() >= 0.0,
+                    "{name}: the block of {} is cut: {r:?}, area ends at {right}",
+                    m.symbol
+                );
+                checked += 1;
+            }
+        }
+        assert!(
+            checked >= 16,
+            "{name}: only {checked} matrix captions found"
+        );
+        let notes: Vec<egui::Rect> = p
+            .harness
+            .query_all_by_label_contains("Seed note ·")
+            .map(|n| n.rect())
+            .collect();
+        assert!(!notes.is_empty(), "{name}");
+        for r in notes {
+            assert!(
+                r.right() <= p.size.x + 0.5,
+                "{name}: a note title runs off: {r:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn no_label_is_narrower_than_one_word() {
+    for (name, w, h, ppp) in SIZES {
+        let p = open(w, h, ppp, "");
+        let ctx = p.harness.ctx.clone();
+        let font = egui::FontId::proportional(12.5);
+        let mut narrow = Vec::new();
+        for node in p.harness.query_all(By::new().role(Role::Label)) {
+            let Some(text) = node.value() else { continue };
+            let r = node.rect();
+            if r.width() <= 0.0 || r.right() < 0.0 || r.left() > p.size.x {
+                continue; // scrolled out of view
+            }
+            let longest = text
+                .split_whitespace()
+                .max_by_key(|s| s.chars().count())
+                .unwrap_or("");
+            let word = ctx.fonts_mut(|f| {
+                f.layout_no_wrap(longest.to_string(), font.clone(), egui::Color32::WHITE)
+                    .size()
+                    .x
+            });
+            // Letter-by-letter wrapping leaves a label far narrower than its longest word.
+            if r.width() < 0.7 * word.min(p.size.x * 0.9) {
+                narrow.push(format!(
+                    "“{text}” is {:.0} wide, its word “{longest}” {word:.0}",
+                    r.width()
+                ));
+            }
+        }
+        assert!(narrow.is_empty(), "{name}:\n{}", narrow.join("\n"));
+    }
+}
+
+#[test]
+fn a_phone_gets_one_column_with_the_views_reachable() {
+    let p = open(390.0, 844.0, 1.0, "");
+    let inputs = label_rect(&p.harness, "Inputs").unwrap();
+    let plot = label_rect(&p.harness, "Screen plot").unwrap();
+    let tables = label_rect(&p.harness, "Step I · World matrix").unwrap();
+    assert!(
+        inputs.top() < plot.top() && plot.top() < tables.top(),
+        "inputs, views, tables"
+    );
+    assert!((inputs.left() - plot.left()).abs() < 40.0, "one column");
+}
+
+#[test]
+fn the_text_size_control_and_the_scale_parameter_zoom_the_page() {
+    let mut p = open(1280.0, 800.0, 1.0, "scale=1.5");
+    assert!((p.harness.ctx.zoom_factor() - 1.5).abs() < 1e-4);
+    p.harness.get_by_label("A+").click();
+    p.harness.run();
+    let app = p.harness.state();
+    assert!((app.state.display.scale - 1.6).abs() < 1e-4);
+    assert!(
+        app.state_fragment().contains("scale=1.6"),
+        "{}",
+        app.state_fragment()
+    );
+    assert!((p.harness.ctx.zoom_factor() - 1.6).abs() < 1e-4);
+}
+
+#[test]
+fn the_theme_follows_the_link_and_the_toggle() {
+    let mut p = open(1280.0, 800.0, 1.0, "theme=light");
+    assert_eq!(p.harness.ctx.theme(), egui::Theme::Light);
+    assert_eq!(
+        p.harness.ctx.global_style().visuals.panel_fill,
+        wvp_app::theme::LIGHT.panel
+    );
+    p.harness.get_by_label("Theme: light").click();
+    p.harness.run();
+    p.harness.get_by_label("Dark").click();
+    p.harness.run();
+    assert_eq!(p.harness.ctx.theme(), egui::Theme::Dark);
+    assert_eq!(
+        p.harness.ctx.global_style().visuals.panel_fill,
+        wvp_app::theme::DARK.panel
+    );
+    assert!(p.harness.state().state_fragment().contains("theme=dark"));
+}
+
+#[test]
+#[ignore = "for looking at"]
+fn tall_page_picture() {
+    let mut p = open(1280.0, 2600.0, 1.0, "");
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    p.harness
+        .render()
+        .unwrap()
+        .save(dir.join("tall-1280.png"))
+        .unwrap();
+    println!("{:?}", p.input.borrow().zones);
+}
