@@ -37,6 +37,7 @@ pub mod quaternion;
 pub mod scene;
 pub mod seed;
 pub mod transform;
+pub mod views;
 
 pub use error::{MathError, SceneError};
 pub use euler::EulerAngles;

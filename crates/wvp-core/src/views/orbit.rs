@@ -1,0 +1,186 @@
+//! The observer's own camera: it circles a target, looks at it, and never turns upside down.
+//!
+//! The eye sits at `target + distance · (cos φ · sin θ, sin φ, cos φ · cos θ)` for yaw θ and
+//! pitch φ: yaw 0, pitch 0 looks from +z towards −z; positive pitch looks from above. The matrix
+//! it produces is for wgpu (NDC z ∈ [0, 1], y up), built with the core's own
+//! [`crate::camera::look_at`] and [`crate::projection::perspective`].
+
+use glam::{DMat4, DVec2, DVec3};
+
+use super::screen::{Ray, ScreenPoint, pixel_ray, project_to_pixels};
+use super::{Bounds, ViewError, finite, finite_vec};
+use crate::camera::look_at;
+use crate::projection::{DepthRange, perspective};
+
+/// Pitch stays within ±89°: at ±90° the view direction would be parallel to up.
+pub const PITCH_LIMIT: f64 = 89.0 * std::f64::consts::PI / 180.0;
+/// Radians of orbit per pixel of drag.
+pub const RADIANS_PER_PIXEL: f64 = 0.008;
+/// The near plane at this fraction of the distance, the far plane at its inverse times the
+/// distance: everything within 100 distances of the target shows.
+pub const NEAR_FRACTION: f64 = 0.01;
+
+/// An orbiting camera.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OrbitCamera {
+    /// The point looked at, world space.
+    pub target: DVec3,
+    /// Rotation about world y, radians (0: the eye on +z of the target).
+    pub yaw: f64,
+    /// Elevation, radians, within ±[`PITCH_LIMIT`] (positive: from above).
+    pub pitch: f64,
+    /// From the target to the eye, world units, within `[min_distance, max_distance]`.
+    pub distance: f64,
+    /// Vertical field of view, radians.
+    pub fov_y: f64,
+    /// The closest zoom.
+    pub min_distance: f64,
+    /// The farthest zoom.
+    pub max_distance: f64,
+}
+
+impl Default for OrbitCamera {
+    /// A three-quarter view from above (yaw 35°, pitch 25°) of the origin from 10 units, 45° field
+    /// of view.
+    fn default() -> Self {
+        Self {
+            target: DVec3::ZERO,
+            yaw: 35f64.to_radians(),
+            pitch: 25f64.to_radians(),
+            distance: 10.0,
+            fov_y: 45f64.to_radians(),
+            min_distance: 0.05,
+            max_distance: 1e4,
+        }
+    }
+}
+
+impl OrbitCamera {
+    /// The eye, world space.
+    #[must_use]
+    pub fn eye(&self) -> DVec3 {
+        let (sy, cy) = self.yaw.sin_cos();
+        let (sp, cp) = self.pitch.sin_cos();
+        self.target + DVec3::new(cp * sy, sp, cp * cy) * self.distance
+    }
+
+    /// The near and far distances of its projection.
+    #[must_use]
+    pub fn near_far(&self) -> (f64, f64) {
+        (
+            self.distance * NEAR_FRACTION,
+            self.distance / NEAR_FRACTION,
+        )
+    }
+
+    /// M_V of the observer: look-at from the eye to the target with world y up.
+    ///
+    /// # Errors
+    /// [`ViewError::NonFinite`] for a non-finite state, [`ViewError::Math`] if look-at fails
+    /// (a zero distance).
+    pub fn view_from_world(&self) -> Result<DMat4, ViewError> {
+        finite_vec("the orbit target", self.target)?;
+        finite("the orbit yaw", self.yaw)?;
+        finite("the orbit pitch", self.pitch)?;
+        finite("the orbit distance", self.distance)?;
+        let pitch = self.pitch.clamp(-PITCH_LIMIT, PITCH_LIMIT);
+        let eye = Self { pitch, ..*self }.eye();
+        Ok(look_at(eye, self.target, DVec3::Y)?.view_from_world)
+    }
+
+    /// wgpu's `clip_from_world` for a viewport of `aspect` = width / height: a perspective with
+    /// NDC z ∈ [0, 1] times [`Self::view_from_world`]. Feed it (as f32) to wvp-render.
+    ///
+    /// # Errors
+    /// As [`Self::view_from_world`], and [`ViewError::Math`] for a bad aspect or field of view.
+    pub fn clip_from_world(&self, aspect: f64) -> Result<DMat4, ViewError> {
+        let (near, far) = self.near_far();
+        let proj = perspective(self.fov_y, aspect, near, far, DepthRange::ZeroToOne)?;
+        Ok(proj * self.view_from_world()?)
+    }
+
+    /// The same for a viewport of `size` pixels.
+    ///
+    /// # Errors
+    /// As [`Self::clip_from_world`], and [`ViewError::EmptyViewport`].
+    pub fn clip_from_world_for(&self, size: [u32; 2]) -> Result<DMat4, ViewError> {
+        if size[0] == 0 || size[1] == 0 {
+            return Err(ViewError::EmptyViewport {
+                width: size[0],
+                height: size[1],
+            });
+        }
+        self.clip_from_world(f64::from(size[0]) / f64::from(size[1]))
+    }
+
+    /// Where `p` lands in a viewport of `size` pixels (see [`super::screen`]).
+    ///
+    /// # Errors
+    /// As [`project_to_pixels`] and [`Self::clip_from_world_for`].
+    pub fn project(&self, p: DVec3, size: [u32; 2]) -> Result<ScreenPoint, ViewError> {
+        project_to_pixels(self.clip_from_world_for(size)?, p, size)
+    }
+
+    /// The ray through pixel position `px` of a viewport of `size` pixels.
+    ///
+    /// # Errors
+    /// As [`pixel_ray`] and [`Self::clip_from_world_for`].
+    pub fn ray(&self, px: DVec2, size: [u32; 2]) -> Result<Ray, ViewError> {
+        pixel_ray(self.clip_from_world_for(size)?, px, size)
+    }
+
+    /// Turns the camera by `d_yaw`, `d_pitch` radians; pitch stops at ±[`PITCH_LIMIT`] rather
+    /// than flipping over, yaw wraps. Non-finite steps are ignored.
+    pub fn orbit(&mut self, d_yaw: f64, d_pitch: f64) {
+        if d_yaw.is_finite() {
+            self.yaw = crate::euler::wrap_angle(self.yaw + d_yaw);
+        }
+        if d_pitch.is_finite() {
+            self.pitch = (self.pitch + d_pitch).clamp(-PITCH_LIMIT, PITCH_LIMIT);
+        }
+    }
+
+    /// A mouse drag of (dx, dy) pixels (y down): dragging right turns the scene to the right,
+    /// dragging down tips it towards the viewer (the eye rises).
+    pub fn drag(&mut self, dx_px: f64, dy_px: f64) {
+        self.orbit(-dx_px * RADIANS_PER_PIXEL, dy_px * RADIANS_PER_PIXEL);
+    }
+
+    /// Multiplies the distance by `factor` (< 1 zooms in), within the zoom limits. A factor
+    /// that is not finite and positive is ignored.
+    pub fn zoom(&mut self, factor: f64) {
+        if factor.is_finite() && factor > 0.0 {
+            self.distance = (self.distance * factor).clamp(self.min_distance, self.max_distance);
+        }
+    }
+
+    /// This camera's direction and field of view, aimed at the centre of `bounds` from just far
+    /// enough that the sphere around them fits the narrower of the two fields of view of a
+    /// viewport of `aspect`; the zoom limits become 1/20 and 20 times that distance. This is
+    /// "reset view".
+    ///
+    /// A non-finite or empty box, or a bad aspect, leaves the camera as it is.
+    #[must_use]
+    pub fn fitted(&self, bounds: Bounds, aspect: f64) -> Self {
+        let radius = bounds.radius();
+        let centre = bounds.centre();
+        if !(radius.is_finite() && centre.is_finite() && aspect.is_finite() && aspect > 0.0) {
+            return *self;
+        }
+        let radius = radius.max(1e-6);
+        let half_y = self.fov_y / 2.0;
+        let half_x = (aspect * half_y.tan()).atan();
+        // 5% margin, so that the outermost lines do not touch the border.
+        let distance = 1.05 * radius / half_y.min(half_x).sin();
+        if !(distance.is_finite() && distance > 0.0) {
+            return *self;
+        }
+        Self {
+            target: centre,
+            distance,
+            min_distance: distance / 20.0,
+            max_distance: distance * 20.0,
+            ..*self
+        }
+    }
+}
