@@ -220,6 +220,15 @@ fn the_grid_covers_the_scene_on_round_steps() {
         assert!(p.x.abs() <= s.grid_half && p.z.abs() <= s.grid_half, "{p} vs {}", s.grid_half);
     }
     assert!(grid.points.iter().all(|p| p.x.abs() <= s.grid_half + 1e-9));
+    // No grid segment runs along the positive x or z axis where the world axes are drawn.
+    for [a, b] in grid.segments() {
+        let on_x = a.z == 0.0 && b.z == 0.0;
+        let on_z = a.x == 0.0 && b.x == 0.0;
+        let (lo, hi) = if on_x { (a.x.min(b.x), a.x.max(b.x)) } else { (a.z.min(b.z), a.z.max(b.z)) };
+        if on_x || on_z {
+            assert!(hi <= 0.0 || lo >= s.world_axis - 1e-12, "grid segment {a}–{b} on an axis");
+        }
+    }
 }
 
 #[test]

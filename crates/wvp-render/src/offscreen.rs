@@ -1,4 +1,5 @@
-//! Rendering a [`WireframeFrame`] into memory, without a window: for tests and for the CLI.
+//! Rendering a [`WireframeFrame`] or a [`DrawList`] into memory, without a window: for tests,
+//! benches and the CLI.
 //!
 //! Any adapter will do, software ones included (Mesa's lavapipe through Vulkan, llvmpipe through
 //! EGL); `WGPU_BACKEND` (e.g. `vulkan`, `gl`) picks the backend, all of them if unset. The device
@@ -10,7 +11,10 @@
 
 use std::sync::mpsc;
 
-use crate::{RenderTarget, WireframeFrame, WireframeRenderer};
+use crate::{
+    DrawList, RenderTarget, SceneRenderer, TargetFormat, ViewTarget, WireframeFrame,
+    WireframeRenderer,
+};
 
 /// The colour format of the offscreen target: bytes come back as RGBA, no sRGB conversion.
 const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
@@ -130,7 +134,218 @@ pub fn render_offscreen(
     frame: &WireframeFrame,
     clear: [f32; 4],
 ) -> Result<RgbaImage, RenderError> {
-    pollster::block_on(render_offscreen_async(width, height, frame, clear))
+    pollster::block_on(async {
+        let gpu = Headless::new_async().await?;
+        gpu.check_size(width, height)?;
+        let scope = gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let size = wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        };
+        let color = create_texture(
+            &gpu.device,
+            size,
+            COLOR_FORMAT,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        );
+        let depth = create_texture(
+            &gpu.device,
+            size,
+            DEPTH_FORMAT,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        );
+        let color_view = color.create_view(&wgpu::TextureViewDescriptor::default());
+        let depth_view = depth.create_view(&wgpu::TextureViewDescriptor::default());
+
+        let mut renderer = WireframeRenderer::new(&gpu.device, COLOR_FORMAT, Some(DEPTH_FORMAT));
+        let _ = renderer.render(
+            &gpu.device,
+            &gpu.queue,
+            frame,
+            &RenderTarget {
+                color: &color_view,
+                depth: Some(&depth_view),
+                clear,
+            },
+        );
+        if let Some(error) = scope.pop().await {
+            return Err(error.into());
+        }
+        gpu.read_back_async(&color).await
+    })
+}
+
+/// Renders a [`DrawList`] into a `width` x `height` [`ViewTarget`] of
+/// [`TargetFormat::texture`]`(sample_count)` (lowered to what the adapter supports), cleared to
+/// `clear`, through [`SceneRenderer::render`]: the path an app takes to show a view as a
+/// texture.
+///
+/// # Errors
+///
+/// As [`render_offscreen`].
+pub fn render_scene_offscreen(
+    width: u32,
+    height: u32,
+    list: &DrawList,
+    clear: [f32; 4],
+    sample_count: u32,
+) -> Result<RgbaImage, RenderError> {
+    let gpu = Headless::new()?;
+    let format = TargetFormat::texture(sample_count).supported(&gpu.adapter);
+    let mut renderer = SceneRenderer::new(&gpu.device, format);
+    gpu.render_scene(&mut renderer, [width, height], list, clear)
+}
+
+/// A device of its own on the adapter the environment offers, for rendering several images
+/// (benches, tests) without creating a device for each.
+pub struct Headless {
+    /// Kept alive as long as the device, as wgpu's examples do.
+    _instance: wgpu::Instance,
+    /// The adapter.
+    pub adapter: wgpu::Adapter,
+    /// A device with WebGL2's limits (except the texture size).
+    pub device: wgpu::Device,
+    /// Its queue.
+    pub queue: wgpu::Queue,
+}
+
+impl Headless {
+    /// Requests the adapter and a device with `wgpu::Limits::downlevel_webgl2_defaults()`.
+    ///
+    /// # Errors
+    ///
+    /// [`RenderError::NoAdapter`], [`RenderError::UnknownBackend`], [`RenderError::RequestDevice`].
+    pub fn new() -> Result<Self, RenderError> {
+        pollster::block_on(Self::new_async())
+    }
+
+    async fn new_async() -> Result<Self, RenderError> {
+        let (instance, adapter) = request_adapter().await?;
+        let (device, queue) = adapter
+            .request_device(&wgpu::DeviceDescriptor {
+                label: Some("wvp-render offscreen"),
+                required_features: wgpu::Features::empty(),
+                // WebGL2's limits, except the texture size, which is the image's to choose.
+                required_limits: wgpu::Limits::downlevel_webgl2_defaults()
+                    .using_resolution(adapter.limits()),
+                ..wgpu::DeviceDescriptor::default()
+            })
+            .await?;
+        Ok(Self {
+            _instance: instance,
+            adapter,
+            device,
+            queue,
+        })
+    }
+
+    fn check_size(&self, width: u32, height: u32) -> Result<(), RenderError> {
+        let max = self.device.limits().max_texture_dimension_2d;
+        if !(1..=max).contains(&width) || !(1..=max).contains(&height) {
+            return Err(RenderError::InvalidSize { width, height, max });
+        }
+        Ok(())
+    }
+
+    /// Renders `list` with `renderer` into a new [`ViewTarget`] of the renderer's format and
+    /// `size`, and reads it back.
+    ///
+    /// # Errors
+    ///
+    /// [`RenderError::InvalidSize`], [`RenderError::Gpu`] for a validation error, and the
+    /// read-back's errors.
+    pub fn render_scene(
+        &self,
+        renderer: &mut SceneRenderer,
+        size: [u32; 2],
+        list: &DrawList,
+        clear: [f32; 4],
+    ) -> Result<RgbaImage, RenderError> {
+        self.check_size(size[0], size[1])?;
+        pollster::block_on(async {
+            // Without a scope a validation error would panic inside wgpu instead of becoming an
+            // Err.
+            let scope = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+            let target = ViewTarget::new(&self.device, renderer.pipelines().format(), size);
+            let _ = renderer.render(&self.device, &self.queue, list, &target, clear);
+            if let Some(error) = scope.pop().await {
+                return Err(error.into());
+            }
+            self.read_back_async(target.color_texture()).await
+        })
+    }
+
+    /// Copies an `Rgba8Unorm` texture (with `COPY_SRC`) into memory.
+    ///
+    /// # Errors
+    ///
+    /// [`RenderError::Gpu`], [`RenderError::Poll`], [`RenderError::Map`],
+    /// [`RenderError::MapRange`], [`RenderError::MapCallbackDropped`].
+    pub fn read_back(&self, texture: &wgpu::Texture) -> Result<RgbaImage, RenderError> {
+        pollster::block_on(self.read_back_async(texture))
+    }
+
+    async fn read_back_async(&self, texture: &wgpu::Texture) -> Result<RgbaImage, RenderError> {
+        let device = &self.device;
+        let (width, height) = (texture.width(), texture.height());
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        // Buffer rows must be 256-byte aligned; the padding is dropped when unpacking.
+        let row_bytes = width * BYTES_PER_PIXEL;
+        let padded_row_bytes = row_bytes.next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
+        let readback = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("wvp-render readback"),
+            size: u64::from(padded_row_bytes) * u64::from(height),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("wvp-render readback"),
+        });
+        encoder.copy_texture_to_buffer(
+            texture.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &readback,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded_row_bytes),
+                    rows_per_image: Some(height),
+                },
+            },
+            texture.size(),
+        );
+        self.queue.submit([encoder.finish()]);
+        if let Some(error) = scope.pop().await {
+            return Err(error.into());
+        }
+
+        let (sender, receiver) = mpsc::channel();
+        readback.map_async(wgpu::MapMode::Read, .., move |result| {
+            // The receiver outlives the poll below; a failed send only means it gave up.
+            let _ = sender.send(result);
+        });
+        device.poll(wgpu::PollType::wait_indefinitely())?;
+        receiver
+            .recv()
+            .map_err(|_| RenderError::MapCallbackDropped)??;
+
+        let pixels = {
+            let mapped = readback.get_mapped_range(..)?;
+            mapped
+                .chunks_exact(padded_row_bytes as usize)
+                .flat_map(|row| &row[..row_bytes as usize])
+                .copied()
+                .collect()
+        };
+        readback.unmap();
+
+        Ok(RgbaImage {
+            width,
+            height,
+            pixels,
+            adapter: self.adapter.get_info(),
+        })
+    }
 }
 
 /// What [`render_offscreen`] would draw with: the adapter the environment offers.
@@ -170,121 +385,6 @@ async fn request_adapter() -> Result<(wgpu::Instance, wgpu::Adapter), RenderErro
         .await
         .map_err(|source| RenderError::NoAdapter { backends, source })?;
     Ok((instance, adapter))
-}
-
-async fn render_offscreen_async(
-    width: u32,
-    height: u32,
-    frame: &WireframeFrame,
-    clear: [f32; 4],
-) -> Result<RgbaImage, RenderError> {
-    let (_instance, adapter) = request_adapter().await?;
-
-    let max = adapter.limits().max_texture_dimension_2d;
-    if !(1..=max).contains(&width) || !(1..=max).contains(&height) {
-        return Err(RenderError::InvalidSize { width, height, max });
-    }
-
-    let (device, queue) = adapter
-        .request_device(&wgpu::DeviceDescriptor {
-            label: Some("wvp-render offscreen"),
-            required_features: wgpu::Features::empty(),
-            // WebGL2's limits, except the texture size, which is the image's to choose.
-            required_limits: wgpu::Limits::downlevel_webgl2_defaults()
-                .using_resolution(adapter.limits()),
-            ..wgpu::DeviceDescriptor::default()
-        })
-        .await?;
-
-    // Without a scope a validation error would panic inside wgpu instead of becoming an Err.
-    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-    let size = wgpu::Extent3d {
-        width,
-        height,
-        depth_or_array_layers: 1,
-    };
-    let color = create_texture(
-        &device,
-        size,
-        COLOR_FORMAT,
-        wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-    );
-    let depth = create_texture(
-        &device,
-        size,
-        DEPTH_FORMAT,
-        wgpu::TextureUsages::RENDER_ATTACHMENT,
-    );
-    let color_view = color.create_view(&wgpu::TextureViewDescriptor::default());
-    let depth_view = depth.create_view(&wgpu::TextureViewDescriptor::default());
-
-    let mut renderer = WireframeRenderer::new(&device, COLOR_FORMAT, Some(DEPTH_FORMAT));
-    let _ = renderer.render(
-        &device,
-        &queue,
-        frame,
-        &RenderTarget {
-            color: &color_view,
-            depth: Some(&depth_view),
-            clear,
-        },
-    );
-
-    // Buffer rows must be 256-byte aligned; the padding is dropped when unpacking.
-    let row_bytes = width * BYTES_PER_PIXEL;
-    let padded_row_bytes = row_bytes.next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
-    let readback = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("wvp-render readback"),
-        size: u64::from(padded_row_bytes) * u64::from(height),
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-        mapped_at_creation: false,
-    });
-    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-        label: Some("wvp-render readback"),
-    });
-    encoder.copy_texture_to_buffer(
-        color.as_image_copy(),
-        wgpu::TexelCopyBufferInfo {
-            buffer: &readback,
-            layout: wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(padded_row_bytes),
-                rows_per_image: Some(height),
-            },
-        },
-        size,
-    );
-    queue.submit([encoder.finish()]);
-    if let Some(error) = scope.pop().await {
-        return Err(error.into());
-    }
-
-    let (sender, receiver) = mpsc::channel();
-    readback.map_async(wgpu::MapMode::Read, .., move |result| {
-        // The receiver outlives the poll below; a failed send only means it gave up.
-        let _ = sender.send(result);
-    });
-    device.poll(wgpu::PollType::wait_indefinitely())?;
-    receiver
-        .recv()
-        .map_err(|_| RenderError::MapCallbackDropped)??;
-
-    let pixels = {
-        let mapped = readback.get_mapped_range(..)?;
-        mapped
-            .chunks_exact(padded_row_bytes as usize)
-            .flat_map(|row| &row[..row_bytes as usize])
-            .copied()
-            .collect()
-    };
-    readback.unmap();
-
-    Ok(RgbaImage {
-        width,
-        height,
-        pixels,
-        adapter: adapter.get_info(),
-    })
 }
 
 fn create_texture(

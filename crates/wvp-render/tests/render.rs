@@ -10,8 +10,14 @@ mod clipping;
 #[cfg(not(target_arch = "wasm32"))]
 #[path = "render/common.rs"]
 mod common;
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "render/scene.rs"]
+mod scene;
 #[path = "render/shader.rs"]
 mod shader;
 #[cfg(not(target_arch = "wasm32"))]
 #[path = "render/starship.rs"]
 mod starship;
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "render/support.rs"]
+mod support;

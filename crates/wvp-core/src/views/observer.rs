@@ -111,7 +111,8 @@ pub struct Sizes {
     pub world_axis: f64,
     /// Length of the ship's axes, in object units (scaled by M_W with the ship).
     pub ship_axis: f64,
-    /// Depth of the camera's body, and length of its axes.
+    /// Depth of the camera's body (at most 0.6 of the near distance, so it stays inside the
+    /// view volume's tip), and half the length of its axes.
     pub camera: f64,
 }
 
@@ -137,7 +138,7 @@ pub struct ObserverScene {
 /// Lines on each side of the origin for the grid, at most.
 const GRID_LINES_PER_SIDE: f64 = 8.0;
 
-fn sizes(extent: Bounds, ship_object_size: f64) -> Sizes {
+fn sizes(extent: Bounds, ship_object_size: f64, near_distance: f64) -> Sizes {
     let reach = [extent.min, extent.max]
         .iter()
         .flat_map(|p| [p.x.abs(), p.z.abs()])
@@ -149,22 +150,42 @@ fn sizes(extent: Bounds, ship_object_size: f64) -> Sizes {
         grid_half,
         world_axis: 2.0 * grid_step,
         ship_axis: 1.5 * ship_object_size,
-        camera: 0.5 * grid_step,
+        camera: if near_distance > 0.0 {
+            (0.5 * grid_step).min(0.6 * near_distance)
+        } else {
+            0.5 * grid_step
+        },
     }
 }
 
+/// The grid's lines; the lines through the origin leave out the stretch the world x and z axes
+/// cover, so that no grey line lies on top of a coloured axis.
 fn grid(sizes: &Sizes) -> Vec<DVec3> {
     let h = sizes.grid_half;
     let n = (h / sizes.grid_step).round() as i64;
+    let axis = sizes.world_axis.min(h);
     let mut lines = Vec::new();
     for i in -n..=n {
         let c = i as f64 * sizes.grid_step;
-        lines.extend([
-            DVec3::new(c, 0.0, -h),
-            DVec3::new(c, 0.0, h),
-            DVec3::new(-h, 0.0, c),
-            DVec3::new(h, 0.0, c),
-        ]);
+        if i == 0 {
+            lines.extend([
+                DVec3::new(0.0, 0.0, -h),
+                DVec3::ZERO,
+                DVec3::new(0.0, 0.0, axis),
+                DVec3::new(0.0, 0.0, h),
+                DVec3::new(-h, 0.0, 0.0),
+                DVec3::ZERO,
+                DVec3::new(axis, 0.0, 0.0),
+                DVec3::new(h, 0.0, 0.0),
+            ]);
+        } else {
+            lines.extend([
+                DVec3::new(c, 0.0, -h),
+                DVec3::new(c, 0.0, h),
+                DVec3::new(-h, 0.0, c),
+                DVec3::new(h, 0.0, c),
+            ]);
+        }
     }
     lines
 }
@@ -236,7 +257,12 @@ pub fn observer(trace: &Trace) -> Result<ObserverScene, ViewError> {
         .map(|v| v.object.length())
         .filter(|l| l.is_finite())
         .fold(0.0_f64, f64::max);
-    let sizes = sizes(extent, if ship_size > 0.0 { ship_size } else { 1.0 });
+    let near_centre = volume.corners[..4].iter().copied().sum::<DVec3>() / 4.0;
+    let sizes = sizes(
+        extent,
+        if ship_size > 0.0 { ship_size } else { 1.0 },
+        (near_centre - eye).length(),
+    );
 
     let mut figure = Figure::default();
     figure.push(Primitive::lines(Role::Grid, grid(&sizes)));

@@ -1,0 +1,493 @@
+//! The scene renderer draws what the core computed where the core projects it: for each view
+//! (observer, NDC cube at the last stop of the journey, gimbal rings, quaternion arc), points the
+//! core computed land within 1 px of the core's own projection, and nothing is drawn away from
+//! the geometry. Plus the renderer's own guarantees: widths in pixels, near-plane clipping of
+//! thick lines, the depth test, translucency, multisampling, degenerate input.
+
+use wvp_core::glam::{DMat4, DQuat, DVec2, DVec3};
+use wvp_core::projection::DepthRange;
+use wvp_core::views::arcs::axis_angle;
+use wvp_core::views::gimbal::gimbal;
+use wvp_core::views::morph::Journey;
+use wvp_core::views::observer::{ndc_cube, observer};
+use wvp_core::views::orbit::OrbitCamera;
+use wvp_core::views::screen::project_to_pixels;
+use wvp_core::views::{Axis, EulerOrder, Kind, Primitive, Role, VertexFlag};
+use wvp_core::{EulerAngles, Quaternion, Scene, trace};
+use wvp_render::{DrawList, Headless, Style, TargetFormat, ViewTarget};
+
+use crate::support::{
+    CLEAR_RGBA, Mask, assert_clear_elsewhere, centroid, color_near, color_within_1px,
+    distance_to_segment, list_of, pixel_at, render, same,
+};
+
+const SIZE: [u32; 2] = [640, 480];
+
+const FRUSTUM: [u8; 4] = [255, 170, 0, 255];
+const AXES: [[u8; 4]; 3] = [[230, 40, 40, 255], [40, 200, 40, 255], [60, 90, 255, 255]];
+const SHIP: [u8; 4] = [255, 255, 255, 255];
+const VERTEX: [u8; 4] = [0, 220, 220, 255];
+const MUTED: [u8; 4] = [100, 100, 110, 255];
+const FACE: [u8; 4] = [0, 40, 80, 80];
+
+fn style(color: [u8; 4], size_px: f32) -> Option<Style> {
+    Some(Style { color, size_px })
+}
+
+/// The app's theme in miniature: each role its colour and width.
+fn observer_style(p: &Primitive) -> Option<Style> {
+    match p.role {
+        Role::FrustumEdges(_) => style(FRUSTUM, 3.0),
+        Role::WorldAxis(a) => style(AXES[a.index()], 3.0),
+        Role::ShipEdge => style(SHIP, 2.0),
+        Role::Vertex { .. } => style(VERTEX, 7.0),
+        Role::FrustumFace(_) => None,
+        _ => style(MUTED, 1.0),
+    }
+}
+
+fn project(m: DMat4, p: DVec3) -> DVec2 {
+    project_to_pixels(m, p, SIZE)
+        .unwrap_or_else(|e| panic!("{p}: {e}"))
+        .px
+}
+
+fn observer_setup() -> (wvp_core::Trace, wvp_core::views::observer::ObserverScene, DMat4) {
+    let t = trace(&Scene::starship()).unwrap_or_else(|e| panic!("{e}"));
+    let obs = observer(&t).unwrap_or_else(|e| panic!("{e}"));
+    let aspect = f64::from(SIZE[0]) / f64::from(SIZE[1]);
+    let cam = OrbitCamera::default().fitted(obs.extent, aspect);
+    let m = cam.clip_from_world_for(SIZE).unwrap_or_else(|e| panic!("{e}"));
+    (t, obs, m)
+}
+
+/// The whole scene, then the ship close up (the view volume then reaches past the observer's
+/// near plane and its edges are clipped there). `tolerance` per channel: with multisampling an
+/// edge pixel blends the samples of two lines.
+fn check_observer(sample_count: u32, tolerance: u8, name: &str) {
+    let (t, obs, m) = observer_setup();
+    let list = list_of(&obs.figure, m, observer_style);
+    let image = render(&list, SIZE, sample_count, &format!("{name}.png"));
+    for (i, c) in obs.volume.corners.iter().enumerate() {
+        let p = project(m, *c);
+        assert!(color_near(&image, p, FRUSTUM, tolerance), "frustum corner {i} at {p}");
+    }
+    for axis in Axis::ALL {
+        let tip = axis.unit() * obs.sizes.world_axis;
+        let p = project(m, tip);
+        assert!(color_near(&image, p, AXES[axis.index()], tolerance), "{axis:?} tip at {p}");
+    }
+    assert_clear_elsewhere(&image, &list, m, 1.5, name);
+
+    let ship = obs
+        .figure
+        .bounds_where(|r| r == Role::ShipEdge)
+        .unwrap_or_else(|| panic!("no ship"));
+    let m = OrbitCamera::default()
+        .fitted(ship, 640.0 / 480.0)
+        .clip_from_world_for(SIZE)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let list = list_of(&obs.figure, m, observer_style);
+    let image = render(&list, SIZE, sample_count, &format!("{name}_ship.png"));
+    for v in &t.vertices {
+        let p = project(m, v.world.truncate());
+        let (c, n) = centroid(&image, p, 6, VERTEX);
+        assert!(n >= 20, "{}'s marker has {n} pixels", v.name);
+        assert!((c - p).length() <= 1.0, "{}'s marker centred at {c}, core says {p}", v.name);
+    }
+    for &[a, b] in &t.edges {
+        let (pa, pb) = (project(m, t.vertices[a].world.truncate()), project(m, t.vertices[b].world.truncate()));
+        for k in 1..8 {
+            let p = pa + (pb - pa) * (f64::from(k) / 8.0);
+            assert!(color_near(&image, p, SHIP, tolerance), "edge {a}{b} at {p}");
+        }
+    }
+    assert_clear_elsewhere(&image, &list, m, 1.5, &format!("{name} (ship)"));
+}
+
+#[test]
+fn observer_view_lands_where_the_core_projects_it() {
+    check_observer(1, 1, "scene_observer");
+}
+
+#[test]
+fn observer_view_with_multisampling_lands_there_too() {
+    check_observer(4, 24, "scene_observer_msaa");
+}
+
+#[test]
+fn observer_view_faces_fill_the_projected_view_volume() {
+    let (_, obs, m) = observer_setup();
+    let list = list_of(&obs.figure, m, |p| match p.role {
+        Role::FrustumFace(_) => style(FACE, 0.0),
+        _ => None,
+    });
+    assert_eq!(list.triangles.len(), 36);
+    let image = render(&list, SIZE, 1, "scene_faces.png");
+    // Inside the silhouette of a convex volume seen from outside, two faces (front and back)
+    // cover each pixel; neither writes depth, so both blend over the clear colour.
+    let over = |dst: [u8; 4]| {
+        std::array::from_fn(|i| {
+            let a = f64::from(FACE[3]) / 255.0;
+            (f64::from(FACE[i]) + f64::from(dst[i]) * (1.0 - a)).round() as u8
+        })
+    };
+    let twice: [u8; 4] = over(over(CLEAR_RGBA));
+    let centre: DVec3 = obs.volume.corners.iter().copied().sum::<DVec3>() / 8.0;
+    let p = project(m, centre);
+    let got = pixel_at(&image, p).unwrap_or_else(|| panic!("{p} off the image"));
+    assert!(same(got, twice, 2), "inside the volume: {got:?}, expected {twice:?}");
+    assert_clear_elsewhere(&image, &list, m, 1.5, "faces");
+}
+
+#[test]
+fn the_ndc_cube_at_the_last_stop_lands_where_the_core_projects_it() {
+    for depth in [DepthRange::NegativeOneToOne, DepthRange::ZeroToOne] {
+        let mut scene = Scene::starship();
+        scene.camera.depth = depth;
+        let t = trace(&scene).unwrap_or_else(|e| panic!("{e}"));
+        let obs = observer(&t).unwrap_or_else(|e| panic!("{e}"));
+        let ndc = Journey::new(&t)
+            .figure(&obs.figure, 4.0)
+            .unwrap_or_else(|e| panic!("{e}"));
+        let cube = ndc
+            .bounds_where(|r| matches!(r, Role::FrustumEdges(_)))
+            .unwrap_or_else(|| panic!("no cube"));
+        let cam = OrbitCamera::default().fitted(cube, 640.0 / 480.0);
+        let m = cam.clip_from_world_for(SIZE).unwrap_or_else(|e| panic!("{e}"));
+        let list = list_of(&ndc, m, |p| match p.role {
+            Role::FrustumEdges(_) => style(FRUSTUM, 3.0),
+            Role::ShipEdge => style(SHIP, 2.0),
+            Role::Vertex { .. } => style(VERTEX, 7.0),
+            _ => None,
+        });
+        let name = format!("scene_ndc_cube_{depth:?}.png");
+        let image = render(&list, SIZE, 1, &name);
+        for c in ndc_cube(depth) {
+            let p = project(m, c);
+            assert!(color_within_1px(&image, p, FRUSTUM), "{depth:?}: cube corner {c} at {p}");
+        }
+        // The vertices sit at the trace's NDC coordinates.
+        for v in &t.vertices {
+            let n = v.ndc.clone().unwrap_or_else(|e| panic!("{e}"));
+            let p = project(m, n);
+            let (c, count) = centroid(&image, p, 6, VERTEX);
+            assert!(count >= 20 && (c - p).length() <= 1.0, "{}: {c} vs {p}", v.name);
+        }
+        assert_clear_elsewhere(&image, &list, m, 1.5, &name);
+    }
+}
+
+const RINGS: [[u8; 4]; 3] = [[230, 60, 60, 255], [60, 200, 90, 255], [80, 120, 255, 255]];
+const MARK: [u8; 4] = [255, 255, 255, 255];
+
+#[test]
+fn gimbal_rings_land_on_the_core_ring_points() {
+    let angles = EulerAngles::from_degrees(30.0, 60.0, 20.0);
+    let g = gimbal(EulerOrder::Course, angles, DVec3::new(0.5, 0.0, -0.5), 2.0, 96, 1e-6)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let figure = g.figure();
+    let bounds = figure.bounds().unwrap_or_else(|| panic!("empty"));
+    let m = OrbitCamera::default()
+        .fitted(bounds, 640.0 / 480.0)
+        .clip_from_world_for(SIZE)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let list = list_of(&figure, m, |p| match p.role {
+        Role::Ring { level, .. } => style(RINGS[level.index()], 3.0),
+        Role::RingMark { .. } => style(MARK, 9.0),
+        _ => style(MUTED, 2.0),
+    });
+    let image = render(&list, SIZE, 1, "scene_gimbal.png");
+
+    for ring in &g.rings {
+        let color = RINGS[ring.level.index()];
+        // Segments of the other rings and the axles, to tell an occluded point from a misplaced
+        // one: a ring point may be hidden only where something else crosses in front of it.
+        let others: Vec<[DVec2; 2]> = figure
+            .primitives
+            .iter()
+            .filter(|p| p.kind == Kind::Lines)
+            .filter(|p| !matches!(p.role, Role::Ring { level, .. } if level == ring.level))
+            .flat_map(|p| p.segments().collect::<Vec<_>>())
+            .map(|[a, b]| [project(m, a), project(m, b)])
+            .collect();
+        let mut hidden = 0;
+        // Point 0 lies under the ring's mark, checked below.
+        for (i, q) in ring.points.iter().enumerate().skip(1) {
+            let p = project(m, *q);
+            if color_within_1px(&image, p, color) {
+                continue;
+            }
+            let crossed = others.iter().any(|&[a, b]| distance_to_segment(p, a, b) <= 3.0);
+            assert!(crossed, "{:?} ring point {i} at {p}: not drawn, and nothing in front", ring.level);
+            hidden += 1;
+        }
+        assert!(hidden <= ring.points.len() / 10, "{:?}: {hidden} points hidden", ring.level);
+        // The mark is centred on the ring's first point.
+        let p = project(m, ring.points[0]);
+        let (c, n) = centroid(&image, p, 8, MARK);
+        assert!(n >= 30 && (c - p).length() <= 1.0, "{:?} mark at {c}, core {p}", ring.level);
+    }
+    assert_clear_elsewhere(&image, &list, m, 1.5, "gimbal");
+}
+
+const ARC: [u8; 4] = [255, 200, 0, 255];
+const AXIS_ARROW: [u8; 4] = [200, 80, 255, 255];
+
+#[test]
+fn the_quaternion_arc_ends_at_the_rotated_vector() {
+    let axis = DVec3::new(1.0, 1.0, 0.0);
+    let q = Quaternion::from_axis_angle(axis, 120f64.to_radians()).unwrap_or_else(|e| panic!("{e}"));
+    let v = DVec3::new(0.0, 0.4, 1.5);
+    let pic = axis_angle(q, v, 32).unwrap_or_else(|e| panic!("{e}"));
+    let figure = pic.figure(2.0);
+    let bounds = figure.bounds().unwrap_or_else(|| panic!("empty"));
+    let m = OrbitCamera::default()
+        .fitted(bounds, 640.0 / 480.0)
+        .clip_from_world_for(SIZE)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let list = list_of(&figure, m, |p| match (p.role, p.kind) {
+        (Role::RotationArc, _) => style(ARC, 3.0),
+        (Role::QuaternionAxis, _) => style(AXIS_ARROW, 2.0),
+        // The vectors' heads would cover the arc's ends; their shafts stop short of them.
+        (Role::Vector | Role::RotatedVector, Kind::Triangles) => None,
+        _ => style(MUTED, 1.0),
+    });
+    let image = render(&list, SIZE, 1, "scene_quaternion_arc.png");
+
+    for (i, p) in pic.arc.iter().enumerate() {
+        let px = project(m, *p);
+        assert!(color_within_1px(&image, px, ARC), "arc point {i} at {px}");
+    }
+    // The end is R(q)·v, computed by glam here.
+    let image_of_v = DQuat::from_axis_angle(axis.normalize(), 120f64.to_radians()) * v;
+    let end = project(m, image_of_v);
+    assert!(color_within_1px(&image, end, ARC), "the arc's end {end}");
+    // The axis arrow's cone reaches the axis tip n · 2.
+    let tip = project(m, axis.normalize() * 2.0);
+    assert!(color_within_1px(&image, tip, AXIS_ARROW), "axis tip {tip}");
+    assert_clear_elsewhere(&image, &list, m, 1.5, "quaternion arc");
+}
+
+// ---------------------------------------------------------------------------------------------
+// The renderer's own guarantees, with hand-written matrices (independent of the core).
+
+const LINE: [u8; 4] = [255, 204, 0, 255];
+const DOT: [u8; 4] = [0, 153, 255, 255];
+
+/// Right-handed, looking down −z, 90° field of view, square, n = 0.1, f = 100, wgpu depth:
+/// x_c = x, y_c = y, z_c = f/(n − f) · z + n·f/(n − f), w_c = −z. Column-major.
+fn perspective() -> [[f32; 4]; 4] {
+    let (n, f) = (0.1f32, 100.0f32);
+    [
+        [1.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, 0.0],
+        [0.0, 0.0, f / (n - f), -1.0],
+        [0.0, 0.0, n * f / (n - f), 0.0],
+    ]
+}
+
+/// Continuous pixel coordinates of a view-space point in front of that camera on a square
+/// viewport of `size`.
+fn project_by_hand(p: [f64; 3], size: f64) -> DVec2 {
+    let w = -p[2];
+    DVec2::new((p[0] / w + 1.0) / 2.0 * size, (1.0 - p[1] / w) / 2.0 * size)
+}
+
+#[test]
+fn a_thick_line_crossing_the_camera_plane_is_clipped_at_the_near_plane() {
+    let size = 200u32;
+    // F in front of the camera, B behind it: the segment leaves through the near plane at N.
+    // Dividing by w before clipping would draw F towards B's mirror image instead.
+    let f = [-0.4, 0.2, -2.0];
+    let b = [0.6, -0.3, 2.0];
+    let t = (-0.1 - f[2]) / (b[2] - f[2]);
+    let n = [0, 1, 2].map(|i| f[i] + (b[i] - f[i]) * t);
+    let (pf, pn) = (project_by_hand(f, 200.0), project_by_hand(n, 200.0));
+
+    let mut list = DrawList::new(perspective());
+    let width = 4.0;
+    list.line(f.map(|c| c as f32), b.map(|c| c as f32), LINE, width);
+    list.point(b.map(|c| c as f32), DOT, 9.0);
+    let image = render(&list, [size, size], 1, "scene_clipped_line.png");
+
+    for i in 0..=10 {
+        let p = pf + (pn - pf) * (f64::from(i) / 10.0);
+        if p.x < 0.0 || p.y < 0.0 || p.x >= 200.0 || p.y >= 200.0 {
+            continue;
+        }
+        assert!(color_within_1px(&image, p, LINE), "no line within 1 px of {p}");
+    }
+    // Nothing beyond N, and B's marker (behind the camera) is not drawn.
+    let reach = f64::from(width) / 2.0 + 1.5;
+    let mask = Mask::from_fn([size, size], |c| distance_to_segment(c, pf, pn) <= reach);
+    let wrong = mask.stray_pixels(&image);
+    assert!(wrong.is_empty(), "{} pixels off the visible part, e.g. {:?}", wrong.len(), &wrong[..wrong.len().min(8)]);
+}
+
+#[test]
+fn widths_are_physical_pixels_and_edges_fade() {
+    // The identity: clip = world, NDC y = 0 is the boundary between rows 49 and 50.
+    let identity = DMat4::IDENTITY.as_mat4().to_cols_array_2d();
+    let mut list = DrawList::new(identity);
+    list.line([-0.5, 0.0, 0.5], [0.5, 0.0, 0.5], LINE, 6.0);
+    let image = render(&list, [200, 100], 1, "scene_width.png");
+    // Pixel centres 0.5, 1.5, 2.5 px from the centre line are covered fully; 3.5 px not at all.
+    for x in 60..140 {
+        for y in 47..53 {
+            assert_eq!(image.pixel(x, y), LINE, "({x}, {y})");
+        }
+        assert_eq!(image.pixel(x, 46), CLEAR_RGBA, "({x}, 46)");
+        assert_eq!(image.pixel(x, 53), CLEAR_RGBA, "({x}, 53)");
+    }
+    // A 3-pixel line centred on a row of pixel centres: the middle row full, the rows either
+    // side half covered (coverage of [d − ½, d + ½] by [−1.5, 1.5] at d = 1 is 1, at d = 2 is 0).
+    let mut list = DrawList::new(identity);
+    // y_n = −0.01 is the centre of row 50: (1 + 0.01)/2 · 100 = 50.5.
+    list.line([-0.5, -0.01, 0.5], [0.5, -0.01, 0.5], LINE, 2.0);
+    let image = render(&list, [200, 100], 1, "scene_width_aa.png");
+    let half: [u8; 4] = std::array::from_fn(|i| ((f64::from(LINE[i]) + f64::from(CLEAR_RGBA[i])) / 2.0).round() as u8);
+    assert_eq!(image.pixel(100, 50), LINE);
+    assert!(same(image.pixel(100, 49), half, 2), "{:?} vs {half:?}", image.pixel(100, 49));
+    assert!(same(image.pixel(100, 51), half, 2), "{:?} vs {half:?}", image.pixel(100, 51));
+    assert_eq!(image.pixel(100, 48), CLEAR_RGBA);
+    // A round marker of 8 px centred on a pixel corner.
+    let mut list = DrawList::new(identity);
+    list.point([0.0, 0.0, 0.5], DOT, 8.0);
+    let image = render(&list, [200, 100], 1, "scene_marker.png");
+    let full = (0..100)
+        .flat_map(|y| (0..200).map(move |x| (x, y)))
+        .filter(|&(x, y)| image.pixel(x, y) == DOT)
+        .count();
+    // Fully covered: pixel centres within 4 − ½ px of the centre (a pixel corner), 8 per
+    // quadrant ((½, ½) … (2½, 1½): those with x² + y² ≤ 3.5²).
+    assert_eq!(full, 32, "fully covered pixels");
+    assert_eq!(image.pixel(100, 50), DOT);
+    // Round, not square: the corner pixel of its bounding square is clear.
+    assert_eq!(image.pixel(96, 46), CLEAR_RGBA);
+    assert_eq!(image.pixel(106, 50), CLEAR_RGBA);
+}
+
+#[test]
+fn the_depth_test_hides_what_is_behind_and_translucency_shows_through() {
+    let identity = DMat4::IDENTITY.as_mat4().to_cols_array_2d();
+    let near = [255, 0, 0, 255];
+    let far = [0, 0, 255, 255];
+    let tint = [0, 60, 0, 60];
+    let mut list = DrawList::new(identity);
+    // The near square on the left half, then the far one across the middle, drawn after it.
+    let square = |x0: f32, x1: f32, z: f32| {
+        [
+            [[x0, -0.5, z], [x1, -0.5, z], [x1, 0.5, z]],
+            [[x0, -0.5, z], [x1, 0.5, z], [x0, 0.5, z]],
+        ]
+    };
+    for t in square(-0.8, 0.1, 0.2) {
+        list.triangle(t, near);
+    }
+    for t in square(-0.3, 0.8, 0.6) {
+        list.triangle(t, far);
+    }
+    // A line between them in depth, across both.
+    list.line([-0.9, 0.0, 0.4], [0.9, 0.0, 0.4], LINE, 3.0);
+    // A translucent square in front of everything on the right, and one behind everything on
+    // the left.
+    for t in square(0.3, 0.9, 0.1) {
+        list.triangle(t, tint);
+    }
+    for t in square(-0.9, -0.5, 0.9) {
+        list.triangle(t, tint);
+    }
+    let image = render(&list, [200, 100], 1, "scene_depth.png");
+    // Columns at x_n = −0.6 (near only), −0.1 (near over far), 0.2 (far only); row at y_n = 0.3.
+    let px = |x: f64, y: f64| image.pixel(((x + 1.0) * 100.0) as u32, ((1.0 - y) * 50.0) as u32);
+    assert_eq!(px(-0.6, 0.3), near, "the near square, behind-tint hidden");
+    assert_eq!(px(-0.1, 0.3), near, "near hides far though drawn first");
+    assert_eq!(px(0.2, 0.3), far);
+    assert_eq!(px(0.2, 0.0), LINE, "the line is in front of the far square");
+    assert_eq!(px(-0.1, 0.0), near, "and behind the near one");
+    // Tinted in front: far (0, 0, 255) under (0, 60, 0, 60): (0, 60, 255 · 195/255).
+    assert!(same(px(0.5, 0.3), [0, 60, 195, 255], 2), "{:?}", px(0.5, 0.3));
+    // Over the clear colour (51, 51, 51): 51 · 195/255 = 39 under the tint.
+    assert!(same(px(0.85, -0.45), [39, 99, 39, 255], 2), "{:?}", px(0.85, -0.45));
+}
+
+#[test]
+fn degenerate_lists_draw_nothing_and_do_not_panic() {
+    let size = [64, 64];
+    let all_clear = |list: &DrawList, what: &str| {
+        let image = render(list, size, 1, "scene_degenerate.png");
+        let wrong = Mask::new(size).stray_pixels(&image);
+        assert!(wrong.is_empty(), "{what}: {} pixels drawn", wrong.len());
+    };
+    all_clear(&DrawList::new(perspective()), "empty");
+    // Entirely behind the camera: a line, a marker and a triangle.
+    let mut behind = DrawList::new(perspective());
+    behind.line([-1.0, -1.0, 2.0], [1.0, 1.0, 5.0], LINE, 5.0);
+    behind.point([0.0, 0.0, 1.0], DOT, 9.0);
+    behind.triangle([[-1.0, -1.0, 1.0], [1.0, -1.0, 1.0], [0.0, 1.0, 1.0]], DOT);
+    all_clear(&behind, "behind the camera");
+    // On the camera's plane (w = 0).
+    let mut eye_plane = DrawList::new(perspective());
+    eye_plane.line([0.0, 0.0, 0.0], [0.5, 0.5, 0.0], LINE, 5.0);
+    eye_plane.point([0.2, 0.0, 0.0], DOT, 9.0);
+    all_clear(&eye_plane, "w = 0");
+    // A NaN matrix draws nothing; NaN points never enter the list.
+    let mut nan = DrawList::new([[f32::NAN; 4]; 4]);
+    nan.line([0.0, 0.0, -1.0], [0.5, 0.5, -1.0], LINE, 5.0);
+    all_clear(&nan, "NaN matrix");
+    let mut list = DrawList::new(perspective());
+    list.line([f32::NAN, 0.0, -1.0], [0.5, 0.5, -1.0], LINE, 5.0);
+    list.point([0.0, f32::INFINITY, -1.0], DOT, 5.0);
+    list.triangle([[0.0, 0.0, f32::NAN], [1.0, 0.0, -1.0], [0.0, 1.0, -1.0]], DOT);
+    list.line([0.0, 0.0, -1.0], [0.5, 0.5, -1.0], LINE, f32::NAN);
+    assert!(list.is_empty());
+    // Zero and negative widths and sizes draw nothing.
+    let mut thin = DrawList::new(perspective());
+    thin.line([0.0, 0.0, -1.0], [0.5, 0.5, -1.0], LINE, 0.0);
+    thin.line([0.0, 0.0, -1.0], [0.5, 0.5, -1.0], LINE, -3.0);
+    thin.point([0.0, 0.0, -1.0], DOT, -2.0);
+    all_clear(&thin, "zero widths");
+}
+
+#[test]
+fn figures_become_lists_with_their_styles() {
+    let t = trace(&Scene::starship()).unwrap_or_else(|e| panic!("{e}"));
+    let obs = observer(&t).unwrap_or_else(|e| panic!("{e}"));
+    let list = list_of(&obs.figure, DMat4::IDENTITY, observer_style);
+    let segments = |f: fn(&Role) -> bool| {
+        obs.figure
+            .primitives
+            .iter()
+            .filter(|p| p.kind == Kind::Lines && f(&p.role))
+            .map(|p| p.points.len() / 2)
+            .sum::<usize>()
+    };
+    assert_eq!(list.lines.len(), segments(|_| true));
+    assert_eq!(list.points.len(), t.vertices.len());
+    assert!(list.triangles.is_empty(), "faces hidden by the style");
+    let frustum = list.lines.iter().filter(|l| l.color_a == FRUSTUM).count();
+    assert_eq!(frustum, segments(|r| matches!(r, Role::FrustumEdges(_))));
+    assert!(list.lines.iter().filter(|l| l.color_a == FRUSTUM).all(|l| l.width_px == 3.0));
+    assert!(matches!(
+        obs.figure.primitives.iter().find(|p| matches!(p.role, Role::Vertex { .. })).map(|p| p.role),
+        Some(Role::Vertex { flag: VertexFlag::Inside, .. })
+    ));
+}
+
+#[test]
+fn view_targets_resize_only_when_the_size_changes() {
+    let gpu = Headless::new().unwrap_or_else(|e| panic!("{e}"));
+    let format = TargetFormat::texture(4).supported(&gpu.adapter);
+    let mut target = ViewTarget::new(&gpu.device, format, [0, 7]);
+    assert_eq!(target.size(), [1, 7], "a zero side becomes 1");
+    assert_eq!(target.generation(), 0);
+    assert!(!target.resize(&gpu.device, [1, 7]));
+    assert!(target.resize(&gpu.device, [300, 200]));
+    assert_eq!((target.size(), target.generation()), ([300, 200], 1));
+    assert_eq!(target.color_texture().size().width, 300);
+    assert_eq!(target.format(), format);
+    let huge = gpu.device.limits().max_texture_dimension_2d;
+    assert!(target.resize(&gpu.device, [u32::MAX, 5]));
+    assert_eq!(target.size(), [huge, 5]);
+}
