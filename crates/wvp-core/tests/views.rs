@@ -34,6 +34,10 @@ fn mat3_close(a: DMat3, b: DMat3, tol: f64) -> bool {
     (0..3).all(|c| close3(a.col(c), b.col(c), tol))
 }
 
+fn near(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-15 * b.abs().max(1.0)
+}
+
 fn deg(d: f64) -> f64 {
     d.to_radians()
 }
@@ -108,9 +112,12 @@ fn view_volume_corners_match_the_projection_parameters_in_both_depth_conventions
 fn ndc_cube_follows_the_depth_convention() {
     let gl = ndc_cube(DepthRange::NegativeOneToOne);
     let vk = ndc_cube(DepthRange::ZeroToOne);
-    assert!(gl[..4].iter().all(|c| c.z == -1.0) && gl[4..].iter().all(|c| c.z == 1.0));
-    assert!(vk[..4].iter().all(|c| c.z == 0.0) && vk[4..].iter().all(|c| c.z == 1.0));
-    assert!(gl.iter().all(|c| c.x.abs() == 1.0 && c.y.abs() == 1.0));
+    assert!(gl[..4].iter().all(|c| near(c.z, -1.0)) && gl[4..].iter().all(|c| near(c.z, 1.0)));
+    assert!(vk[..4].iter().all(|c| near(c.z, 0.0)) && vk[4..].iter().all(|c| near(c.z, 1.0)));
+    assert!(
+        gl.iter()
+            .all(|c| near(c.x.abs(), 1.0) && near(c.y.abs(), 1.0))
+    );
 }
 
 #[test]
@@ -148,7 +155,11 @@ fn observer_scene_holds_the_traced_ship_camera_and_volume() {
     let look = DMat3::from_rotation_y(deg(-45.0)) * DMat3::from_rotation_x(deg(-30.0)) * -DVec3::Z;
     let z_axis = f.find(Role::CameraAxis(Axis::Z), Kind::Lines).unwrap();
     let back = (z_axis.points[1] - z_axis.points[0]).normalize();
-    assert!(close3(back, -look, 1e-12), "camera z {back}, expected {}", -look);
+    assert!(
+        close3(back, -look, 1e-12),
+        "camera z {back}, expected {}",
+        -look
+    );
 
     // The ship's axes start at its position and follow M_W's columns: x' = R·x for yaw 120°,
     // pitch 45°.
@@ -165,7 +176,11 @@ fn observer_scene_holds_the_traced_ship_camera_and_volume() {
         .find(Role::FrustumEdges(FrustumEdges::Near), Kind::Lines)
         .unwrap();
     assert_eq!(near.points.len(), 8);
-    assert!(near.points.iter().all(|p| obs.volume.corners[..4].contains(p)));
+    assert!(
+        near.points
+            .iter()
+            .all(|p| obs.volume.corners[..4].contains(p))
+    );
     for plane in [
         Plane::Near,
         Plane::Far,
@@ -179,7 +194,11 @@ fn observer_scene_holds_the_traced_ship_camera_and_volume() {
     }
     // The left face lies in the plane x_C = −w_C.
     let m = t.matrices.clip_from_world.matrix;
-    for p in &f.find(Role::FrustumFace(Plane::Left), Kind::Triangles).unwrap().points {
+    for p in &f
+        .find(Role::FrustumFace(Plane::Left), Kind::Triangles)
+        .unwrap()
+        .points
+    {
         let h = m * p.extend(1.0);
         assert!((h.x + h.w).abs() < 1e-9 * h.w.abs().max(1.0), "{h}");
     }
@@ -195,14 +214,24 @@ fn observer_scene_holds_the_traced_ship_camera_and_volume() {
         } else {
             VertexFlag::Outside
         };
-        let marker = f.find(Role::Vertex { vertex: i, flag }, Kind::Points).unwrap();
+        let marker = f
+            .find(Role::Vertex { vertex: i, flag }, Kind::Points)
+            .unwrap();
         assert_eq!(marker.points, vec![v.world.truncate()]);
-        assert!(f.labels.iter().any(|l| l.text == v.name && l.at == v.world.truncate()));
+        assert!(
+            f.labels
+                .iter()
+                .any(|l| l.text == v.name && l.at == v.world.truncate())
+        );
     }
     // The axis labels sit at the world axes' tips.
     for axis in Axis::ALL {
         let tip = axis.unit() * obs.sizes.world_axis;
-        assert!(f.labels.iter().any(|l| l.role == Role::WorldAxis(axis) && l.at == tip));
+        assert!(
+            f.labels
+                .iter()
+                .any(|l| l.role == Role::WorldAxis(axis) && l.at == tip)
+        );
     }
 }
 
@@ -212,33 +241,59 @@ fn the_grid_covers_the_scene_on_round_steps() {
     let s = obs.sizes;
     // A step of 1, 2 or 5 times a power of ten, and the half size a multiple of it.
     let mantissa = s.grid_step / 10f64.powf(s.grid_step.log10().floor());
-    assert!([1.0, 2.0, 5.0].iter().any(|m| (m - mantissa).abs() < 1e-9), "{}", s.grid_step);
+    assert!(
+        [1.0, 2.0, 5.0].iter().any(|m| (m - mantissa).abs() < 1e-9),
+        "{}",
+        s.grid_step
+    );
     assert!(((s.grid_half / s.grid_step).round() * s.grid_step - s.grid_half).abs() < 1e-9);
     let grid = obs.figure.find(Role::Grid, Kind::Lines).unwrap();
     assert!(grid.points.iter().all(|p| p.y == 0.0));
     for p in [obs.extent.min, obs.extent.max] {
-        assert!(p.x.abs() <= s.grid_half && p.z.abs() <= s.grid_half, "{p} vs {}", s.grid_half);
+        assert!(
+            p.x.abs() <= s.grid_half && p.z.abs() <= s.grid_half,
+            "{p} vs {}",
+            s.grid_half
+        );
     }
     assert!(grid.points.iter().all(|p| p.x.abs() <= s.grid_half + 1e-9));
     // No grid segment runs along the positive x or z axis where the world axes are drawn.
     for [a, b] in grid.segments() {
         let on_x = a.z == 0.0 && b.z == 0.0;
         let on_z = a.x == 0.0 && b.x == 0.0;
-        let (lo, hi) = if on_x { (a.x.min(b.x), a.x.max(b.x)) } else { (a.z.min(b.z), a.z.max(b.z)) };
+        let (lo, hi) = if on_x {
+            (a.x.min(b.x), a.x.max(b.x))
+        } else {
+            (a.z.min(b.z), a.z.max(b.z))
+        };
         if on_x || on_z {
-            assert!(hi <= 0.0 || lo >= s.world_axis - 1e-12, "grid segment {a}–{b} on an axis");
+            assert!(
+                hi <= 0.0 || lo >= s.world_axis - 1e-12,
+                "grid segment {a}–{b} on an axis"
+            );
         }
     }
 }
 
 #[test]
 fn nice_steps() {
-    for (x, step) in [(0.3, 0.5), (1.0, 1.0), (1.01, 2.0), (3.0, 5.0), (7.0, 10.0), (42.0, 50.0)] {
-        assert!((nice_step(x) - step).abs() < 1e-12, "{x} → {}", nice_step(x));
+    for (x, step) in [
+        (0.3, 0.5),
+        (1.0, 1.0),
+        (1.01, 2.0),
+        (3.0, 5.0),
+        (7.0, 10.0),
+        (42.0, 50.0),
+    ] {
+        assert!(
+            (nice_step(x) - step).abs() < 1e-12,
+            "{x} → {}",
+            nice_step(x)
+        );
     }
-    assert_eq!(nice_step(f64::NAN), 1.0);
-    assert_eq!(nice_step(-3.0), 1.0);
-    assert_eq!(nice_step(0.0), 1.0);
+    assert!(near(nice_step(f64::NAN), 1.0));
+    assert!(near(nice_step(-3.0), 1.0));
+    assert!(near(nice_step(0.0), 1.0));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -269,15 +324,26 @@ fn the_journey_stops_at_the_traced_stages() {
         for (i, v) in t.vertices.iter().enumerate() {
             assert!(close3(at(0.0)[i], v.object, 1e-12), "object {}", v.name);
             assert_eq!(at(1.0)[i], v.world.truncate(), "world {}", v.name);
-            assert!(close3(at(2.0)[i], v.view.truncate(), 1e-12), "view {}", v.name);
-            assert!(close3(at(3.0)[i], v.clip.truncate(), 1e-12), "clip {}", v.name);
+            assert!(
+                close3(at(2.0)[i], v.view.truncate(), 1e-12),
+                "view {}",
+                v.name
+            );
+            assert!(
+                close3(at(3.0)[i], v.clip.truncate(), 1e-12),
+                "clip {}",
+                v.name
+            );
             let ndc = v.ndc.clone().unwrap();
             assert!(close3(at(4.0)[i], ndc, 1e-12), "ndc {}", v.name);
         }
         // The ship's edges follow too.
         let world_edges = obs.figure.find(Role::ShipEdge, Kind::Lines).unwrap();
         let at_one = journey.figure(&obs.figure, 1.0).unwrap();
-        assert_eq!(at_one.find(Role::ShipEdge, Kind::Lines).unwrap(), world_edges);
+        assert_eq!(
+            at_one.find(Role::ShipEdge, Kind::Lines).unwrap(),
+            world_edges
+        );
     }
 }
 
@@ -307,11 +373,18 @@ fn at_the_ndc_stop_the_view_volume_is_the_ndc_cube() {
                 }
             }
             // Each corner of the cube is reached.
-            let near = f.find(Role::FrustumEdges(FrustumEdges::Near), Kind::Lines).unwrap();
-            let far = f.find(Role::FrustumEdges(FrustumEdges::Far), Kind::Lines).unwrap();
+            let near = f
+                .find(Role::FrustumEdges(FrustumEdges::Near), Kind::Lines)
+                .unwrap();
+            let far = f
+                .find(Role::FrustumEdges(FrustumEdges::Far), Kind::Lines)
+                .unwrap();
             for c in cube {
                 assert!(
-                    near.points.iter().chain(&far.points).any(|p| close3(*p, c, 1e-12)),
+                    near.points
+                        .iter()
+                        .chain(&far.points)
+                        .any(|p| close3(*p, c, 1e-12)),
                     "{c} missing"
                 );
             }
@@ -327,13 +400,25 @@ fn in_view_space_the_camera_sits_at_the_origin_looking_down_minus_z() {
     let len = 2.0 * obs.sizes.camera;
     for axis in Axis::ALL {
         let p = f.find(Role::CameraAxis(axis), Kind::Lines).unwrap();
-        assert!(close3(p.points[0], DVec3::ZERO, 1e-12), "{axis:?} from {}", p.points[0]);
-        assert!(close3(p.points[1], axis.unit() * len, 1e-12), "{axis:?} to {}", p.points[1]);
+        assert!(
+            close3(p.points[0], DVec3::ZERO, 1e-12),
+            "{axis:?} from {}",
+            p.points[0]
+        );
+        assert!(
+            close3(p.points[1], axis.unit() * len, 1e-12),
+            "{axis:?} to {}",
+            p.points[1]
+        );
     }
     // The view volume lies along −z, from −n to −f.
-    let near = f.find(Role::FrustumEdges(FrustumEdges::Near), Kind::Lines).unwrap();
+    let near = f
+        .find(Role::FrustumEdges(FrustumEdges::Near), Kind::Lines)
+        .unwrap();
     assert!(near.points.iter().all(|p| (p.z + 0.5).abs() < 1e-12));
-    let far = f.find(Role::FrustumEdges(FrustumEdges::Far), Kind::Lines).unwrap();
+    let far = f
+        .find(Role::FrustumEdges(FrustumEdges::Far), Kind::Lines)
+        .unwrap();
     assert!(far.points.iter().all(|p| (p.z + 9.5).abs() < 1e-12));
 }
 
@@ -421,7 +506,9 @@ fn vertices_behind_the_camera_stay_undivided_and_segments_are_clipped_before_the
             / journey.min_w;
         for p in f.primitives.iter().filter(|p| p.kind != Kind::Points) {
             assert!(
-                p.points.iter().all(|q| q.is_finite() && q.abs().max_element() <= bound * (1.0 + 1e-9)),
+                p.points
+                    .iter()
+                    .all(|q| q.is_finite() && q.abs().max_element() <= bound * (1.0 + 1e-9)),
                 "{:?} at s = {s}",
                 p.role
             );
@@ -433,7 +520,10 @@ fn vertices_behind_the_camera_stay_undivided_and_segments_are_clipped_before_the
     }
     // Up to the clip stop nothing is clipped.
     let at3 = journey.figure(&obs.figure, 3.0).unwrap();
-    assert_eq!(at3.find(Role::ShipEdge, Kind::Lines).unwrap().points.len(), 12);
+    assert_eq!(
+        at3.find(Role::ShipEdge, Kind::Lines).unwrap().points.len(),
+        12
+    );
 }
 
 #[test]
@@ -463,10 +553,17 @@ fn triangles_crossing_the_camera_plane_are_clipped_in_ndc() {
     let mut fig = Figure::default();
     // One triangle from the nose A (in front) to B and C (behind).
     let [a, b, c] = ["A", "B", "C"].map(|n| t.vertex(n).unwrap().world.truncate());
-    fig.push(Primitive::triangles(Role::FrustumFace(Plane::Near), vec![a, b, c]));
+    fig.push(Primitive::triangles(
+        Role::FrustumFace(Plane::Near),
+        vec![a, b, c],
+    ));
     let out = journey.figure(&fig, 4.0).unwrap();
     let tri = &out.primitives[0];
-    assert_eq!(tri.points.len(), 3, "a triangle remains: A and the two cuts");
+    assert_eq!(
+        tri.points.len(),
+        3,
+        "a triangle remains: A and the two cuts"
+    );
     let ndc_a = t.vertex("A").unwrap().ndc.clone().unwrap();
     assert!(tri.points.iter().any(|p| close3(*p, ndc_a, 1e-12)));
     assert!(tri.points.iter().all(|p| p.is_finite()));
@@ -474,7 +571,12 @@ fn triangles_crossing_the_camera_plane_are_clipped_in_ndc() {
     let whole = journey.figure(&fig, 3.0).unwrap();
     assert_eq!(whole.primitives[0].points.len(), 3);
     let clip_b = t.vertex("B").unwrap().clip.truncate();
-    assert!(whole.primitives[0].points.iter().any(|p| close3(*p, clip_b, 1e-12)));
+    assert!(
+        whole.primitives[0]
+            .points
+            .iter()
+            .any(|p| close3(*p, clip_b, 1e-12))
+    );
 }
 
 #[test]
@@ -501,24 +603,40 @@ fn journey_inputs_that_make_no_sense_give_errors() {
     ));
     let mut bad = journey.clone();
     bad.min_w = 0.0;
-    assert!(matches!(bad.point(DVec3::ZERO, 3.5), Err(ViewError::NotPositive { .. })));
-    assert!(bad.point(DVec3::ZERO, 3.0).is_ok(), "min_w matters past the clip stop only");
+    assert!(matches!(
+        bad.point(DVec3::ZERO, 3.5),
+        Err(ViewError::NotPositive { .. })
+    ));
+    assert!(
+        bad.point(DVec3::ZERO, 3.0).is_ok(),
+        "min_w matters past the clip stop only"
+    );
 
     // A ship scaled to zero has no object space, but world and the rest still work.
     let mut scene = Scene::starship();
     scene.ship.scale = [1.0, 0.0, 1.0];
     let t = trace(&scene).unwrap();
     let journey = Journey::new(&t);
-    assert!(matches!(journey.point(DVec3::ZERO, 0.5), Err(ViewError::Singular { .. })));
+    assert!(matches!(
+        journey.point(DVec3::ZERO, 0.5),
+        Err(ViewError::Singular { .. })
+    ));
     assert!(journey.point(DVec3::ZERO, 1.0).is_ok());
     assert!(journey.point(DVec3::ZERO, 4.0).is_ok());
 
     // A figure with NaN points drops them instead of passing them on.
     let mut fig = Figure::default();
-    fig.push(Primitive::lines(Role::Grid, vec![DVec3::ZERO, DVec3::NAN, DVec3::X, DVec3::Y]));
+    fig.push(Primitive::lines(
+        Role::Grid,
+        vec![DVec3::ZERO, DVec3::NAN, DVec3::X, DVec3::Y],
+    ));
     fig.push(Primitive::points(Role::Grid, vec![DVec3::NAN, DVec3::X]));
     let out = Journey::new(&starship()).figure(&fig, 3.5).unwrap();
-    assert!(out.primitives.iter().all(|p| p.points.iter().all(|q| q.is_finite())));
+    assert!(
+        out.primitives
+            .iter()
+            .all(|p| p.points.iter().all(|q| q.is_finite()))
+    );
     assert_eq!(out.primitives[1].points.len(), 1);
 }
 
@@ -564,12 +682,19 @@ fn the_orbit_camera_looks_at_its_target_from_its_angles() {
             );
     assert!(close3(cam.eye(), expected_eye, 1e-12));
     let view = cam.view_from_world().unwrap();
-    assert!(close3(view.transform_point3(cam.target), DVec3::new(0.0, 0.0, -5.0), 1e-12));
+    assert!(close3(
+        view.transform_point3(cam.target),
+        DVec3::new(0.0, 0.0, -5.0),
+        1e-12
+    ));
     // wgpu clip space: the target at the centre, depth within (0, 1).
     let m = cam.clip_from_world(1.5).unwrap();
     let h = m * cam.target.extend(1.0);
     let n = h.truncate() / h.w;
-    assert!(n.x.abs() < 1e-12 && n.y.abs() < 1e-12 && n.z > 0.0 && n.z < 1.0, "{n}");
+    assert!(
+        n.x.abs() < 1e-12 && n.y.abs() < 1e-12 && n.z > 0.0 && n.z < 1.0,
+        "{n}"
+    );
     // The near and far planes map to 0 and 1 (wgpu).
     let (near, far) = cam.near_far();
     let dir = (cam.target - cam.eye()).normalize();
@@ -583,17 +708,20 @@ fn the_orbit_camera_looks_at_its_target_from_its_angles() {
 fn pitch_is_clamped_so_the_camera_never_flips() {
     let mut cam = OrbitCamera::default();
     cam.orbit(0.0, 10.0);
-    assert_eq!(cam.pitch, PITCH_LIMIT);
+    assert!(near(cam.pitch, PITCH_LIMIT));
     let up = cam.view_from_world().unwrap().transpose().col(1).truncate();
     assert!(up.y > 0.0, "the camera's up {up} still points up");
     cam.orbit(0.0, -20.0);
-    assert_eq!(cam.pitch, -PITCH_LIMIT);
+    assert!(near(cam.pitch, -PITCH_LIMIT));
     assert!(cam.view_from_world().is_ok());
     // Yaw wraps; NaN is ignored.
     cam.orbit(7.0, f64::NAN);
-    assert!(cam.yaw.abs() <= std::f64::consts::PI && cam.pitch == -PITCH_LIMIT);
+    assert!(cam.yaw.abs() <= std::f64::consts::PI && near(cam.pitch, -PITCH_LIMIT));
     // Even a pitch set out of range by hand gives a valid matrix.
-    let wild = OrbitCamera { pitch: deg(90.0), ..OrbitCamera::default() };
+    let wild = OrbitCamera {
+        pitch: deg(90.0),
+        ..OrbitCamera::default()
+    };
     assert!(wild.view_from_world().is_ok());
     // Dragging right turns the scene right: the camera moves to the left (yaw decreases).
     let mut cam = OrbitCamera::default();
@@ -606,23 +734,30 @@ fn pitch_is_clamped_so_the_camera_never_flips() {
 fn zoom_stays_within_its_limits() {
     let mut cam = OrbitCamera::default();
     cam.zoom(1e-9);
-    assert_eq!(cam.distance, cam.min_distance);
+    assert!(near(cam.distance, cam.min_distance));
     cam.zoom(1e12);
-    assert_eq!(cam.distance, cam.max_distance);
+    assert!(near(cam.distance, cam.max_distance));
     let d = cam.distance;
     for bad in [0.0, -2.0, f64::NAN, f64::INFINITY] {
         cam.zoom(bad);
-        assert_eq!(cam.distance, d);
+        assert!(near(cam.distance, d));
     }
-    let nan = OrbitCamera { distance: f64::NAN, ..OrbitCamera::default() };
-    assert!(matches!(nan.view_from_world(), Err(ViewError::NonFinite { .. })));
+    let nan = OrbitCamera {
+        distance: f64::NAN,
+        ..OrbitCamera::default()
+    };
+    assert!(matches!(
+        nan.view_from_world(),
+        Err(ViewError::NonFinite { .. })
+    ));
 }
 
 #[test]
 fn fit_frames_the_whole_box_in_any_aspect() {
     let obs = observer(&starship()).unwrap();
     for size in [[800, 600], [300, 900], [1600, 400]] {
-        let cam = OrbitCamera::default().fitted(obs.extent, f64::from(size[0]) / f64::from(size[1]));
+        let cam =
+            OrbitCamera::default().fitted(obs.extent, f64::from(size[0]) / f64::from(size[1]));
         let b = obs.extent;
         for i in 0..8 {
             let corner = DVec3::new(
@@ -632,7 +767,10 @@ fn fit_frames_the_whole_box_in_any_aspect() {
             );
             let s = cam.project(corner, size).unwrap();
             assert!(
-                s.px.x >= 0.0 && s.px.x <= f64::from(size[0]) && s.px.y >= 0.0 && s.px.y <= f64::from(size[1]),
+                s.px.x >= 0.0
+                    && s.px.x <= f64::from(size[0])
+                    && s.px.y >= 0.0
+                    && s.px.y <= f64::from(size[1]),
                 "{size:?}: corner {corner} at {}",
                 s.px
             );
@@ -642,11 +780,17 @@ fn fit_frames_the_whole_box_in_any_aspect() {
     }
     // A degenerate box or aspect leaves the camera alone.
     let cam = OrbitCamera::default();
-    let nan = Bounds { min: DVec3::NAN, max: DVec3::ONE };
+    let nan = Bounds {
+        min: DVec3::NAN,
+        max: DVec3::ONE,
+    };
     assert_eq!(cam.fitted(nan, 1.0), cam);
     assert_eq!(cam.fitted(obs.extent, 0.0), cam);
     // A single point still gets a usable distance.
-    let point = Bounds { min: DVec3::ONE, max: DVec3::ONE };
+    let point = Bounds {
+        min: DVec3::ONE,
+        max: DVec3::ONE,
+    };
     assert!(cam.fitted(point, 1.0).view_from_world().is_ok());
 }
 
@@ -655,15 +799,28 @@ fn pixels_follow_wgpu_rasterization() {
     // Identity clip matrix: NDC = world xy.
     let m = DMat4::IDENTITY;
     let size = [200, 100];
-    let p = |x, y| project_to_pixels(m, DVec3::new(x, y, 0.5), size).unwrap().px;
-    assert_eq!(p(-1.0, 1.0), DVec2::new(0.0, 0.0), "top-left corner of the viewport");
+    let p = |x, y| {
+        project_to_pixels(m, DVec3::new(x, y, 0.5), size)
+            .unwrap()
+            .px
+    };
+    assert_eq!(
+        p(-1.0, 1.0),
+        DVec2::new(0.0, 0.0),
+        "top-left corner of the viewport"
+    );
     assert_eq!(p(1.0, -1.0), DVec2::new(200.0, 100.0));
     assert_eq!(p(0.0, 0.0), DVec2::new(100.0, 50.0));
     // The centre of pixel (0, 0) is at (0.5, 0.5).
     let centre = p(-1.0 + 1.0 / 200.0, 1.0 - 1.0 / 100.0);
     assert!((centre - DVec2::new(0.5, 0.5)).length() < 1e-12, "{centre}");
 
-    let behind = DMat4::from_cols(DVec4::X, DVec4::Y, DVec4::Z, DVec4::new(0.0, 0.0, 0.0, -1.0));
+    let behind = DMat4::from_cols(
+        DVec4::X,
+        DVec4::Y,
+        DVec4::Z,
+        DVec4::new(0.0, 0.0, 0.0, -1.0),
+    );
     assert!(matches!(
         project_to_pixels(behind, DVec3::ZERO, size),
         Err(ViewError::BehindCamera { .. })
@@ -688,7 +845,10 @@ fn rays_through_pixels_pass_through_the_projected_points() {
         let ray = pixel_ray(m, s.px, size).unwrap();
         let t = (p - ray.origin).dot(ray.direction);
         let closest = ray.origin + ray.direction * t;
-        assert!((closest - p).length() < 1e-9 * (1.0 + p.length()), "{p}: {closest}");
+        assert!(
+            (closest - p).length() < 1e-9 * (1.0 + p.length()),
+            "{p}: {closest}"
+        );
         // And the plane through p facing the camera is hit at p.
         let hit = ray.hit_plane(p, -ray.direction).unwrap();
         assert!((hit - p).length() < 1e-9 * (1.0 + p.length()));
@@ -722,14 +882,27 @@ fn pick_finds_the_vertex_under_the_cursor() {
     let at = project_to_pixels(m, b, size).unwrap().px + DVec2::new(2.0, -1.0);
     let only_vertices = |p: &Primitive| matches!(p.role, Role::Vertex { .. });
     let hit = pick(&obs.figure, m, size, at, 6.0, only_vertices).unwrap();
-    assert!(matches!(obs.figure.primitives[hit.primitive].role, Role::Vertex { vertex: 1, .. }));
+    assert!(matches!(
+        obs.figure.primitives[hit.primitive].role,
+        Role::Vertex { vertex: 1, .. }
+    ));
     assert!((hit.distance_px - 5f64.sqrt()).abs() < 1e-9);
-    assert!(pick(&obs.figure, m, size, DVec2::new(-50.0, -50.0), 6.0, only_vertices).is_none());
+    assert!(
+        pick(
+            &obs.figure,
+            m,
+            size,
+            DVec2::new(-50.0, -50.0),
+            6.0,
+            only_vertices
+        )
+        .is_none()
+    );
     // Triangles count when the cursor is inside: the far face's centre.
     let far: DVec3 = obs.volume.corners[4..].iter().copied().sum::<DVec3>() / 4.0;
     let at = project_to_pixels(m, far, size).unwrap().px;
     let hit = pick(&obs.figure, m, size, at, 1.0, |p| p.kind == Kind::Triangles).unwrap();
-    assert_eq!(hit.distance_px, 0.0);
+    assert!(near(hit.distance_px, 0.0));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -740,7 +913,11 @@ fn gimbal_orders_build_the_course_and_glm_matrices() {
     let e = EulerAngles::from_degrees(120.0, 45.0, 30.0);
     assert!(mat3_close(EulerOrder::Course.matrix(e), e.to_mat3(), 1e-12));
     let glm_q = glm::quat_from_euler_vec3(e.pitch, e.yaw, e.roll);
-    assert!(mat3_close(EulerOrder::GlmVec3.matrix(e), glm_q.to_mat3(), 1e-12));
+    assert!(mat3_close(
+        EulerOrder::GlmVec3.matrix(e),
+        glm_q.to_mat3(),
+        1e-12
+    ));
     for order in EulerOrder::ALL {
         let g = gimbal(order, e, DVec3::ZERO, 2.0, 64, 1e-6).unwrap();
         assert!(mat3_close(g.rotation, order.matrix(e), 1e-12));
@@ -785,8 +962,15 @@ fn rings_turn_about_their_axes_and_lie_perpendicular_to_them() {
 #[test]
 fn gimbal_lock_at_pitch_90_makes_the_yaw_and_roll_rings_coplanar() {
     let lock = |pitch: f64| {
-        gimbal(EulerOrder::Course, EulerAngles::from_degrees(30.0, pitch, 20.0), DVec3::ZERO, 1.0, 32, 1e-6)
-            .unwrap()
+        gimbal(
+            EulerOrder::Course,
+            EulerAngles::from_degrees(30.0, pitch, 20.0),
+            DVec3::ZERO,
+            1.0,
+            32,
+            1e-6,
+        )
+        .unwrap()
     };
     assert!((lock(45.0).lock.axis_angle - deg(45.0)).abs() < 1e-12);
     assert!((lock(-60.0).lock.axis_angle - deg(30.0)).abs() < 1e-12);
@@ -801,10 +985,17 @@ fn gimbal_lock_at_pitch_90_makes_the_yaw_and_roll_rings_coplanar() {
         let fig = g.figure();
         let flagged = |level| {
             fig.primitives.iter().any(|p| {
-                p.role == Role::Ring { order: EulerOrder::Course, level, locked: true }
+                p.role
+                    == Role::Ring {
+                        order: EulerOrder::Course,
+                        level,
+                        locked: true,
+                    }
             })
         };
-        assert!(flagged(RingLevel::Outer) && flagged(RingLevel::Inner) && !flagged(RingLevel::Middle));
+        assert!(
+            flagged(RingLevel::Outer) && flagged(RingLevel::Inner) && !flagged(RingLevel::Middle)
+        );
     }
     // yaw − roll at +90°, yaw + roll at −90°.
     assert!((lock(90.0).lock.combined - deg(10.0)).abs() < 1e-12);
@@ -826,7 +1017,7 @@ fn the_combined_angle_rebuilds_the_locked_matrix() {
                 let e = order.from_ring_angles([outer, lock_at, inner]);
                 let g = gimbal(order, e, DVec3::ZERO, 1.0, 8, 1e-6).unwrap();
                 assert!(g.lock.locked);
-                assert_eq!(g.lock.lock_at, lock_at);
+                assert!(near(g.lock.lock_at, lock_at));
                 // The same rotation with the inner angle folded into the outer one.
                 let folded = order.from_ring_angles([g.lock.combined, lock_at, 0.0]);
                 assert!(
@@ -856,11 +1047,18 @@ fn dragging_a_ring_turns_only_its_angle() {
             let q = DQuat::from_axis_angle(ring.axis, deg(25.0));
             let to = centre + q * (from - centre) + ring.axis * 0.3;
             let delta = g.drag_angle(level, from, to).unwrap();
-            assert!((delta - deg(25.0)).abs() < 1e-12, "{order:?} {level:?}: {delta}");
+            assert!(
+                (delta - deg(25.0)).abs() < 1e-12,
+                "{order:?} {level:?}: {delta}"
+            );
             let after = g.dragged(level, from, to).unwrap();
             let mut expected = order.ring_angles(e);
             expected[level.index()] += deg(25.0);
-            assert_eq!(order.ring_angles(after), expected);
+            let got = order.ring_angles(after);
+            assert!(
+                got.iter().zip(expected).all(|(g, e)| near(*g, e)),
+                "{got:?}"
+            );
             // The turned gimbal's mark is where the drag ended (in the ring's plane).
             let g2 = gimbal(order, after, centre, 2.0, 64, 1e-6).unwrap();
             let target = centre + q * (from - centre);
@@ -868,15 +1066,31 @@ fn dragging_a_ring_turns_only_its_angle() {
         }
         // A point on the axis has no angle.
         let axis_point = centre + g.rings[0].axis;
-        assert!(g.drag_angle(RingLevel::Outer, axis_point, g.rings[0].points[3]).is_err());
-        assert!(g.drag_angle(RingLevel::Outer, DVec3::NAN, g.rings[0].points[3]).is_err());
+        assert!(
+            g.drag_angle(RingLevel::Outer, axis_point, g.rings[0].points[3])
+                .is_err()
+        );
+        assert!(
+            g.drag_angle(RingLevel::Outer, DVec3::NAN, g.rings[0].points[3])
+                .is_err()
+        );
     }
 }
 
 #[test]
 fn gimbal_rejects_bad_input() {
     let e = EulerAngles::from_degrees(10.0, 20.0, 30.0);
-    assert!(gimbal(EulerOrder::Course, EulerAngles::new(f64::NAN, 0.0, 0.0), DVec3::ZERO, 1.0, 8, 0.0).is_err());
+    assert!(
+        gimbal(
+            EulerOrder::Course,
+            EulerAngles::new(f64::NAN, 0.0, 0.0),
+            DVec3::ZERO,
+            1.0,
+            8,
+            0.0
+        )
+        .is_err()
+    );
     assert!(matches!(
         gimbal(EulerOrder::Course, e, DVec3::ZERO, 0.0, 8, 0.0),
         Err(ViewError::NotPositive { .. })
@@ -919,7 +1133,11 @@ fn one_world_step_and_one_local_step_from_the_slides_start() {
     // The world copy's Euler angles: yaw 126°, pitch 45°, roll 0°.
     let [world_state, local_state] = pair.states();
     let e = world_state.euler.unwrap().primary();
-    assert!((e.yaw - deg(126.0)).abs() < 1e-9 && (e.pitch - deg(45.0)).abs() < 1e-9 && e.roll.abs() < 1e-9);
+    assert!(
+        (e.yaw - deg(126.0)).abs() < 1e-9
+            && (e.pitch - deg(45.0)).abs() < 1e-9
+            && e.roll.abs() < 1e-9
+    );
     // The local copy's angles rebuild its matrix.
     let e = local_state.euler.unwrap().primary();
     assert!(mat3_close(e.to_mat3(), pair.local.to_mat3(), 1e-9));
@@ -945,7 +1163,10 @@ fn rotation_axes_world_fixed_local_carried() {
     assert!(pair.world.rotation_distance(pair.start) < 1e-12);
     assert!(pair.local.rotation_distance(pair.start) < 1e-12);
     pair.reset();
-    assert_eq!((pair.world, pair.local, pair.steps), (pair.start, pair.start, 0));
+    assert_eq!(
+        (pair.world, pair.local, pair.steps),
+        (pair.start, pair.start, 0)
+    );
 }
 
 #[test]
@@ -958,25 +1179,52 @@ fn the_motion_figure_shows_both_copies_with_their_axis_arrows() {
     .unwrap();
     pair.step().unwrap();
     let model = Scene::starship().model;
-    let vertices: Vec<DVec3> = model.vertices.iter().map(|v| DVec3::from_array(v.position)).collect();
+    let vertices: Vec<DVec3> = model
+        .vertices
+        .iter()
+        .map(|v| DVec3::from_array(v.position))
+        .collect();
     let edges = [[0, 1], [0, 2], [0, 3], [1, 2], [2, 3], [3, 1]];
     let f = pair.figure(&vertices, &edges, 6.0, 1.0);
     for (body, centre, axis) in [
-        (Body::WorldStepped, DVec3::new(-3.0, 0.0, 0.0), pair.world_axis()),
-        (Body::LocalStepped, DVec3::new(3.0, 0.0, 0.0), pair.local_axis()),
+        (
+            Body::WorldStepped,
+            DVec3::new(-3.0, 0.0, 0.0),
+            pair.world_axis(),
+        ),
+        (
+            Body::LocalStepped,
+            DVec3::new(3.0, 0.0, 0.0),
+            pair.local_axis(),
+        ),
     ] {
         let shaft = f.find(Role::RotationAxis(body), Kind::Lines).unwrap();
         let dir = (shaft.points[1] - shaft.points[0]).normalize();
         assert!(close3(dir, axis, 1e-12), "{body:?}");
-        assert!(close3((shaft.points[0] + shaft.points[1]) / 2.0 - centre, DVec3::ZERO, 0.3));
-        assert!(f.find(Role::RotationAxis(body), Kind::Triangles).is_some(), "arrow head");
+        assert!(close3(
+            (shaft.points[0] + shaft.points[1]) / 2.0 - centre,
+            DVec3::ZERO,
+            0.3
+        ));
+        assert!(
+            f.find(Role::RotationAxis(body), Kind::Triangles).is_some(),
+            "arrow head"
+        );
         let x = f.find(Role::BodyAxis(body, Axis::X), Kind::Lines).unwrap();
-        let q = if body == Body::WorldStepped { pair.world } else { pair.local };
+        let q = if body == Body::WorldStepped {
+            pair.world
+        } else {
+            pair.local
+        };
         assert!(close3(x.points[1] - x.points[0], q.rotate(DVec3::X), 1e-12));
         let model = f.find(Role::BodyEdge(body), Kind::Lines).unwrap();
         assert_eq!(model.points.len(), 12);
         // The nose A (0, 0, −2), scaled to size 1, turned by q, around the centre.
-        assert!(close3(model.points[0], centre + q.rotate(DVec3::new(0.0, 0.0, -1.0)), 1e-12));
+        assert!(close3(
+            model.points[0],
+            centre + q.rotate(DVec3::new(0.0, 0.0, -1.0)),
+            1e-12
+        ));
     }
     assert!(matches!(
         MotionPair::new(Quaternion::IDENTITY, DVec3::ZERO, 1.0),
@@ -1026,8 +1274,15 @@ fn the_identity_has_no_axis_and_zero_has_no_picture() {
     let pic = axis_angle(Quaternion::IDENTITY, DVec3::X, 8).unwrap();
     assert!(pic.axis.is_none() && pic.angle == 0.0);
     assert!(pic.arc.iter().all(|p| *p == DVec3::X));
-    assert!(pic.figure(1.0).find(Role::QuaternionAxis, Kind::Lines).is_none());
-    assert!(matches!(axis_angle(Quaternion::ZERO, DVec3::X, 8), Err(ViewError::Math(_))));
+    assert!(
+        pic.figure(1.0)
+            .find(Role::QuaternionAxis, Kind::Lines)
+            .is_none()
+    );
+    assert!(matches!(
+        axis_angle(Quaternion::ZERO, DVec3::X, 8),
+        Err(ViewError::Math(_))
+    ));
     assert!(axis_angle(Quaternion::IDENTITY, DVec3::NAN, 8).is_err());
     // A non-unit q is normalized first.
     let q = Quaternion::new(2.0, 0.0, 0.0, 2.0);
@@ -1047,7 +1302,10 @@ fn slerp_stays_a_rotation_and_the_matrix_lerp_does_not() {
         assert!((b.slerp_matrix.determinant() - 1.0).abs() < 1e-12);
         // glam's slerp as the reference.
         let reference = from.to_dquat().slerp(to.to_dquat(), t);
-        assert!(b.slerp.rotation_distance(Quaternion::from_dquat(reference)) < 1e-9, "t = {t}");
+        assert!(
+            b.slerp.rotation_distance(Quaternion::from_dquat(reference)) < 1e-9,
+            "t = {t}"
+        );
         assert!(b.lerp_determinant <= 1.0 + 1e-12);
     }
     assert!(interp.at(0.0).unwrap().slerp.rotation_distance(from) < 1e-15);
@@ -1075,7 +1333,10 @@ fn halfway_between_frames_180_degrees_apart_the_lerp_collapses() {
     let b = interp.at(0.5).unwrap();
     assert!((b.lerp_determinant - 0.5).abs() < 1e-15);
     assert!((b.lerp_axis_lengths[0] - 0.5f64.sqrt()).abs() < 1e-15);
-    assert!(b.lerp_skew.abs() < 1e-15, "still perpendicular, only shorter");
+    assert!(
+        b.lerp_skew.abs() < 1e-15,
+        "still perpendicular, only shorter"
+    );
     assert!(mat3_close(
         matrix_lerp(DMat3::IDENTITY, DMat3::from_rotation_z(deg(90.0)), 0.5),
         b.lerp_matrix,
@@ -1102,15 +1363,21 @@ fn the_interpolation_figure_draws_frames_and_paths() {
     let interp = Interpolation::new(Quaternion::IDENTITY, quarter).unwrap();
     let f = interp.figure(0.5, 2.0, 10).unwrap();
     // The lerp path of the x axis tip is the straight chord from (2, 0, 0) to (0, 2, 0).
-    let path = f.find(Role::AxisPath(Body::MatrixLerp, Axis::X), Kind::Lines).unwrap();
+    let path = f
+        .find(Role::AxisPath(Body::MatrixLerp, Axis::X), Kind::Lines)
+        .unwrap();
     assert_eq!(path.points.len(), 20);
     for p in &path.points {
         assert!((p.x + p.y - 2.0).abs() < 1e-12 && p.z == 0.0);
     }
     // The slerp path stays on the sphere of radius 2.
-    let path = f.find(Role::AxisPath(Body::Slerp, Axis::X), Kind::Lines).unwrap();
+    let path = f
+        .find(Role::AxisPath(Body::Slerp, Axis::X), Kind::Lines)
+        .unwrap();
     assert!(path.points.iter().all(|p| (p.length() - 2.0).abs() < 1e-12));
-    let lerp_x = f.find(Role::BodyAxis(Body::MatrixLerp, Axis::X), Kind::Lines).unwrap();
+    let lerp_x = f
+        .find(Role::BodyAxis(Body::MatrixLerp, Axis::X), Kind::Lines)
+        .unwrap();
     assert!(close3(lerp_x.points[1], DVec3::new(1.0, 1.0, 0.0), 1e-12));
     assert!(interp.figure(f64::INFINITY, 1.0, 4).is_err());
 }
@@ -1120,11 +1387,18 @@ fn arrows_and_loops() {
     let a = arrow(Role::Vector, DVec3::ZERO, DVec3::new(0.0, 0.0, 2.0), 0.5);
     assert_eq!(a.len(), 2);
     assert_eq!(a[0].points, vec![DVec3::ZERO, DVec3::new(0.0, 0.0, 1.5)]);
-    assert!(a[1].points.iter().all(|p| p.z >= 1.5 - 1e-12 && p.z <= 2.0 + 1e-12));
-    assert!(a[1].points.len() % 3 == 0);
+    assert!(
+        a[1].points
+            .iter()
+            .all(|p| p.z >= 1.5 - 1e-12 && p.z <= 2.0 + 1e-12)
+    );
+    assert!(a[1].points.len().is_multiple_of(3));
     assert!(arrow(Role::Vector, DVec3::ONE, DVec3::ONE, 0.5).is_empty());
     assert!(arrow(Role::Vector, DVec3::ZERO, DVec3::NAN, 0.5).is_empty());
     let l = Primitive::closed_loop(Role::Grid, &[DVec3::X, DVec3::Y, DVec3::Z]);
-    assert_eq!(l.points, vec![DVec3::X, DVec3::Y, DVec3::Y, DVec3::Z, DVec3::Z, DVec3::X]);
+    assert_eq!(
+        l.points,
+        vec![DVec3::X, DVec3::Y, DVec3::Y, DVec3::Z, DVec3::Z, DVec3::X]
+    );
     assert_eq!(Bounds::of([DVec3::NAN]), None);
 }

@@ -2,7 +2,6 @@
 //! filled (optionally translucent) triangles, depth-tested, from a [`DrawList`].
 
 use std::mem::offset_of;
-use std::sync::Arc;
 
 use crate::buffer::GrowableBuffer;
 use crate::draw::{ColorVertex, DrawList, LineInstance, PointInstance};
@@ -18,7 +17,9 @@ pub const SCENE_WGSL: &str = include_str!("scene.wgsl");
 const QUAD_CORNERS: u32 = 4;
 
 /// The render pipelines for one [`TargetFormat`]: built once, shared by every view drawn into
-/// targets of that format (wrap it in an `Arc` and give it to [`SceneRenderer::with_pipelines`]).
+/// targets of that format through [`SceneRenderer::with_pipelines`]. wgpu's handles are
+/// reference-counted, so a clone shares the GPU objects and costs a few reference counts.
+#[derive(Clone, Debug)]
 pub struct ScenePipelines {
     format: TargetFormat,
     bind_group_layout: wgpu::BindGroupLayout,
@@ -242,8 +243,7 @@ struct Counts {
 ///
 /// Each instance owns its uniform and vertex buffers, so several views on one page (observer,
 /// gimbal, quaternion…) each keep their own instance (keyed by the view's id, e.g. in a
-/// `HashMap<egui::Id, SceneRenderer>` stored in egui-wgpu's `callback_resources`), sharing one
-/// [`ScenePipelines`] per target format. Each frame: [`Self::prepare`] uploads, [`Self::paint`]
+/// `HashMap<egui::Id, SceneRenderer>`), sharing one [`ScenePipelines`] per target format. Each frame: [`Self::prepare`] uploads, [`Self::paint`]
 /// records the draws into a pass on a target of the pipelines' format. [`Self::encode`] and
 /// [`Self::render`] do both into a [`ViewTarget`].
 ///
@@ -253,7 +253,7 @@ struct Counts {
 /// format has depth. A marker's depth is that of the front of a sphere of its own radius, so
 /// the lines ending at its point do not cut into it.
 pub struct SceneRenderer {
-    pipelines: Arc<ScenePipelines>,
+    pipelines: ScenePipelines,
     uniforms: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
     lines: GrowableBuffer,
@@ -268,12 +268,13 @@ impl SceneRenderer {
     /// A renderer with pipelines of its own for `format`.
     #[must_use]
     pub fn new(device: &wgpu::Device, format: TargetFormat) -> Self {
-        Self::with_pipelines(device, Arc::new(ScenePipelines::new(device, format)))
+        Self::with_pipelines(device, &ScenePipelines::new(device, format))
     }
 
-    /// A renderer that uses shared pipelines.
+    /// A renderer that shares `pipelines` (compiled once per format) with other views.
     #[must_use]
-    pub fn with_pipelines(device: &wgpu::Device, pipelines: Arc<ScenePipelines>) -> Self {
+    pub fn with_pipelines(device: &wgpu::Device, pipelines: &ScenePipelines) -> Self {
+        let pipelines = pipelines.clone();
         let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("wvp-render scene uniforms"),
             size: stride::<SceneUniforms>(),
@@ -303,7 +304,7 @@ impl SceneRenderer {
 
     /// The pipelines (and so the target format) this renderer draws with.
     #[must_use]
-    pub fn pipelines(&self) -> &Arc<ScenePipelines> {
+    pub fn pipelines(&self) -> &ScenePipelines {
         &self.pipelines
     }
 
@@ -354,8 +355,8 @@ impl SceneRenderer {
         let c = self.counts;
         let p = &self.pipelines;
         pass.set_bind_group(0, &self.bind_group, &[]);
-        let triangle_bytes = u64::from(c.opaque_vertices + c.translucent_vertices)
-            * stride::<ColorVertex>();
+        let triangle_bytes =
+            u64::from(c.opaque_vertices + c.translucent_vertices) * stride::<ColorVertex>();
         if c.opaque_vertices > 0 {
             pass.set_pipeline(&p.opaque_triangles);
             pass.set_vertex_buffer(0, self.triangles.slice(triangle_bytes));

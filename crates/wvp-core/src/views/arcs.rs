@@ -84,9 +84,12 @@ impl AxisAngle {
         let mut figure = Figure::default();
         let head = 0.08 * axis_length;
         if let Some(n) = self.axis {
-            figure
-                .primitives
-                .extend(arrow(Role::QuaternionAxis, -n * axis_length, n * axis_length, head));
+            figure.primitives.extend(arrow(
+                Role::QuaternionAxis,
+                -n * axis_length,
+                n * axis_length,
+                head,
+            ));
             figure.label(Role::QuaternionAxis, "n", n * axis_length);
         }
         figure
@@ -243,7 +246,10 @@ impl Interpolation {
                 .iter()
                 .map(|b| b.slerp_matrix.col(i) * length)
                 .collect();
-            figure.push(Primitive::polyline(Role::AxisPath(Body::Slerp, axis), &slerp_path));
+            figure.push(Primitive::polyline(
+                Role::AxisPath(Body::Slerp, axis),
+                &slerp_path,
+            ));
             let lerp_path: Vec<DVec3> = samples
                 .iter()
                 .map(|b| b.lerp_matrix.col(i) * length)

@@ -300,12 +300,16 @@ impl Gimbal {
         finite_vec("the drag start", from)?;
         finite_vec("the drag end", to)?;
         let ring = self.ring(level);
-        let start = ring.angle_of(self.centre, from).ok_or(ViewError::ZeroVector {
-            what: "the drag start, seen from the ring's axis,",
-        })?;
-        let end = ring.angle_of(self.centre, to).ok_or(ViewError::ZeroVector {
-            what: "the drag end, seen from the ring's axis,",
-        })?;
+        let start = ring
+            .angle_of(self.centre, from)
+            .ok_or(ViewError::ZeroVector {
+                what: "the drag start, seen from the ring's axis,",
+            })?;
+        let end = ring
+            .angle_of(self.centre, to)
+            .ok_or(ViewError::ZeroVector {
+                what: "the drag end, seen from the ring's axis,",
+            })?;
         Ok(wrap_angle(end - start))
     }
 

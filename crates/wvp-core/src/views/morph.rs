@@ -271,11 +271,7 @@ impl Journey {
     /// As [`Self::point`].
     pub fn figure(&self, figure: &Figure, s: f64) -> Result<Figure, ViewError> {
         let map = self.map_at(s)?;
-        let primitives = figure
-            .primitives
-            .iter()
-            .map(|p| map.primitive(p))
-            .collect();
+        let primitives = figure.primitives.iter().map(|p| map.primitive(p)).collect();
         let labels = figure
             .labels
             .iter()
@@ -373,7 +369,8 @@ impl Map {
                     }
                 } else {
                     for tri in prim.points.chunks_exact(3).filter(|c| finite(c)) {
-                        let polygon = clip_polygon(&[clip(tri[0]), clip(tri[1]), clip(tri[2])], min_w);
+                        let polygon =
+                            clip_polygon(&[clip(tri[0]), clip(tri[1]), clip(tri[2])], min_w);
                         let mapped: Vec<DVec3> =
                             polygon.iter().map(|&h| Self::divide(h, t)).collect();
                         if finite(&mapped) {

@@ -73,12 +73,7 @@ impl MotionPair {
     #[must_use]
     pub fn slides() -> Self {
         let start = EulerAngles::from_degrees(120.0, 45.0, 0.0).to_quaternion();
-        let delta = Quaternion::new(
-            3f64.to_radians().cos(),
-            0.0,
-            3f64.to_radians().sin(),
-            0.0,
-        );
+        let delta = Quaternion::new(3f64.to_radians().cos(), 0.0, 3f64.to_radians().sin(), 0.0);
         Self {
             start,
             axis: DVec3::Y,
@@ -160,8 +155,20 @@ impl MotionPair {
             1.0
         };
         let copies = [
-            (Body::WorldStepped, self.world, self.world_axis(), -1.0, "world"),
-            (Body::LocalStepped, self.local, self.local_axis(), 1.0, "local"),
+            (
+                Body::WorldStepped,
+                self.world,
+                self.world_axis(),
+                -1.0,
+                "world",
+            ),
+            (
+                Body::LocalStepped,
+                self.local,
+                self.local_axis(),
+                1.0,
+                "local",
+            ),
         ];
         for (body, q, axis, side, name) in copies {
             let centre = DVec3::X * (side * separation / 2.0);

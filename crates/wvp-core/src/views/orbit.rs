@@ -67,10 +67,7 @@ impl OrbitCamera {
     /// The near and far distances of its projection.
     #[must_use]
     pub fn near_far(&self) -> (f64, f64) {
-        (
-            self.distance * NEAR_FRACTION,
-            self.distance / NEAR_FRACTION,
-        )
+        (self.distance * NEAR_FRACTION, self.distance / NEAR_FRACTION)
     }
 
     /// M_V of the observer: look-at from the eye to the target with world y up.

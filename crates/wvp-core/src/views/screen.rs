@@ -172,7 +172,11 @@ fn distance_to_segment(p: DVec2, a: DVec2, b: DVec2) -> (f64, f64) {
 
 fn inside_triangle(p: DVec2, [a, b, c]: [DVec2; 3]) -> bool {
     let cross = |u: DVec2, v: DVec2| u.perp_dot(v);
-    let (d1, d2, d3) = (cross(b - a, p - a), cross(c - b, p - b), cross(a - c, p - c));
+    let (d1, d2, d3) = (
+        cross(b - a, p - a),
+        cross(c - b, p - b),
+        cross(a - c, p - c),
+    );
     let has_neg = d1 < 0.0 || d2 < 0.0 || d3 < 0.0;
     let has_pos = d1 > 0.0 || d2 > 0.0 || d3 > 0.0;
     !(has_neg && has_pos)

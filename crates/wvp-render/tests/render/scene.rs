@@ -52,12 +52,18 @@ fn project(m: DMat4, p: DVec3) -> DVec2 {
         .px
 }
 
-fn observer_setup() -> (wvp_core::Trace, wvp_core::views::observer::ObserverScene, DMat4) {
+fn observer_setup() -> (
+    wvp_core::Trace,
+    wvp_core::views::observer::ObserverScene,
+    DMat4,
+) {
     let t = trace(&Scene::starship()).unwrap_or_else(|e| panic!("{e}"));
     let obs = observer(&t).unwrap_or_else(|e| panic!("{e}"));
     let aspect = f64::from(SIZE[0]) / f64::from(SIZE[1]);
     let cam = OrbitCamera::default().fitted(obs.extent, aspect);
-    let m = cam.clip_from_world_for(SIZE).unwrap_or_else(|e| panic!("{e}"));
+    let m = cam
+        .clip_from_world_for(SIZE)
+        .unwrap_or_else(|e| panic!("{e}"));
     (t, obs, m)
 }
 
@@ -70,12 +76,18 @@ fn check_observer(sample_count: u32, tolerance: u8, name: &str) {
     let image = render(&list, SIZE, sample_count, &format!("{name}.png"));
     for (i, c) in obs.volume.corners.iter().enumerate() {
         let p = project(m, *c);
-        assert!(color_near(&image, p, FRUSTUM, tolerance), "frustum corner {i} at {p}");
+        assert!(
+            color_near(&image, p, FRUSTUM, tolerance),
+            "frustum corner {i} at {p}"
+        );
     }
     for axis in Axis::ALL {
         let tip = axis.unit() * obs.sizes.world_axis;
         let p = project(m, tip);
-        assert!(color_near(&image, p, AXES[axis.index()], tolerance), "{axis:?} tip at {p}");
+        assert!(
+            color_near(&image, p, AXES[axis.index()], tolerance),
+            "{axis:?} tip at {p}"
+        );
     }
     assert_clear_elsewhere(&image, &list, m, 1.5, name);
 
@@ -93,10 +105,17 @@ fn check_observer(sample_count: u32, tolerance: u8, name: &str) {
         let p = project(m, v.world.truncate());
         let (c, n) = centroid(&image, p, 6, VERTEX);
         assert!(n >= 20, "{}'s marker has {n} pixels", v.name);
-        assert!((c - p).length() <= 1.0, "{}'s marker centred at {c}, core says {p}", v.name);
+        assert!(
+            (c - p).length() <= 1.0,
+            "{}'s marker centred at {c}, core says {p}",
+            v.name
+        );
     }
     for &[a, b] in &t.edges {
-        let (pa, pb) = (project(m, t.vertices[a].world.truncate()), project(m, t.vertices[b].world.truncate()));
+        let (pa, pb) = (
+            project(m, t.vertices[a].world.truncate()),
+            project(m, t.vertices[b].world.truncate()),
+        );
         for k in 1..8 {
             let p = pa + (pb - pa) * (f64::from(k) / 8.0);
             assert!(color_near(&image, p, SHIP, tolerance), "edge {a}{b} at {p}");
@@ -136,7 +155,10 @@ fn observer_view_faces_fill_the_projected_view_volume() {
     let centre: DVec3 = obs.volume.corners.iter().copied().sum::<DVec3>() / 8.0;
     let p = project(m, centre);
     let got = pixel_at(&image, p).unwrap_or_else(|| panic!("{p} off the image"));
-    assert!(same(got, twice, 2), "inside the volume: {got:?}, expected {twice:?}");
+    assert!(
+        same(got, twice, 2),
+        "inside the volume: {got:?}, expected {twice:?}"
+    );
     assert_clear_elsewhere(&image, &list, m, 1.5, "faces");
 }
 
@@ -154,7 +176,9 @@ fn the_ndc_cube_at_the_last_stop_lands_where_the_core_projects_it() {
             .bounds_where(|r| matches!(r, Role::FrustumEdges(_)))
             .unwrap_or_else(|| panic!("no cube"));
         let cam = OrbitCamera::default().fitted(cube, 640.0 / 480.0);
-        let m = cam.clip_from_world_for(SIZE).unwrap_or_else(|e| panic!("{e}"));
+        let m = cam
+            .clip_from_world_for(SIZE)
+            .unwrap_or_else(|e| panic!("{e}"));
         let list = list_of(&ndc, m, |p| match p.role {
             Role::FrustumEdges(_) => style(FRUSTUM, 3.0),
             Role::ShipEdge => style(SHIP, 2.0),
@@ -165,14 +189,21 @@ fn the_ndc_cube_at_the_last_stop_lands_where_the_core_projects_it() {
         let image = render(&list, SIZE, 1, &name);
         for c in ndc_cube(depth) {
             let p = project(m, c);
-            assert!(color_within_1px(&image, p, FRUSTUM), "{depth:?}: cube corner {c} at {p}");
+            assert!(
+                color_within_1px(&image, p, FRUSTUM),
+                "{depth:?}: cube corner {c} at {p}"
+            );
         }
         // The vertices sit at the trace's NDC coordinates.
         for v in &t.vertices {
             let n = v.ndc.clone().unwrap_or_else(|e| panic!("{e}"));
             let p = project(m, n);
             let (c, count) = centroid(&image, p, 6, VERTEX);
-            assert!(count >= 20 && (c - p).length() <= 1.0, "{}: {c} vs {p}", v.name);
+            assert!(
+                count >= 20 && (c - p).length() <= 1.0,
+                "{}: {c} vs {p}",
+                v.name
+            );
         }
         assert_clear_elsewhere(&image, &list, m, 1.5, &name);
     }
@@ -184,8 +215,15 @@ const MARK: [u8; 4] = [255, 255, 255, 255];
 #[test]
 fn gimbal_rings_land_on_the_core_ring_points() {
     let angles = EulerAngles::from_degrees(30.0, 60.0, 20.0);
-    let g = gimbal(EulerOrder::Course, angles, DVec3::new(0.5, 0.0, -0.5), 2.0, 96, 1e-6)
-        .unwrap_or_else(|e| panic!("{e}"));
+    let g = gimbal(
+        EulerOrder::Course,
+        angles,
+        DVec3::new(0.5, 0.0, -0.5),
+        2.0,
+        96,
+        1e-6,
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
     let figure = g.figure();
     let bounds = figure.bounds().unwrap_or_else(|| panic!("empty"));
     let m = OrbitCamera::default()
@@ -218,15 +256,29 @@ fn gimbal_rings_land_on_the_core_ring_points() {
             if color_within_1px(&image, p, color) {
                 continue;
             }
-            let crossed = others.iter().any(|&[a, b]| distance_to_segment(p, a, b) <= 3.0);
-            assert!(crossed, "{:?} ring point {i} at {p}: not drawn, and nothing in front", ring.level);
+            let crossed = others
+                .iter()
+                .any(|&[a, b]| distance_to_segment(p, a, b) <= 3.0);
+            assert!(
+                crossed,
+                "{:?} ring point {i} at {p}: not drawn, and nothing in front",
+                ring.level
+            );
             hidden += 1;
         }
-        assert!(hidden <= ring.points.len() / 10, "{:?}: {hidden} points hidden", ring.level);
+        assert!(
+            hidden <= ring.points.len() / 10,
+            "{:?}: {hidden} points hidden",
+            ring.level
+        );
         // The mark is centred on the ring's first point.
         let p = project(m, ring.points[0]);
         let (c, n) = centroid(&image, p, 8, MARK);
-        assert!(n >= 30 && (c - p).length() <= 1.0, "{:?} mark at {c}, core {p}", ring.level);
+        assert!(
+            n >= 30 && (c - p).length() <= 1.0,
+            "{:?} mark at {c}, core {p}",
+            ring.level
+        );
     }
     assert_clear_elsewhere(&image, &list, m, 1.5, "gimbal");
 }
@@ -237,7 +289,8 @@ const AXIS_ARROW: [u8; 4] = [200, 80, 255, 255];
 #[test]
 fn the_quaternion_arc_ends_at_the_rotated_vector() {
     let axis = DVec3::new(1.0, 1.0, 0.0);
-    let q = Quaternion::from_axis_angle(axis, 120f64.to_radians()).unwrap_or_else(|e| panic!("{e}"));
+    let q =
+        Quaternion::from_axis_angle(axis, 120f64.to_radians()).unwrap_or_else(|e| panic!("{e}"));
     let v = DVec3::new(0.0, 0.4, 1.5);
     let pic = axis_angle(q, v, 32).unwrap_or_else(|e| panic!("{e}"));
     let figure = pic.figure(2.0);
@@ -316,13 +369,21 @@ fn a_thick_line_crossing_the_camera_plane_is_clipped_at_the_near_plane() {
         if p.x < 0.0 || p.y < 0.0 || p.x >= 200.0 || p.y >= 200.0 {
             continue;
         }
-        assert!(color_within_1px(&image, p, LINE), "no line within 1 px of {p}");
+        assert!(
+            color_within_1px(&image, p, LINE),
+            "no line within 1 px of {p}"
+        );
     }
     // Nothing beyond N, and B's marker (behind the camera) is not drawn.
     let reach = f64::from(width) / 2.0 + 1.5;
     let mask = Mask::from_fn([size, size], |c| distance_to_segment(c, pf, pn) <= reach);
     let wrong = mask.stray_pixels(&image);
-    assert!(wrong.is_empty(), "{} pixels off the visible part, e.g. {:?}", wrong.len(), &wrong[..wrong.len().min(8)]);
+    assert!(
+        wrong.is_empty(),
+        "{} pixels off the visible part, e.g. {:?}",
+        wrong.len(),
+        &wrong[..wrong.len().min(8)]
+    );
 }
 
 #[test]
@@ -346,10 +407,20 @@ fn widths_are_physical_pixels_and_edges_fade() {
     // y_n = −0.01 is the centre of row 50: (1 + 0.01)/2 · 100 = 50.5.
     list.line([-0.5, -0.01, 0.5], [0.5, -0.01, 0.5], LINE, 2.0);
     let image = render(&list, [200, 100], 1, "scene_width_aa.png");
-    let half: [u8; 4] = std::array::from_fn(|i| ((f64::from(LINE[i]) + f64::from(CLEAR_RGBA[i])) / 2.0).round() as u8);
+    let half: [u8; 4] = std::array::from_fn(|i| {
+        ((f64::from(LINE[i]) + f64::from(CLEAR_RGBA[i])) / 2.0).round() as u8
+    });
     assert_eq!(image.pixel(100, 50), LINE);
-    assert!(same(image.pixel(100, 49), half, 2), "{:?} vs {half:?}", image.pixel(100, 49));
-    assert!(same(image.pixel(100, 51), half, 2), "{:?} vs {half:?}", image.pixel(100, 51));
+    assert!(
+        same(image.pixel(100, 49), half, 2),
+        "{:?} vs {half:?}",
+        image.pixel(100, 49)
+    );
+    assert!(
+        same(image.pixel(100, 51), half, 2),
+        "{:?} vs {half:?}",
+        image.pixel(100, 51)
+    );
     assert_eq!(image.pixel(100, 48), CLEAR_RGBA);
     // A round marker of 8 px centred on a pixel corner.
     let mut list = DrawList::new(identity);
@@ -407,9 +478,17 @@ fn the_depth_test_hides_what_is_behind_and_translucency_shows_through() {
     assert_eq!(px(0.2, 0.0), LINE, "the line is in front of the far square");
     assert_eq!(px(-0.1, 0.0), near, "and behind the near one");
     // Tinted in front: far (0, 0, 255) under (0, 60, 0, 60): (0, 60, 255 · 195/255).
-    assert!(same(px(0.5, 0.3), [0, 60, 195, 255], 2), "{:?}", px(0.5, 0.3));
+    assert!(
+        same(px(0.5, 0.3), [0, 60, 195, 255], 2),
+        "{:?}",
+        px(0.5, 0.3)
+    );
     // Over the clear colour (51, 51, 51): 51 · 195/255 = 39 under the tint.
-    assert!(same(px(0.85, -0.45), [39, 99, 39, 255], 2), "{:?}", px(0.85, -0.45));
+    assert!(
+        same(px(0.85, -0.45), [39, 99, 39, 255], 2),
+        "{:?}",
+        px(0.85, -0.45)
+    );
 }
 
 #[test]
@@ -439,7 +518,10 @@ fn degenerate_lists_draw_nothing_and_do_not_panic() {
     let mut list = DrawList::new(perspective());
     list.line([f32::NAN, 0.0, -1.0], [0.5, 0.5, -1.0], LINE, 5.0);
     list.point([0.0, f32::INFINITY, -1.0], DOT, 5.0);
-    list.triangle([[0.0, 0.0, f32::NAN], [1.0, 0.0, -1.0], [0.0, 1.0, -1.0]], DOT);
+    list.triangle(
+        [[0.0, 0.0, f32::NAN], [1.0, 0.0, -1.0], [0.0, 1.0, -1.0]],
+        DOT,
+    );
     list.line([0.0, 0.0, -1.0], [0.5, 0.5, -1.0], LINE, f32::NAN);
     assert!(list.is_empty());
     // Zero and negative widths and sizes draw nothing.
@@ -468,10 +550,22 @@ fn figures_become_lists_with_their_styles() {
     assert!(list.triangles.is_empty(), "faces hidden by the style");
     let frustum = list.lines.iter().filter(|l| l.color_a == FRUSTUM).count();
     assert_eq!(frustum, segments(|r| matches!(r, Role::FrustumEdges(_))));
-    assert!(list.lines.iter().filter(|l| l.color_a == FRUSTUM).all(|l| l.width_px == 3.0));
+    assert!(
+        list.lines
+            .iter()
+            .filter(|l| l.color_a == FRUSTUM)
+            .all(|l| (l.width_px - 3.0).abs() < f32::EPSILON)
+    );
     assert!(matches!(
-        obs.figure.primitives.iter().find(|p| matches!(p.role, Role::Vertex { .. })).map(|p| p.role),
-        Some(Role::Vertex { flag: VertexFlag::Inside, .. })
+        obs.figure
+            .primitives
+            .iter()
+            .find(|p| matches!(p.role, Role::Vertex { .. }))
+            .map(|p| p.role),
+        Some(Role::Vertex {
+            flag: VertexFlag::Inside,
+            ..
+        })
     ));
 }
 

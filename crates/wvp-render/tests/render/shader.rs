@@ -96,7 +96,12 @@ fn translates_to_webgl2_glsl(file: &str, source: &str, entry_points: EntryPoints
 }
 
 /// Checks the WGSL struct `name` against the Rust struct's field offsets and size.
-fn check_uniform_layout(source: &str, name: &str, rust_offsets: &[(&str, usize)], rust_size: usize) {
+fn check_uniform_layout(
+    source: &str,
+    name: &str,
+    rust_offsets: &[(&str, usize)],
+    rust_size: usize,
+) {
     let (module, _) = parse_and_validate(source);
     let (handle, ty) = module
         .types
@@ -114,7 +119,9 @@ fn check_uniform_layout(source: &str, name: &str, rust_offsets: &[(&str, usize)]
     assert_eq!(*span as usize, rust_size, "{name}");
 
     let mut layouter = naga::proc::Layouter::default();
-    layouter.update(module.to_ctx()).expect("layout");
+    layouter
+        .update(module.to_ctx())
+        .unwrap_or_else(|e| panic!("layout of {name}: {e}"));
     let layout = layouter[handle];
     assert_eq!(layout.size as usize, rust_size);
     // WGSL's uniform address space wants 16-byte struct alignment; bytes_of uploads the Rust
@@ -129,7 +136,10 @@ fn scene_uniform_struct_matches_the_wgsl_layout() {
         SCENE_WGSL,
         "SceneUniforms",
         &[
-            ("clip_from_world", offset_of!(SceneUniforms, clip_from_world)),
+            (
+                "clip_from_world",
+                offset_of!(SceneUniforms, clip_from_world),
+            ),
             ("eye", offset_of!(SceneUniforms, eye)),
             ("viewport_px", offset_of!(SceneUniforms, viewport_px)),
             ("_padding", offset_of!(SceneUniforms, _padding)),

@@ -173,7 +173,11 @@ impl Mask {
             mask.point(m, d(p.position), f64::from(p.size_px) / 2.0 + margin);
         }
         for t in list.triangles.chunks_exact(3) {
-            mask.triangle(m, [d(t[0].position), d(t[1].position), d(t[2].position)], margin);
+            mask.triangle(
+                m,
+                [d(t[0].position), d(t[1].position), d(t[2].position)],
+                margin,
+            );
         }
         mask
     }
@@ -194,7 +198,13 @@ impl Mask {
 }
 
 /// Asserts that nothing was drawn farther than `margin` pixels from the list's geometry.
-pub fn assert_clear_elsewhere(image: &RgbaImage, list: &DrawList, m: DMat4, margin: f64, what: &str) {
+pub fn assert_clear_elsewhere(
+    image: &RgbaImage,
+    list: &DrawList,
+    m: DMat4,
+    margin: f64,
+    what: &str,
+) {
     let mask = Mask::of_list(list, m, [image.width, image.height], margin);
     let wrong = mask.stray_pixels(image);
     assert!(
@@ -226,7 +236,11 @@ fn inside_triangle(p: DVec2, [a, b, c]: [DVec2; 3]) -> bool {
 }
 
 /// A list of `figure` with `style` for each role.
-pub fn list_of(figure: &Figure, m: DMat4, style: impl Fn(&wvp_core::views::Primitive) -> Option<Style>) -> DrawList {
+pub fn list_of(
+    figure: &Figure,
+    m: DMat4,
+    style: impl Fn(&wvp_core::views::Primitive) -> Option<Style>,
+) -> DrawList {
     let mut list = DrawList::from_matrix(m);
     list.add_figure(figure, style);
     list
