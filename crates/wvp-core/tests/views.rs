@@ -10,6 +10,7 @@ use wvp_core::pipeline::Plane;
 use wvp_core::projection::DepthRange;
 use wvp_core::scene::{Projection, Rotation, View};
 use wvp_core::views::arcs::{Interpolation, axis_angle, matrix_lerp, slerp};
+use wvp_core::views::camera_image::{camera_image, image_from_step_v};
 use wvp_core::views::gimbal::{RING_RADII, gimbal};
 use wvp_core::views::morph::{Journey, PipelineSpace, clip_polygon, clip_segment};
 use wvp_core::views::motion::MotionPair;
@@ -1401,4 +1402,65 @@ fn arrows_and_loops() {
         vec![DVec3::X, DVec3::Y, DVec3::Y, DVec3::Z, DVec3::Z, DVec3::X]
     );
     assert_eq!(Bounds::of([DVec3::NAN]), None);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The camera image
+
+#[test]
+fn the_camera_image_is_the_model_through_the_gpu_matrix() {
+    let t = starship();
+    let img = camera_image(&t);
+    assert_eq!(img.clip_from_object, t.gpu.clip_from_object);
+    let edges = img.figure.find(Role::ShipEdge, Kind::Lines).unwrap();
+    assert_eq!(edges.points.len(), 12);
+    assert_eq!(edges.points[0], t.vertices[t.edges[0][0]].object);
+    // Through the matrix, every vertex reaches the pixel the table prints, mapped onto an image
+    // of any size: Step V's centres on integers 0 … S − 1, the rasterizer's on [0, W].
+    for size in [[960u32, 540u32], [480, 270], [1920, 1080]] {
+        for v in &t.vertices {
+            let gpu = project_to_pixels(img.clip_from_object, v.object, size)
+                .unwrap()
+                .px;
+            let table = image_from_step_v(
+                v.pixel.unwrap(),
+                t.screen,
+                [f64::from(size[0]), f64::from(size[1])],
+            );
+            assert!(
+                (gpu - table).length() < 1e-9,
+                "{} {size:?}: {gpu} vs {table}",
+                v.name
+            );
+        }
+    }
+    // The ends of Step V's range map onto the image's edges.
+    let s = t.screen;
+    let corner = DVec2::new(f64::from(s.width - 1), f64::from(s.height - 1));
+    assert_eq!(
+        image_from_step_v(corner, s, [960.0, 540.0]),
+        DVec2::new(960.0, 540.0)
+    );
+}
+
+#[test]
+fn fit_to_points_is_tighter_than_fit_to_their_box() {
+    // The octahedron's six corners: a sphere of radius 1 holds them, the box's corners lie √3 out.
+    let points = [
+        DVec3::X,
+        -DVec3::X,
+        DVec3::Y,
+        -DVec3::Y,
+        DVec3::Z,
+        -DVec3::Z,
+    ];
+    let cam = OrbitCamera::default();
+    let loose = cam.fitted(Bounds::of(points).unwrap(), 1.0);
+    let tight = cam.fitted_to(points, 1.0);
+    assert!((loose.distance / tight.distance - 3f64.sqrt()).abs() < 1e-12);
+    for p in points {
+        let s = tight.project(p, [100, 100]).unwrap();
+        assert!(s.px.x >= 0.0 && s.px.x <= 100.0 && s.px.y >= 0.0 && s.px.y <= 100.0);
+    }
+    assert_eq!(cam.fitted_to([DVec3::NAN], 1.0), cam);
 }

@@ -9,6 +9,7 @@
 //! | module | figure |
 //! |---|---|
 //! | [`observer`] | world axes, ground grid, ship with its axes, camera with its axes and view volume, rays, flagged vertices |
+//! | [`camera_image`] | what the camera sees, drawn through the trace's `gpu.clip_from_object`, and where Step V's pixels fall on it |
 //! | [`morph`] | any figure carried through the spaces object → world → view → clip → NDC, continuously |
 //! | [`orbit`] | the observer's own camera: orbit, zoom, fit, wgpu `clip_from_world` |
 //! | [`screen`] | projection to pixels (wgpu's rasterization convention), rays through pixels, picking |
@@ -36,6 +37,7 @@ use crate::error::MathError;
 use crate::pipeline::Plane;
 
 pub mod arcs;
+pub mod camera_image;
 pub mod gimbal;
 pub mod morph;
 pub mod motion;

@@ -152,22 +152,43 @@ impl OrbitCamera {
     }
 
     /// This camera's direction and field of view, aimed at the centre of `bounds` from just far
-    /// enough that the sphere around them fits the narrower of the two fields of view of a
-    /// viewport of `aspect`; the zoom limits become 1/20 and 20 times that distance. This is
-    /// "reset view".
-    ///
-    /// A non-finite or empty box, or a bad aspect, leaves the camera as it is.
+    /// enough that the sphere through its corners fits the narrower of the two fields of view
+    /// of a viewport of `aspect`; see [`Self::fitted_sphere`].
     #[must_use]
     pub fn fitted(&self, bounds: Bounds, aspect: f64) -> Self {
-        let radius = bounds.radius();
+        self.fitted_sphere(bounds.centre(), bounds.radius(), aspect)
+    }
+
+    /// [`Self::fitted`] to the finite points given, with the sphere about their box's centre
+    /// that just holds them (tighter than the box's corners): "reset view" for a figure.
+    /// Without finite points the camera stays as it is.
+    #[must_use]
+    pub fn fitted_to(&self, points: impl IntoIterator<Item = DVec3> + Clone, aspect: f64) -> Self {
+        let Some(bounds) = Bounds::of(points.clone()) else {
+            return *self;
+        };
         let centre = bounds.centre();
+        let radius = points
+            .into_iter()
+            .filter(|p| p.is_finite())
+            .map(|p| (p - centre).length())
+            .fold(0.0_f64, f64::max);
+        self.fitted_sphere(centre, radius, aspect)
+    }
+
+    /// Aimed at `centre` from just far enough that the sphere of `radius` fits the narrower of
+    /// the two fields of view of a viewport of `aspect` (with 5% to spare); the zoom limits
+    /// become 1/20 and 20 times that distance. Yaw, pitch and field of view are kept.
+    ///
+    /// A non-finite centre or radius, or a bad aspect, leaves the camera as it is.
+    #[must_use]
+    pub fn fitted_sphere(&self, centre: DVec3, radius: f64, aspect: f64) -> Self {
         if !(radius.is_finite() && centre.is_finite() && aspect.is_finite() && aspect > 0.0) {
             return *self;
         }
         let radius = radius.max(1e-6);
         let half_y = self.fov_y / 2.0;
         let half_x = (aspect * half_y.tan()).atan();
-        // 5% margin, so that the outermost lines do not touch the border.
         let distance = 1.05 * radius / half_y.min(half_x).sin();
         if !(distance.is_finite() && distance > 0.0) {
             return *self;

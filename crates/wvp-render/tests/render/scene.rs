@@ -7,6 +7,7 @@
 use wvp_core::glam::{DMat4, DQuat, DVec2, DVec3};
 use wvp_core::projection::DepthRange;
 use wvp_core::views::arcs::axis_angle;
+use wvp_core::views::camera_image::{camera_image, image_from_step_v};
 use wvp_core::views::gimbal::gimbal;
 use wvp_core::views::morph::Journey;
 use wvp_core::views::observer::{ndc_cube, observer};
@@ -320,6 +321,40 @@ fn the_quaternion_arc_ends_at_the_rotated_vector() {
     let tip = project(m, axis.normalize() * 2.0);
     assert!(color_within_1px(&image, tip, AXIS_ARROW), "axis tip {tip}");
     assert_clear_elsewhere(&image, &list, m, 1.5, "quaternion arc");
+}
+
+#[test]
+fn the_camera_image_puts_the_vertices_on_the_tables_pixels() {
+    let t = trace(&Scene::starship()).unwrap_or_else(|e| panic!("{e}"));
+    let img = camera_image(&t);
+    let size = [t.screen.width, t.screen.height];
+    let list = list_of(&img.figure, img.clip_from_object, |p| match p.role {
+        Role::ShipEdge => style(SHIP, 2.0),
+        Role::Vertex { .. } => style(VERTEX, 7.0),
+        _ => None,
+    });
+    let image = render(&list, size, 1, "scene_camera_image.png");
+    let extent = [f64::from(size[0]), f64::from(size[1])];
+    let at = |i: usize| {
+        let p = t.vertices[i].pixel.unwrap_or_else(|| panic!("no pixel"));
+        image_from_step_v(p, t.screen, extent)
+    };
+    for (i, v) in t.vertices.iter().enumerate() {
+        let (c, n) = centroid(&image, at(i), 6, VERTEX);
+        assert!(
+            n >= 20 && (c - at(i)).length() <= 1.0,
+            "{}: drawn at {c}, table {}",
+            v.name,
+            at(i)
+        );
+    }
+    for &[a, b] in &t.edges {
+        for k in 2..7 {
+            let p = at(a) + (at(b) - at(a)) * (f64::from(k) / 8.0);
+            assert!(color_within_1px(&image, p, SHIP), "edge {a}{b} at {p}");
+        }
+    }
+    assert_clear_elsewhere(&image, &list, img.clip_from_object, 1.5, "camera image");
 }
 
 // ---------------------------------------------------------------------------------------------
