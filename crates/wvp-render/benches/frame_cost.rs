@@ -39,7 +39,7 @@ fn median(mut samples: Vec<Duration>) -> Duration {
 
 fn report(what: &str, samples: Vec<Duration>) {
     let m = median(samples);
-    println!("{what:<46} {:>9.1} µs", m.as_secs_f64() * 1e6);
+    println!("{what:<52} {:>9.1} µs", m.as_secs_f64() * 1e6);
 }
 
 /// The frame's geometry with the ship turned by `frame` degrees and the journey at stop `s`.
@@ -80,7 +80,7 @@ fn main() {
     }
     let list = build(0, 3.5, &camera);
     println!(
-        "{:<46} {:>9} lines, {} points, {} triangle vertices",
+        "{:<52} {:>9} lines, {} points, {} triangle vertices",
         "draw list size",
         list.lines.len(),
         list.points.len(),

@@ -32,6 +32,33 @@
 //! Only features of `wgpu::Limits::downlevel_webgl2_defaults()` are used (one uniform buffer,
 //! vertex and instance attributes, no storage buffers, WGSL that translates to GLSL ES 3.00),
 //! so the web build's WebGL2 fallback draws the same picture.
+//!
+//! # Showing a 3D view in egui
+//!
+//! Render each view into its own [`ViewTarget`] and show its colour texture as an egui image:
+//! the view gets its own depth buffer and, if wanted, multisampling, whatever eframe's pass
+//! has; it is redrawn only when its [`DrawList`] or size changes; and egui_kittest, which has no
+//! depth attachment, renders the same pixels as the app. In the app's `ui`, with
+//! `frame.wgpu_render_state()`:
+//!
+//! ```text
+//! // Once per target format (shared), and once per view id:
+//! let format = TargetFormat::texture(4).supported(&rs.adapter);     // Rgba8Unorm, Depth24Plus
+//! let pipelines = ScenePipelines::new(&rs.device, format);
+//! let renderer = SceneRenderer::with_pipelines(&rs.device, &pipelines);
+//! let target = ViewTarget::new(&rs.device, format, size_px);
+//! let id = rs.renderer.write().register_native_texture(&rs.device, target.color_view(), Nearest);
+//! // Each frame, for each view (size_px = the rect's size × pixels_per_point, rounded):
+//! if target.resize(&rs.device, size_px) {
+//!     rs.renderer.write().update_egui_texture_from_wgpu_texture(&rs.device, target.color_view(), Nearest, id);
+//! }
+//! if list != last_list || resized { renderer.render(&rs.device, &rs.queue, &list, &target, clear); }
+//! ui.put(rect, egui::Image::new(egui::load::SizedTexture::new(id, rect.size())));
+//! ```
+//!
+//! Drawing inside egui's own pass (a paint callback calling [`SceneRenderer::prepare`] and
+//! [`SceneRenderer::paint`]) works too, with pipelines for eframe's target format, its depth
+//! format (`depth_buffer: 24`, or `None` in egui_kittest) and one sample.
 
 mod buffer;
 mod draw;
