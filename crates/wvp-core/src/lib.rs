@@ -39,6 +39,7 @@ pub mod scene;
 pub mod seed;
 pub mod steps;
 pub mod transform;
+pub mod views;
 
 pub use error::{MathError, SceneError};
 pub use euler::EulerAngles;
