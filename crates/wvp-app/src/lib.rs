@@ -17,6 +17,7 @@ pub mod panels;
 pub mod state;
 pub mod theme;
 mod toolbar;
+pub mod views3d;
 pub mod widgets;
 
 use std::cell::RefCell;
@@ -150,6 +151,7 @@ pub struct ExplorerApp {
     reported: Option<AppState>,
     frames: u64,
     ui_state: panels::UiState,
+    gpu: Option<views3d::Gpu>,
 }
 
 /// The eframe options the app needs on the web.
@@ -221,10 +223,12 @@ impl ExplorerApp {
     /// eframe runs on wgpu.
     #[must_use]
     pub fn new(cc: &eframe::CreationContext<'_>, hooks: Hooks, start: &StartOptions) -> Self {
+        let mut app = Self::with_context(&cc.egui_ctx, hooks, start);
         if let Some(rs) = cc.wgpu_render_state.as_ref() {
             camera_view::init(rs);
+            app.gpu = Some(views3d::Gpu::new(rs));
         }
-        Self::with_context(&cc.egui_ctx, hooks, start)
+        app
     }
 
     /// Creates the app on an egui context without eframe (benchmarks, headless tests): the
@@ -255,6 +259,7 @@ impl ExplorerApp {
             reported: None,
             frames: 0,
             ui_state: panels::UiState::default(),
+            gpu: None,
         }
     }
 

@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 use wvp_core::Scene;
 
 use crate::panels::{euler, quaternions};
+use crate::views3d::OrbitView;
 
 /// Everything the user can set.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -24,6 +25,32 @@ pub struct AppState {
     pub quaternions: quaternions::State,
     /// The Euler-angle panel's inputs.
     pub euler: euler::State,
+    /// Where the 3D views look from, and the journey's stop.
+    pub views: Views,
+}
+
+/// The 3D views' state: part of the link, so a teacher can share a viewpoint.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Views {
+    /// The observer view of world, camera and frustum.
+    pub observer: OrbitView,
+    /// The journey through the spaces: 0 object, 1 world, 2 view, 3 clip, 4 NDC; in between,
+    /// on the way from one to the next.
+    pub stop: f64,
+    /// Whether the camera image shows the part of the screen around the ship (else the whole
+    /// screen).
+    pub zoom_to_ship: bool,
+}
+
+impl Default for Views {
+    fn default() -> Self {
+        Self {
+            observer: OrbitView::default(),
+            stop: 1.0,
+            zoom_to_ship: true,
+        }
+    }
 }
 
 impl Default for AppState {
@@ -34,6 +61,7 @@ impl Default for AppState {
             display: Display::default(),
             quaternions: quaternions::State::default(),
             euler: euler::State::default(),
+            views: Views::default(),
         }
     }
 }

@@ -1,0 +1,156 @@
+//! The camera image, checked against the tables: the GPU draws the ship through the trace's
+//! `gpu.clip_from_object`, and over that picture go the Step V pixel grid, the pixels the
+//! tables computed and their coordinates, so the agreement of GPU and tables shows.
+
+use egui::{Align2, Color32, FontId, Pos2, RichText, Stroke, Ui};
+use wvp_core::glam::DVec2;
+use wvp_core::pipeline::{Trace, VertexTrace};
+use wvp_core::scene::PixelY;
+use wvp_core::views::camera_image::{Region, camera_image, image_from_step_v_in, zoom};
+
+use crate::state::Views;
+use crate::theme;
+use crate::views3d::{self, Gpu, Scene3d};
+use crate::widgets;
+
+/// Grid steps in screen pixels, the first that leaves enough room between lines is used.
+const STEPS: [f64; 8] = [1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0];
+
+/// Shows the image; returns its rect (for "Save camera image").
+pub fn ui(
+    ui: &mut Ui,
+    t: &Trace,
+    vertices: &[VertexTrace],
+    views: &mut Views,
+    gpu: Option<&mut Gpu>,
+) -> Option<egui::Rect> {
+    let p = theme::of(ui);
+    ui.horizontal_wrapped(|ui| {
+        ui.checkbox(&mut views.zoom_to_ship, "Zoom to the ship");
+        widgets::caption(
+            ui,
+            &format!(
+                "{} × {} screen, its aspect kept",
+                t.screen.width, t.screen.height
+            ),
+        );
+    });
+    let pixels: Vec<DVec2> = vertices.iter().filter_map(|v| v.pixel).collect();
+    let region = if views.zoom_to_ship {
+        Region::around(&pixels, t.screen, 0.35, 24.0)
+    } else {
+        Region::whole(t.screen)
+    };
+    let image = camera_image(t);
+    let z = match zoom(region, t.screen) {
+        Ok(z) => z,
+        Err(e) => {
+            widgets::error(ui, &format!("The camera image cannot be drawn: {e}"));
+            return None;
+        }
+    };
+    let size = region.size();
+    let width = ui.available_width().max(160.0);
+    let height = (width * (size.y / size.x) as f32).clamp(60.0, 1600.0);
+    let shown = views3d::show(
+        ui,
+        gpu,
+        ui.id().with("camera_image"),
+        egui::vec2(width, height),
+        &Scene3d {
+            figure: &image.figure,
+            clip_from_world: z * image.clip_from_object,
+        },
+        None,
+    );
+    let rect = shown.rect;
+    let painter = ui.painter_at(rect);
+    let to_screen = |px: DVec2| {
+        let q = image_from_step_v_in(px, region, [f64::from(rect.width()), f64::from(rect.height())]);
+        Pos2::new(rect.left() + q.x as f32, rect.top() + q.y as f32)
+    };
+    // The Step V grid: pixel boundaries (centres are on integers) when a pixel is large enough
+    // to see, else every few pixels, with the pixel numbers on the edges.
+    let per_px = f64::from(rect.width()) / size.x;
+    let step = STEPS
+        .iter()
+        .copied()
+        .find(|s| s * per_px >= 48.0)
+        .unwrap_or(500.0);
+    let boundaries = per_px >= 10.0;
+    let font = FontId::monospace(theme::MIN_TEXT_SIZE);
+    let grid = Stroke::new(1.0, p.plot_grid);
+    let (y_up, h) = (t.screen.pixel_y == PixelY::Up, f64::from(t.screen.height) - 1.0);
+    let mut x = (region.min.x / step).floor() * step;
+    while x <= region.max.x {
+        let at = if boundaries { x + 0.5 } else { x };
+        let a = to_screen(DVec2::new(at, region.min.y));
+        let b = to_screen(DVec2::new(at, region.max.y));
+        painter.line_segment([a, b], grid);
+        if !boundaries || (x / step).round() as i64 % 5 == 0 {
+            painter.text(a + egui::vec2(2.0, 2.0), Align2::LEFT_TOP, format!("{x}"), font.clone(), p.plot_text);
+        }
+        x += if boundaries { 1.0 } else { step };
+    }
+    let mut y = (region.min.y / step).floor() * step;
+    while y <= region.max.y {
+        let at = if boundaries { y + 0.5 } else { y };
+        let a = to_screen(DVec2::new(region.min.x, at));
+        let b = to_screen(DVec2::new(region.max.x, at));
+        painter.line_segment([a, b], grid);
+        if !boundaries || (y / step).round() as i64 % 5 == 0 {
+            // Numbered as the chosen convention counts them.
+            let shown_y = if y_up { h - y } else { y };
+            painter.text(a + egui::vec2(2.0, 2.0), Align2::LEFT_TOP, format!("{shown_y}"), font.clone(), p.plot_text);
+        }
+        y += if boundaries { 1.0 } else { step };
+    }
+    // The tables' pixels: a ring around where the GPU drew each vertex, the closest pixel's
+    // cell when pixels are large, and the coordinates in the chosen convention.
+    for v in vertices {
+        let (Some(px), Some(shown_px), Some(rounded)) =
+            (v.pixel, v.pixel_in(t.screen.pixel_y), v.pixel_rounded(PixelY::Down))
+        else {
+            continue;
+        };
+        let at = to_screen(px);
+        if boundaries {
+            let cell = egui::Rect::from_min_max(
+                to_screen(DVec2::new(rounded[0] as f64 - 0.5, rounded[1] as f64 - 0.5)),
+                to_screen(DVec2::new(rounded[0] as f64 + 0.5, rounded[1] as f64 + 0.5)),
+            );
+            painter.rect_stroke(cell, 0.0, Stroke::new(1.5, p.vertex), egui::StrokeKind::Inside);
+        }
+        painter.circle_stroke(at, 9.0, Stroke::new(1.5, p.vertex));
+        painter.text(
+            at + egui::vec2(11.0, -11.0),
+            Align2::LEFT_BOTTOM,
+            format!("{} ({:.2}, {:.2})", v.name, shown_px.x, shown_px.y),
+            FontId::monospace(13.0),
+            p.vertex,
+        );
+    }
+    let off: Vec<String> = vertices
+        .iter()
+        .filter(|v| v.pixel.is_none())
+        .map(|v| v.name.clone())
+        .collect();
+    let legend = if off.is_empty() {
+        "Rings: the tables' Step V pixels; inside them, the vertices as the GPU drew them".to_string()
+    } else {
+        format!(
+            "Rings: the tables' Step V pixels. No pixel for {} (behind the camera)",
+            off.join(", ")
+        )
+    };
+    widgets::caption(ui, &legend);
+    ui.label(
+        RichText::new(format!(
+            "Grid: Step V pixels ({}), pixel centres on the integers",
+            if y_up { "y up, as the slide's table" } else { "y down, as the formula" }
+        ))
+        .small()
+        .color(Color32::from(p.weak)),
+    );
+    Some(rect)
+}

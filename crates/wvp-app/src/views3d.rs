@@ -1,0 +1,418 @@
+//! The 3D views: each is drawn by wvp-render into a texture of its own (its own depth buffer and
+//! multisampling, whatever eframe's pass has) and shown as an egui image, redrawn only when what
+//! it shows or its size changes.
+//!
+//! The core computes every point ([`wvp_core::views`]); here the app only chooses colours
+//! ([`style`]) and keeps the orbit of each view ([`OrbitView`]). Text labels (axis names, vertex
+//! names) are drawn by egui at the pixels the core projects them to.
+
+use std::collections::HashMap;
+
+use egui::{Color32, Id, Rect, Response, Sense, Ui, Vec2};
+use egui_wgpu::wgpu;
+use serde::{Deserialize, Serialize};
+use wvp_core::glam::{DMat4, DVec2};
+use wvp_core::views::orbit::OrbitCamera;
+use wvp_core::views::{
+    Axis, Body, EulerOrder, Figure, FrustumEdges, Kind, Primitive, RingLevel, Role, VertexFlag,
+    screen,
+};
+use wvp_render::{DrawList, ScenePipelines, SceneRenderer, Style, TargetFormat, ViewTarget};
+
+use crate::page;
+use crate::theme::{self, Palette};
+
+/// The user's orbit around a view's subject: the direction looked from and a zoom relative to
+/// the framing that fits the subject ("Reset view" returns to the defaults). The framing itself
+/// follows what the view shows, so the journey through the spaces stays in the picture.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct OrbitView {
+    /// About the world's y axis, degrees.
+    pub yaw_deg: f64,
+    /// Up from the ground plane, degrees (kept within ±89°).
+    pub pitch_deg: f64,
+    /// 1 frames the subject; larger is closer.
+    pub zoom: f64,
+}
+
+impl Default for OrbitView {
+    fn default() -> Self {
+        Self {
+            yaw_deg: 35.0,
+            pitch_deg: 25.0,
+            zoom: 1.0,
+        }
+    }
+}
+
+impl OrbitView {
+    /// The same direction, looking from `yaw_deg`, `pitch_deg`.
+    #[must_use]
+    pub const fn from(yaw_deg: f64, pitch_deg: f64) -> Self {
+        Self {
+            yaw_deg,
+            pitch_deg,
+            zoom: 1.0,
+        }
+    }
+
+    /// The core's orbit camera for this view, framing `points` in a viewport of `aspect`.
+    #[must_use]
+    pub fn camera(&self, points: &[wvp_core::glam::DVec3], aspect: f64) -> OrbitCamera {
+        let base = OrbitCamera {
+            yaw: self.yaw_deg.to_radians(),
+            pitch: self.pitch_deg.to_radians(),
+            ..OrbitCamera::default()
+        };
+        let mut cam = base.fitted_to(points.iter().copied(), aspect);
+        cam.zoom(self.zoom);
+        cam
+    }
+
+    /// Applies a drag of `delta` points, a zoom factor and the arrow/plus/minus keys.
+    fn interact(&mut self, ui: &Ui, response: &Response, defaults: Self) -> bool {
+        let before = *self;
+        // The core's orbit camera turns by a fixed angle per pixel; do the same here on the
+        // stored angles, so the framing can follow the subject.
+        let per_point = wvp_core::views::orbit::RADIANS_PER_PIXEL.to_degrees();
+        if response.dragged() {
+            let d = response.drag_delta();
+            self.yaw_deg -= f64::from(d.x) * per_point;
+            self.pitch_deg += f64::from(d.y) * per_point;
+        }
+        if response.hovered() || response.has_focus() {
+            let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+            let factor = f64::from(zoom) * (f64::from(scroll) / 200.0).exp();
+            if (factor - 1.0).abs() > 1e-6 {
+                self.zoom *= factor;
+            }
+        }
+        if response.has_focus() {
+            ui.input(|i| {
+                let step = 5.0;
+                if i.key_pressed(egui::Key::ArrowLeft) {
+                    self.yaw_deg += step;
+                }
+                if i.key_pressed(egui::Key::ArrowRight) {
+                    self.yaw_deg -= step;
+                }
+                if i.key_pressed(egui::Key::ArrowUp) {
+                    self.pitch_deg += step;
+                }
+                if i.key_pressed(egui::Key::ArrowDown) {
+                    self.pitch_deg -= step;
+                }
+                if i.key_pressed(egui::Key::Plus) || i.key_pressed(egui::Key::Equals) {
+                    self.zoom *= 1.2;
+                }
+                if i.key_pressed(egui::Key::Minus) {
+                    self.zoom /= 1.2;
+                }
+                if i.key_pressed(egui::Key::Num0) || i.key_pressed(egui::Key::Home) {
+                    *self = defaults;
+                }
+            });
+        }
+        self.pitch_deg = self.pitch_deg.clamp(-89.0, 89.0);
+        self.yaw_deg = self.yaw_deg.rem_euclid(360.0);
+        self.zoom = if self.zoom.is_finite() {
+            self.zoom.clamp(0.05, 50.0)
+        } else {
+            1.0
+        };
+        *self != before
+    }
+}
+
+/// One view's GPU side.
+struct Slot {
+    renderer: SceneRenderer,
+    target: ViewTarget,
+    texture: egui::TextureId,
+    drawn: Option<(DrawList, [f32; 4])>,
+}
+
+/// Every 3D view's GPU resources, keyed by the view's id; built when eframe runs on wgpu.
+pub struct Gpu {
+    state: egui_wgpu::RenderState,
+    format: TargetFormat,
+    pipelines: ScenePipelines,
+    slots: HashMap<Id, Slot>,
+}
+
+impl Gpu {
+    /// The views' resources on eframe's device.
+    #[must_use]
+    pub fn new(state: &egui_wgpu::RenderState) -> Self {
+        let format = TargetFormat::texture(4).supported(&state.adapter);
+        Self {
+            pipelines: ScenePipelines::new(&state.device, format),
+            state: state.clone(),
+            format,
+            slots: HashMap::new(),
+        }
+    }
+
+    /// The texture showing `list` at `size_px`, drawn again only if the list, the clear colour
+    /// or the size changed since the last frame.
+    fn texture(&mut self, id: Id, size_px: [u32; 2], list: &DrawList, clear: [f32; 4]) -> egui::TextureId {
+        let Self {
+            state,
+            format,
+            pipelines,
+            slots,
+        } = self;
+        let device = &state.device;
+        let slot = slots.entry(id).or_insert_with(|| {
+            let target = ViewTarget::new(device, *format, size_px);
+            let texture = state.renderer.write().register_native_texture(
+                device,
+                target.color_view(),
+                wgpu::FilterMode::Linear,
+            );
+            Slot {
+                renderer: SceneRenderer::with_pipelines(device, pipelines),
+                target,
+                texture,
+                drawn: None,
+            }
+        });
+        if slot.target.resize(device, size_px) {
+            state.renderer.write().update_egui_texture_from_wgpu_texture(
+                device,
+                slot.target.color_view(),
+                wgpu::FilterMode::Linear,
+                slot.texture,
+            );
+            slot.drawn = None;
+        }
+        let current = slot
+            .drawn
+            .as_ref()
+            .is_some_and(|(l, c)| l == list && *c == clear);
+        if !current {
+            slot.renderer
+                .render(device, &state.queue, list, &slot.target, clear);
+            slot.drawn = Some((list.clone(), clear));
+        }
+        slot.texture
+    }
+}
+
+fn rgba8(c: Color32) -> [u8; 4] {
+    c.to_array()
+}
+
+fn with_alpha(c: Color32, alpha: f32) -> Color32 {
+    c.gamma_multiply(alpha)
+}
+
+fn axis_colour(p: &Palette, a: Axis) -> Color32 {
+    p.axes[a.index()]
+}
+
+/// The ring turning about `axis` has that axis's colour, so a student sees which angle it is.
+fn ring_axis(order: EulerOrder, level: RingLevel) -> Axis {
+    match (order, level) {
+        (EulerOrder::Course, RingLevel::Outer) | (EulerOrder::GlmVec3, RingLevel::Middle) => {
+            Axis::Y
+        }
+        (EulerOrder::Course, RingLevel::Middle) | (EulerOrder::GlmVec3, RingLevel::Inner) => {
+            Axis::X
+        }
+        (EulerOrder::Course, RingLevel::Inner) | (EulerOrder::GlmVec3, RingLevel::Outer) => {
+            Axis::Z
+        }
+    }
+}
+
+fn body_colour(p: &Palette, body: Body) -> Color32 {
+    match body {
+        Body::Gimbal(_) | Body::From => p.edge,
+        Body::WorldStepped | Body::Slerp => p.ok,
+        Body::LocalStepped | Body::MatrixLerp => p.warn,
+        Body::To => p.note,
+    }
+}
+
+/// The colour and width of a primitive in the palette; `None` hides it. `ppp` turns the widths,
+/// given in points, into physical pixels.
+#[must_use]
+pub fn style(p: &Palette, prim: &Primitive, ppp: f32) -> Option<Style> {
+    let (colour, width) = match prim.role {
+        Role::WorldAxis(a) => (axis_colour(p, a), 3.0),
+        Role::Grid => (p.plot_grid, 1.0),
+        Role::ShipEdge => (p.edge, 2.5),
+        Role::ShipAxis(a) | Role::CameraAxis(a) => (axis_colour(p, a), 2.0),
+        Role::CameraBody => (p.text, 1.5),
+        Role::FrustumEdges(FrustumEdges::Side) => (p.accent, 1.2),
+        Role::FrustumEdges(_) => (p.accent, 2.0),
+        Role::FrustumFace(_) => (with_alpha(p.accent, 0.07), 0.0),
+        Role::Ray { .. } => (with_alpha(p.plot_frame, 0.7), 1.0),
+        Role::Vertex { flag, .. } => (
+            match flag {
+                VertexFlag::Inside => p.ok,
+                VertexFlag::Outside => p.warn,
+                VertexFlag::BehindCamera => p.error,
+            },
+            11.0,
+        ),
+        Role::Ring {
+            order,
+            level,
+            locked,
+        } => {
+            let c = axis_colour(p, ring_axis(order, level));
+            if locked { (p.warn, 5.0) } else { (c, 3.5) }
+        }
+        Role::RingAxle { order, level } => (with_alpha(axis_colour(p, ring_axis(order, level)), 0.6), 1.5),
+        Role::RingMark { order, level } => (axis_colour(p, ring_axis(order, level)), 10.0),
+        Role::BodyEdge(b) => (body_colour(p, b), 2.5),
+        Role::BodyAxis(_, a) => (axis_colour(p, a), 2.5),
+        Role::AxisPath(_, a) => (with_alpha(axis_colour(p, a), 0.5), 1.0),
+        Role::RotationAxis(b) => (body_colour(p, b), 3.0),
+        Role::QuaternionAxis => (p.accent, 3.0),
+        Role::RotationArc => (p.note, 2.5),
+        Role::Vector => (p.text, 3.0),
+        Role::RotatedVector => (p.vertex, 3.0),
+        Role::ArcSpoke => (with_alpha(p.plot_frame, 0.7), 1.0),
+    };
+    let size_px = match prim.kind {
+        Kind::Triangles => 0.0,
+        _ => width * ppp,
+    };
+    Some(Style {
+        color: rgba8(colour),
+        size_px,
+    })
+}
+
+/// The colour of a label, by its role.
+fn label_colour(p: &Palette, role: Role) -> Color32 {
+    match role {
+        Role::WorldAxis(a) | Role::ShipAxis(a) | Role::CameraAxis(a) | Role::BodyAxis(_, a) => {
+            axis_colour(p, a)
+        }
+        Role::Vertex { flag, .. } => match flag {
+            VertexFlag::Inside => p.ok,
+            VertexFlag::Outside => p.warn,
+            VertexFlag::BehindCamera => p.error,
+        },
+        Role::RingMark { order, level } => axis_colour(p, ring_axis(order, level)),
+        _ => p.plot_text,
+    }
+}
+
+/// What a 3D view shows this frame.
+pub struct Scene3d<'a> {
+    /// The figure, in the space `clip_from_world` starts from.
+    pub figure: &'a Figure,
+    /// wgpu clip space from the figure's space.
+    pub clip_from_world: DMat4,
+}
+
+/// The response of a view and how it maps to its texture.
+pub struct Shown {
+    /// The image's response (drag, hover, click, focus).
+    pub response: Response,
+    /// Its rect on the page.
+    pub rect: Rect,
+    /// The texture's size in physical pixels.
+    pub size_px: [u32; 2],
+}
+
+/// Size in physical pixels of a rect of `size` points.
+fn pixels(ui: &Ui, size: Vec2) -> [u32; 2] {
+    let ppp = ui.ctx().pixels_per_point();
+    [
+        (size.x * ppp).round().max(1.0) as u32,
+        (size.y * ppp).round().max(1.0) as u32,
+    ]
+}
+
+/// Shows `scene` in a rect of `size` points: the texture, then its labels. Drag, wheel or
+/// pinch and the keys change `orbit` (the caller rebuilds the camera from it next frame);
+/// the view takes the wheel from the host page.
+pub fn show(
+    ui: &mut Ui,
+    gpu: Option<&mut Gpu>,
+    id: Id,
+    size: Vec2,
+    scene: &Scene3d<'_>,
+    orbit: Option<(&mut OrbitView, OrbitView)>,
+) -> Shown {
+    let p = theme::of(ui);
+    let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
+    let size_px = pixels(ui, size);
+    let ppp = ui.ctx().pixels_per_point();
+    let mut list = DrawList::from_matrix(scene.clip_from_world);
+    list.add_figure(scene.figure, |prim| style(p, prim, ppp));
+    let clear = theme::rgba(p.plot_bg);
+    match gpu {
+        Some(gpu) => {
+            let texture = gpu.texture(id, size_px, &list, clear);
+            ui.painter().image(
+                texture,
+                rect,
+                Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
+                Color32::WHITE,
+            );
+        }
+        None => {
+            ui.painter().rect_filled(rect, 0.0, p.plot_bg);
+            ui.painter().text(
+                rect.center(),
+                egui::Align2::CENTER_CENTER,
+                "The 3D view needs eframe's wgpu renderer",
+                egui::TextStyle::Body.resolve(ui.style()),
+                p.plot_text,
+            );
+        }
+    }
+    // Labels at the pixels the core projects their anchors to.
+    let font = egui::FontId::proportional(13.0);
+    let painter = ui.painter_at(rect);
+    for label in &scene.figure.labels {
+        if let Ok(s) = screen::project_to_pixels(scene.clip_from_world, label.at, size_px)
+            && (0.0..=1.0).contains(&s.depth)
+        {
+            let at = rect.min + egui::vec2((s.px.x as f32) / ppp, (s.px.y as f32) / ppp);
+            painter.text(
+                at + egui::vec2(6.0, -4.0),
+                egui::Align2::LEFT_BOTTOM,
+                &label.text,
+                font.clone(),
+                label_colour(p, label.role),
+            );
+        }
+    }
+    if response.has_focus() {
+        ui.painter().rect_stroke(
+            rect,
+            2.0,
+            egui::Stroke::new(2.0, p.accent),
+            egui::StrokeKind::Inside,
+        );
+    }
+    if let Some((orbit, defaults)) = orbit {
+        page::add_zoom_zone(ui.ctx(), rect);
+        if orbit.interact(ui, &response, defaults) {
+            ui.ctx().request_repaint();
+        }
+    }
+    Shown {
+        response,
+        rect,
+        size_px,
+    }
+}
+
+/// The pixel of the view's texture under the pointer, if it is over the view.
+#[must_use]
+pub fn pointer_px(ui: &Ui, shown: &Shown) -> Option<DVec2> {
+    let pos = shown.response.hover_pos()?;
+    let ppp = f64::from(ui.ctx().pixels_per_point());
+    let d = pos - shown.rect.min;
+    Some(DVec2::new(f64::from(d.x) * ppp, f64::from(d.y) * ppp))
+}
