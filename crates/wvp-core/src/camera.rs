@@ -3,6 +3,7 @@
 use glam::{DMat4, DVec3, DVec4};
 
 use crate::error::{MathError, finite};
+use crate::quaternion::norm3;
 use crate::transform::{rotation_x, rotation_y, rotation_z, translation};
 
 /// The factors of a look-in-direction view matrix, M_V = Rz(−ρ) · Rx(−β) · Ry(−α) · T(−c).
@@ -27,7 +28,8 @@ pub struct LookInDirection {
 /// (radians).
 ///
 /// # Errors
-/// [`MathError::NonFinite`] for NaN or infinite input.
+/// [`MathError::NonFinite`] for NaN or infinite input, [`MathError::Overflow`] when the rotated
+/// camera position is beyond f64 (a component near f64::MAX turned by 45°).
 pub fn look_in_direction(
     position: DVec3,
     yaw: f64,
@@ -47,10 +49,26 @@ pub fn look_in_direction(
         translation: translation(-position),
         view_from_world: DMat4::IDENTITY,
     };
+    let view_from_world = f.roll * f.pitch * f.yaw * f.translation;
+    if !view_from_world.is_finite() {
+        return Err(MathError::Overflow {
+            step: "M_V = Rz(−ρ) · Rx(−β) · Ry(−α) · T(−c)",
+        });
+    }
     Ok(LookInDirection {
-        view_from_world: f.roll * f.pitch * f.yaw * f.translation,
+        view_from_world,
         ..f
     })
+}
+
+/// v / |v| for |v| = `len` > 0, divided by the largest component first so that v / len stays
+/// finite when len is subnormal.
+fn unit(v: DVec3, len: f64) -> DVec3 {
+    if len >= 1e-300 {
+        return v / len;
+    }
+    let m = v.abs().max_element();
+    (v / m) / (len / m)
 }
 
 /// The factors of a look-at view matrix, M_V = R_c · T(−c), with R_c's rows u, v, w.
@@ -75,22 +93,30 @@ pub struct LookAt {
 ///
 /// # Errors
 /// [`MathError::EyeEqualsTarget`], [`MathError::UpParallelToView`] (also for a zero up vector),
-/// [`MathError::NonFinite`].
+/// [`MathError::NonFinite`], [`MathError::Overflow`] when R_c · (−eye) is beyond f64.
+/// Any finite eye, target and non-zero up work: the direction and the lengths are computed
+/// without overflow or underflow (eye = 1e308, target = −1e308; up = 1e-310).
 pub fn look_at(eye: DVec3, target: DVec3, up: DVec3) -> Result<LookAt, MathError> {
     for (what, v) in [("eye", eye), ("target", target), ("up", up)] {
         for c in v.to_array() {
             finite(what, c)?;
         }
     }
-    let back = eye - target;
-    let len = back.length();
-    if len <= 1e-12 * (1.0 + eye.length()) {
+    // Halved first so that eye − target cannot overflow (1e308 − (−1e308)); only the direction
+    // of `back` is used, and the lengths go through scaled norms for the same reason.
+    let back = eye * 0.5 - target * 0.5;
+    let len = norm3(back);
+    if len <= 0.5e-12 * (1.0 + norm3(eye)) {
         return Err(MathError::EyeEqualsTarget);
     }
-    let w = back / len;
-    let side = up.cross(w);
+    let w = unit(back, len);
+    let up_len = norm3(up);
+    if up_len == 0.0 {
+        return Err(MathError::UpParallelToView);
+    }
+    let side = unit(up, up_len).cross(w);
     let slen = side.length();
-    if slen <= 1e-9 * up.length().max(f64::MIN_POSITIVE) || up.length() <= 1e-12 {
+    if slen <= 1e-9 {
         return Err(MathError::UpParallelToView);
     }
     let u = side / slen;
@@ -102,12 +128,18 @@ pub fn look_at(eye: DVec3, target: DVec3, up: DVec3) -> Result<LookAt, MathError
         DVec4::W,
     );
     let translation = translation(-eye);
+    let view_from_world = rotation * translation;
+    if !view_from_world.is_finite() {
+        return Err(MathError::Overflow {
+            step: "M_V = R_c · T(−c)",
+        });
+    }
     Ok(LookAt {
         u,
         v,
         w,
         rotation,
         translation,
-        view_from_world: rotation * translation,
+        view_from_world,
     })
 }

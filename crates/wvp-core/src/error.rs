@@ -1,6 +1,23 @@
 //! Typed errors: every degenerate input has its own variant and its own message.
+//!
+//! Numbers in messages are written by [`short`]: as typed for ordinary magnitudes, in
+//! exponent form (`1e308`, `1e-310`) for the extreme ones, so a message never spells out 309 digits.
+
+use std::fmt;
 
 use thiserror::Error;
+
+/// A number as a message shows it: Rust's shortest round-trip form, with an exponent outside
+/// 1e-5 ≤ |v| < 1e16 (`0.5`, `-1`, `1e308`, `1.0000000000000002e154`, `NaN`, `inf`).
+#[must_use]
+pub fn short(v: f64) -> String {
+    let a = v.abs();
+    if v == 0.0 || !v.is_finite() || (1e-5..1e16).contains(&a) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
 
 /// A mathematical operation that has no meaningful result for its input.
 ///
@@ -21,7 +38,7 @@ pub enum MathError {
     #[error("the zero quaternion has no phase")]
     ZeroQuaternionPhase,
     /// 0 raised to an exponent ≤ 0 is undefined.
-    #[error("the zero quaternion raised to the exponent {exponent} (≤ 0) is undefined")]
+    #[error("the zero quaternion raised to the exponent {} (≤ 0) is undefined", short(*exponent))]
     ZeroToNonPositivePower {
         /// The exponent that was asked for.
         exponent: f64,
@@ -32,7 +49,7 @@ pub enum MathError {
     )]
     PowerOfNegativeReal,
     /// An input was NaN or infinite.
-    #[error("{what} must be a finite number (got {value})")]
+    #[error("{what} must be a finite number (got {})", short(*value))]
     NonFinite {
         /// Which input.
         what: &'static str,
@@ -40,13 +57,13 @@ pub enum MathError {
         value: f64,
     },
     /// The near plane must be in front of the camera.
-    #[error("near must be greater than 0 (got {near})")]
+    #[error("near must be greater than 0 (got {})", short(*near))]
     NearNotPositive {
         /// The near distance received.
         near: f64,
     },
     /// The near plane must be closer than the far plane.
-    #[error("near ({near}) must be less than far ({far})")]
+    #[error("near ({}) must be less than far ({})", short(*near), short(*far))]
     NearNotLessThanFar {
         /// The near distance.
         near: f64,
@@ -54,20 +71,24 @@ pub enum MathError {
         far: f64,
     },
     /// A vertical field of view must lie strictly between 0° and 180°.
-    #[error("the vertical field of view must be strictly between 0° and 180° (got {fov_deg}°)")]
+    #[error(
+        "the vertical field of view must be strictly between 0° and 180° (got {}°)",
+        short(*fov_deg)
+    )]
     FovOutOfRange {
         /// The field of view received, in degrees.
         fov_deg: f64,
     },
     /// The aspect ratio (width / height) must be positive.
-    #[error("the aspect ratio must be greater than 0 (got {aspect})")]
+    #[error("the aspect ratio must be greater than 0 (got {})", short(*aspect))]
     AspectNotPositive {
         /// The aspect ratio received.
         aspect: f64,
     },
     /// The parallel view volume needs a positive half height.
     #[error(
-        "the half height of the parallel view volume must be greater than 0 (got {half_height})"
+        "the half height of the parallel view volume must be greater than 0 (got {})",
+        short(*half_height)
     )]
     HalfHeightNotPositive {
         /// The half height received.
@@ -82,10 +103,29 @@ pub enum MathError {
     )]
     UpParallelToView,
     /// The perspective divide needs w > 0.
-    #[error("w = {w} ≤ 0 at the divide by w: the vertex is behind the camera or on its plane")]
+    #[error(
+        "w = {} ≤ 0 at the divide by w: the vertex is behind the camera or on its plane",
+        short(*w)
+    )]
     NonPositiveW {
         /// The clip-space w received.
         w: f64,
+    },
+    /// w > 0 but so small that (x, y, z) / w exceeds f64: the vertex is all but on the camera's
+    /// plane and has no finite normalized coordinates.
+    #[error(
+        "(x, y, z) / w overflows at w = {}: the vertex is all but on the camera's plane, so it has no finite normalized coordinates",
+        short(*w)
+    )]
+    NdcOverflow {
+        /// The clip-space w received.
+        w: f64,
+    },
+    /// A step whose exact result, for this finite input, lies beyond f64 (about ±1.8e308).
+    #[error("{step} overflows: its value is beyond the range of f64 (about ±1.8e308)")]
+    Overflow {
+        /// The step, e.g. "M_P" or "Step V: (S_w − 1)/2 · (1 + x_n)".
+        step: &'static str,
     },
     /// The screen must have at least 2 × 2 pixels for Step V's (S − 1)/2 to be positive.
     #[error("the screen must be at least 2 × 2 pixels (got {width} × {height})")]
@@ -134,6 +174,15 @@ pub enum SceneError {
         /// Index of the vertex.
         index: usize,
     },
+    /// A matrix or a vertex's stage overflows f64 although every input is finite; names the
+    /// inputs that drive it there.
+    #[error("{step} overflows: {}", InputList(inputs))]
+    Overflow {
+        /// The step, e.g. `M_WVP` or `p_C = M_WVP × p_L of model.vertices[3]`.
+        step: String,
+        /// The inputs responsible, in scene order; empty when none could be singled out.
+        inputs: Vec<InputValue>,
+    },
     /// An edge names a vertex that does not exist.
     #[error("model.edges[{edge}]: there is no vertex named {name:?}")]
     UnknownEdgeVertex {
@@ -165,6 +214,41 @@ impl SceneError {
                 Some(format!("model.vertices[{index}].name"))
             }
             Self::UnknownEdgeVertex { edge, .. } => Some(format!("model.edges[{edge}]")),
+            Self::Overflow { inputs, .. } => inputs.first().map(|i| i.field.clone()),
+        }
+    }
+}
+
+/// One input of a scene: its dotted field path and its value.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InputValue {
+    /// Dotted path, e.g. `ship.position[2]`.
+    pub field: String,
+    /// The value in the scene.
+    pub value: f64,
+}
+
+impl fmt::Display for InputValue {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} = {}", self.field, short(self.value))
+    }
+}
+
+/// "a = 1 with b = 2 and c = 3", or a note that no single input could be named.
+struct InputList<'a>(&'a [InputValue]);
+
+impl fmt::Display for InputList<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0 {
+            [] => f.write_str("no single input is responsible"),
+            [first, rest @ ..] => {
+                write!(f, "{first}")?;
+                for (i, input) in rest.iter().enumerate() {
+                    f.write_str(if i == 0 { " with " } else { " and " })?;
+                    write!(f, "{input}")?;
+                }
+                Ok(())
+            }
         }
     }
 }

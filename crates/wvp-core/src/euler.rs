@@ -14,8 +14,15 @@ use serde::{Deserialize, Serialize};
 use crate::error::{MathError, finite};
 use crate::quaternion::Quaternion;
 
-/// How close to ±1 the sine of the pitch must come to be treated as gimbal lock.
-pub const GIMBAL_TOLERANCE: f64 = 1e-9;
+/// How small cos(pitch) must be for a matrix to be treated as gimbal lock.
+///
+/// cos(pitch) is read as the length of the two entries beside the sine (`hypot`), which stays
+/// exact near ±90° where 1 − |sin| does not (1 − sin(90° − δ) ≈ δ²/2 is below 1e-9 for every δ
+/// under 0.0026°). A matrix built at exactly ±90° in f64 has cos(pitch) ≈ 6e-17 plus a few
+/// ulps of rounding; 8 ε ≈ 1.8e-15 (pitch within 1e-13° of ±90°) leaves room for that and for a
+/// matrix that went through a quaternion, and nothing more: every pitch the UI can show as
+/// different from 90° is extracted as a regular solution.
+pub const GIMBAL_TOLERANCE: f64 = 8.0 * f64::EPSILON;
 
 /// Yaw (about y), pitch (about x) and roll (about z), in radians.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -187,6 +194,17 @@ pub fn element(m: DMat3, row: usize, col: usize) -> f64 {
 /// R21 = cos(pitch)sin(roll), R22 = cos(pitch)cos(roll). At pitch = +90°, R11 = cos(yaw − roll)
 /// and R12 = sin(yaw − roll); at −90°, R11 = cos(yaw + roll) and R12 = −sin(yaw + roll).
 ///
+/// Near the lock the method matters (it is GLM's `extractEulerAngleYXZ`):
+/// - pitch = atan2(−R23, cos(pitch)) with cos(pitch) = hypot(R21, R22), not asin(−R23): asin of a
+///   number within rounding of ±1 loses half the digits, atan2 none (and needs no clamping);
+/// - yaw = atan2(±R13, ±R33), and roll is then solved from yaw rather than from its own pair:
+///   Ry(yaw)ᵀ·R = Rx(pitch)·Rz(roll) gives cos(roll) = cos(yaw)·R11 − sin(yaw)·R31 and
+///   sin(roll) = sin(yaw)·R32 − cos(yaw)·R12 for any pitch. Near ±90° the two pairs are tiny
+///   and their rounding errors independent, so solving each on its own rebuilds a matrix off
+///   by 1e-5 at 89.999°; tied to yaw, the rebuilt matrix matches to about 1e-16 up to the lock.
+///
+/// The lock is reported only when cos(pitch) ≤ [`GIMBAL_TOLERANCE`].
+///
 /// # Errors
 /// [`MathError::NotARotation`] when `m` is not orthonormal with determinant 1, or
 /// [`MathError::NonFinite`].
@@ -194,7 +212,8 @@ pub fn extract_course_order(m: DMat3) -> Result<EulerExtraction, MathError> {
     check_rotation(m)?;
     let r = |row, col| element(m, row, col);
     let s = -r(2, 3);
-    if s.abs() >= 1.0 - GIMBAL_TOLERANCE {
+    let c = r(2, 1).hypot(r(2, 2));
+    if c <= GIMBAL_TOLERANCE {
         let (pitch, combined) = if s > 0.0 {
             (std::f64::consts::FRAC_PI_2, r(1, 2).atan2(r(1, 1)))
         } else {
@@ -205,19 +224,18 @@ pub fn extract_course_order(m: DMat3) -> Result<EulerExtraction, MathError> {
             combined,
         });
     }
-    let p1 = s.asin();
+    let p1 = s.atan2(c);
     let p2 = std::f64::consts::PI - p1;
-    let solve = |p: f64| {
-        let c = p.cos();
-        EulerAngles::new(
-            (r(1, 3) / c).atan2(r(3, 3) / c),
-            p,
-            (r(2, 1) / c).atan2(r(2, 2) / c),
-        )
+    // cos(p2) = −c < 0 flips the signs of the yaw pair.
+    let solve = |pitch: f64, sign: f64| {
+        let yaw = (sign * r(1, 3)).atan2(sign * r(3, 3));
+        let (sy, cy) = yaw.sin_cos();
+        let roll = (sy * r(3, 2) - cy * r(1, 2)).atan2(cy * r(1, 1) - sy * r(3, 1));
+        EulerAngles::new(yaw, pitch, roll)
     };
     Ok(EulerExtraction::Regular {
-        first: solve(p1),
-        second: solve(p2),
+        first: solve(p1, 1.0),
+        second: solve(p2, -1.0),
     })
 }
 
@@ -247,14 +265,14 @@ impl ZyxAngles {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", tag = "kind")]
 pub enum ZyxExtraction {
-    /// R31 ≠ ±1: two solutions.
+    /// cos θ > [`GIMBAL_TOLERANCE`]: two solutions.
     Regular {
-        /// θ1 = −asin(R31).
+        /// θ1 = −asin(R31), computed as atan2(−R31, cos θ).
         first: ZyxAngles,
         /// θ2 = π − θ1.
         second: ZyxAngles,
     },
-    /// R31 = ±1: φ set to 0.
+    /// cos θ ≤ [`GIMBAL_TOLERANCE`] (R31 = ±1): φ set to 0.
     GimbalLock {
         /// The representative with φ = 0.
         angles: ZyxAngles,
@@ -272,10 +290,23 @@ impl ZyxExtraction {
     }
 }
 
-/// The slide's extraction algorithm, line by line as printed (after Slabaugh).
+/// The slide's extraction algorithm (after Slabaugh), with two changes that keep it exact up
+/// to the lock.
 ///
 /// It is correct for R = Rz(φ)·Ry(θ)·Rx(ψ), the convention printed above it, but that is not the
 /// course's Ry·Rx·Rz: applied to a course matrix it returns angles of a different convention.
+///
+/// As printed, θ = −asin(R31), ψ = atan2(R32/cos θ, R33/cos θ), φ = atan2(R21/cos θ, R11/cos θ),
+/// and the lock is R31 = ±1. Here:
+/// - θ = atan2(−R31, cos θ) with cos θ = hypot(R32, R33): the same angle for a rotation, but
+///   asin(R31) is exactly ±90° for every θ within 1e-8 rad of the lock (R31 rounds to ±1);
+/// - φ is solved from ψ: R·Rx(ψ)ᵀ = Rz(φ)·Ry(θ) gives sin φ = sin ψ·R13 − cos ψ·R12 and
+///   cos φ = cos ψ·R22 − sin ψ·R23 for any θ, so the rebuilt matrix matches near the lock too;
+/// - the lock is cos θ ≤ [`GIMBAL_TOLERANCE`], not |R31| within 1e-9 of 1 (which snaps every
+///   θ within 0.0026° of ±90°).
+///
+/// The lock branch is the slide's: φ = 0, ψ = atan2(R12, R13) for θ = +90°,
+/// atan2(−R12, −R13) for θ = −90°.
 ///
 /// # Errors
 /// [`MathError::NotARotation`] or [`MathError::NonFinite`].
@@ -283,20 +314,19 @@ pub fn extract_slide_zyx(m: DMat3) -> Result<ZyxExtraction, MathError> {
     check_rotation(m)?;
     let r = |row, col| element(m, row, col);
     let r31 = r(3, 1);
-    if (r31.abs() - 1.0).abs() > GIMBAL_TOLERANCE {
-        let t1 = -r31.clamp(-1.0, 1.0).asin();
+    let c = r(3, 2).hypot(r(3, 3));
+    if c > GIMBAL_TOLERANCE {
+        let t1 = (-r31).atan2(c);
         let t2 = std::f64::consts::PI - t1;
-        let solve = |t: f64| {
-            let c = t.cos();
-            ZyxAngles {
-                psi: (r(3, 2) / c).atan2(r(3, 3) / c),
-                theta: t,
-                phi: (r(2, 1) / c).atan2(r(1, 1) / c),
-            }
+        let solve = |theta: f64, sign: f64| {
+            let psi = (sign * r(3, 2)).atan2(sign * r(3, 3));
+            let (sp, cp) = psi.sin_cos();
+            let phi = (sp * r(1, 3) - cp * r(1, 2)).atan2(cp * r(2, 2) - sp * r(2, 3));
+            ZyxAngles { psi, theta, phi }
         };
         return Ok(ZyxExtraction::Regular {
-            first: solve(t1),
-            second: solve(t2),
+            first: solve(t1, 1.0),
+            second: solve(t2, -1.0),
         });
     }
     let phi = 0.0;

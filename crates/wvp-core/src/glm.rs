@@ -7,7 +7,7 @@
 
 use glam::DVec3;
 
-use crate::error::MathError;
+use crate::error::{MathError, finite};
 use crate::quaternion::Quaternion;
 
 /// `glm::quat(glm::vec3(pitch, yaw, roll))`: angles about x, y and z, in radians.
@@ -31,19 +31,71 @@ pub fn quat_from_euler_vec3(pitch: f64, yaw: f64, roll: f64) -> Quaternion {
     )
 }
 
-/// `glm::angleAxis(angle, axis)`: the axis must already be unit length in GLM; here it is normalized.
+/// `glm::angleAxis(angle, axis)` exactly as GLM 0.9.9.8 computes it
+/// (`ext/quaternion_trigonometric.inl`): q = (cos(angle/2), axis · sin(angle/2)).
+///
+/// GLM never normalizes here: its documentation asks for a unit axis, and a non-unit one gives
+/// a non-unit quaternion (|axis| = 1.0005 gives ‖q‖ > 1). The zero axis gives cos(angle/2),
+/// which is finite, so it is returned as GLM returns it. The course's
+/// [`Quaternion::from_axis_angle`] normalizes instead.
 ///
 /// # Errors
-/// [`MathError::ZeroAxis`] for a zero axis.
+/// [`MathError::NonFinite`] for NaN or infinite input (the result is always finite otherwise).
 pub fn angle_axis(angle: f64, axis: DVec3) -> Result<Quaternion, MathError> {
-    Quaternion::from_axis_angle(axis, angle)
+    check_axis_angle(angle, axis)?;
+    let (s, c) = ((angle * 0.5).sin(), (angle * 0.5).cos());
+    Ok(Quaternion::from_scalar_vector(c, axis * s))
 }
 
-/// `glm::rotate(q, angle, axis)`: GLM returns q · angleAxis(angle, axis), a rotation about the
-/// object's own (local) axis, the slides' q = q · Δq.
+/// `glm::rotate(q, angle, axis)` exactly as GLM 0.9.9.8 computes it
+/// (`ext/quaternion_transform.inl`): q · (cos(angle/2), axis' · sin(angle/2)), a rotation about
+/// the object's own (local) axis, the slides' q = q · Δq.
+///
+/// GLM re-normalizes the axis only when |length(axis) − 1| > 0.001, and then by multiplying
+/// with 1/length: an axis of length 1.0005 or 0.9995 is used as it is (so the result is not a
+/// unit quaternion), one of length 1.002 is normalized. length(axis) is √(x² + y² + z²) without
+/// scaling, as in GLM: beyond about 1.3e154 it is ∞ and GLM's axis becomes zero, which is what
+/// this returns too.
 ///
 /// # Errors
-/// [`MathError::ZeroAxis`] for a zero axis.
+/// Where GLM's result is NaN or ∞, a typed error instead: [`MathError::ZeroAxis`] for the zero
+/// axis (GLM computes 0 · (1/0) = NaN), [`MathError::Overflow`] when length(axis) underflows to
+/// 0 or 1/length overflows for a tiny non-zero axis, [`MathError::NonFinite`] for NaN or
+/// infinite input.
 pub fn rotate(q: Quaternion, angle: f64, axis: DVec3) -> Result<Quaternion, MathError> {
-    Ok(q * angle_axis(angle, axis)?)
+    q.check_finite()?;
+    check_axis_angle(angle, axis)?;
+    if axis == DVec3::ZERO {
+        return Err(MathError::ZeroAxis);
+    }
+    // GLM's glm::length: sqrt(dot), dot = x·x + y·y + z·z in that order.
+    let len = (axis.x * axis.x + axis.y * axis.y + axis.z * axis.z).sqrt();
+    let mut v = axis;
+    if (len - 1.0).abs() > 0.001 {
+        let one_over_len = 1.0 / len;
+        v = DVec3::new(v.x * one_over_len, v.y * one_over_len, v.z * one_over_len);
+    }
+    if !v.is_finite() {
+        return Err(MathError::Overflow {
+            step: "glm::rotate: the axis times 1 / length(axis)",
+        });
+    }
+    let sin = (angle * 0.5).sin();
+    let dq = Quaternion::new((angle * 0.5).cos(), v.x * sin, v.y * sin, v.z * sin);
+    let r = q * dq;
+    if r.to_array().iter().all(|c| c.is_finite()) {
+        Ok(r)
+    } else {
+        Err(MathError::Overflow {
+            step: "glm::rotate: q · angleAxis(angle, axis)",
+        })
+    }
+}
+
+fn check_axis_angle(angle: f64, axis: DVec3) -> Result<(), MathError> {
+    finite("angle", angle)?;
+    finite("axis x", axis.x)?;
+    finite("axis y", axis.y)?;
+    finite("axis z", axis.z)?;
+    Ok(())
 }

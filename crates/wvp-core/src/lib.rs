@@ -38,9 +38,9 @@ pub mod scene;
 pub mod seed;
 pub mod transform;
 
-pub use error::{MathError, SceneError};
+pub use error::{InputValue, MathError, SceneError};
 pub use euler::EulerAngles;
-pub use pipeline::{Trace, VertexTrace, trace};
+pub use pipeline::{Plane, Planes, ProjectedVertex, Trace, VertexTrace, trace};
 pub use projection::DepthRange;
 pub use quaternion::Quaternion;
 pub use scene::{PixelY, Scene};

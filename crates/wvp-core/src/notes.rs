@@ -249,7 +249,7 @@ fn pixel_note() -> SeedNote {
     let trace = pipeline::trace(&scene).ok();
     let row = |y: PixelY| {
         trace.as_ref().map_or_else(String::new, |t| {
-            t.vertices
+            t.vertices()
                 .iter()
                 .map(|v| {
                     v.pixel_rounded(y).map_or("—".to_string(), |p| {

@@ -12,16 +12,18 @@
 //! | pixel | Step V | (x_s, y_s) = ((S_w − 1)/2 · (1 + x_n), (S_h − 1)/2 · (1 − y_n)) |
 //! | pixel_y_up | Step V, as the slide's table | y_s = (S_h − 1)/2 · (1 + y_n) |
 
+use std::collections::HashMap;
+
 use glam::{DMat4, DVec2, DVec3, DVec4};
 use serde::Serialize;
 use serde_json::{Value, json};
 
 use crate::camera::{look_at, look_in_direction};
-use crate::error::{MathError, SceneError, finite};
+use crate::error::{InputValue, MathError, SceneError, finite};
 use crate::euler::EulerAngles;
 use crate::projection::{DepthRange, parallel, perspective, zero_to_one_from};
 use crate::quaternion::Quaternion;
-use crate::scene::{PixelY, Projection, Rotation, Scene, Screen, View};
+use crate::scene::{Model, NamedVertex, PixelY, Projection, Rotation, Scene, Screen, View};
 use crate::transform::{rotation_x, rotation_y, rotation_z, scaling, translation};
 
 /// A matrix of the trace, with what produced it.
@@ -176,6 +178,16 @@ pub enum Plane {
 }
 
 impl Plane {
+    /// All six, in the order of the tests.
+    pub const ALL: [Self; 6] = [
+        Self::Left,
+        Self::Right,
+        Self::Bottom,
+        Self::Top,
+        Self::Near,
+        Self::Far,
+    ];
+
     /// Lower-case name.
     #[must_use]
     pub fn name(self) -> &'static str {
@@ -187,6 +199,61 @@ impl Plane {
             Self::Near => "near",
             Self::Far => "far",
         }
+    }
+
+    const fn bit(self) -> u8 {
+        1 << self as u8
+    }
+}
+
+/// A set of [`Plane`]s in one byte: what a vertex is outside of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct Planes(u8);
+
+impl Planes {
+    /// No plane.
+    pub const NONE: Self = Self(0);
+
+    /// Whether `plane` is in the set.
+    #[must_use]
+    pub fn contains(self, plane: Plane) -> bool {
+        self.0 & plane.bit() != 0
+    }
+
+    /// The set with `plane` added.
+    #[must_use]
+    pub fn with(self, plane: Plane) -> Self {
+        Self(self.0 | plane.bit())
+    }
+
+    /// Whether the set is empty.
+    #[must_use]
+    pub fn is_empty(self) -> bool {
+        self.0 == 0
+    }
+
+    /// How many planes are in the set.
+    #[must_use]
+    pub fn len(self) -> usize {
+        self.0.count_ones() as usize
+    }
+
+    /// The planes in the set, in [`Plane::ALL`] order.
+    pub fn iter(self) -> impl Iterator<Item = Plane> {
+        Plane::ALL.into_iter().filter(move |p| self.contains(*p))
+    }
+}
+
+impl FromIterator<Plane> for Planes {
+    fn from_iter<I: IntoIterator<Item = Plane>>(iter: I) -> Self {
+        iter.into_iter().fold(Self::NONE, Self::with)
+    }
+}
+
+impl Serialize for Planes {
+    /// As the list of plane names, e.g. `["left", "far"]`.
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_seq(self.iter())
     }
 }
 
@@ -205,9 +272,68 @@ pub struct Stage {
     pub convention: String,
 }
 
-/// Every stage of one vertex.
+const BEHIND: u8 = 1;
+const HAS_NDC: u8 = 2;
+const HAS_PIXEL: u8 = 4;
+
+/// What [`trace`] keeps of each vertex, in 24 bytes: its pixel in the screen's convention
+/// (`scene.screen.pixel_y`) and its flags. Every other stage is computed on demand, for the
+/// vertices shown, by [`Trace::vertex_at`], from the same matrices and with the same
+/// arithmetic, so the numbers agree to the bit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ProjectedVertex {
+    /// Meaningful only with `HAS_PIXEL`.
+    pixel: DVec2,
+    outside: Planes,
+    flags: u8,
+}
+
+impl ProjectedVertex {
+    /// Step V in the screen's convention; `None` without normalized coordinates (w ≤ 0, or
+    /// w so small that x/w overflows) or where the pixel itself would be beyond f64.
+    #[must_use]
+    pub fn pixel(&self) -> Option<DVec2> {
+        (self.flags & HAS_PIXEL != 0).then_some(self.pixel)
+    }
+
+    /// The closest integer pixel, where the pixel exists and its rounded value fits an `i64`.
+    #[must_use]
+    pub fn pixel_rounded(&self) -> Option<[i64; 2]> {
+        self.pixel().and_then(round_pixel)
+    }
+
+    /// The planes of the view volume it is outside of.
+    #[must_use]
+    pub fn outside(&self) -> Planes {
+        self.outside
+    }
+
+    /// Behind the camera or on its plane: z_V ≥ 0 for a perspective (w_C = −z_V ≤ 0), z_V > 0
+    /// for a parallel projection.
+    #[must_use]
+    pub fn behind_camera(&self) -> bool {
+        self.flags & BEHIND != 0
+    }
+
+    /// Whether Step IV has a finite result (w_C > 0 and x/w, y/w, z/w finite).
+    #[must_use]
+    pub fn has_ndc(&self) -> bool {
+        self.flags & HAS_NDC != 0
+    }
+
+    /// Inside the view volume: normalized coordinates exist and all six plane tests pass.
+    #[must_use]
+    pub fn inside(&self) -> bool {
+        self.has_ndc() && self.outside.is_empty()
+    }
+}
+
+/// Every stage of one vertex, built on demand by [`Trace::vertex_at`] (with its name and the
+/// intermediate stages, for the vertices that are shown).
 #[derive(Debug, Clone, PartialEq)]
 pub struct VertexTrace {
+    /// Index in `scene.model.vertices`.
+    pub index: usize,
     /// The vertex's name.
     pub name: String,
     /// p_M, local Cartesian coordinates.
@@ -216,21 +342,24 @@ pub struct VertexTrace {
     pub local: DVec4,
     /// p_W = M_W · p_L, Step I.b.
     pub world: DVec4,
-    /// p_V = M_V · p_W, Step II.
+    /// p_V = M_V · p_W, Step II, computed as (M_V · M_W) · p_L.
     pub view: DVec4,
-    /// p_C = M_P · p_V, Step III.
+    /// p_C = M_P · p_V, Step III, computed as M_WVP · p_L.
     pub clip: DVec4,
-    /// (x_n, y_n, z_n) = p_C.xyz / w_C, Step IV; an error when w_C ≤ 0.
+    /// (x_n, y_n, z_n) = p_C.xyz / w_C, Step IV; [`MathError::NonPositiveW`] when w_C ≤ 0,
+    /// [`MathError::NdcOverflow`] when w_C > 0 is so small that the quotient overflows.
     pub ndc: Result<DVec3, MathError>,
-    /// Step V as the formula states it: y grows downwards.
+    /// Step V as the formula states it: y grows downwards. `None` without normalized
+    /// coordinates, or where the pixel would be beyond f64.
     pub pixel: Option<DVec2>,
-    /// Step V as the slide's table has it: y grows upwards.
+    /// Step V as the slide's table has it: y grows upwards. `None` as for `pixel`.
     pub pixel_y_up: Option<DVec2>,
-    /// Inside the view volume (all six plane tests pass).
+    /// Inside the view volume (normalized coordinates exist and all six plane tests pass).
     pub inside: bool,
     /// The planes it is outside of.
-    pub outside: Vec<Plane>,
-    /// Behind the camera: z_V > 0 (perspective: w_C ≤ 0, so no divide is possible).
+    pub outside: Planes,
+    /// Behind the camera or on its plane: z_V ≥ 0 for a perspective (w_C = −z_V ≤ 0, so no
+    /// divide is possible), z_V > 0 for a parallel projection.
     pub behind_camera: bool,
 }
 
@@ -244,13 +373,36 @@ impl VertexTrace {
         }
     }
 
-    /// The closest integer pixel, as the slide's table prints it.
+    /// The closest integer pixel, as the slide's table prints it: `None` where there is no
+    /// pixel, or where its rounded value does not fit an `i64` (|x| ≥ 2⁶³, far off screen).
     #[must_use]
     pub fn pixel_rounded(&self, y: PixelY) -> Option<[i64; 2]> {
-        // `as` saturates on huge values, so far-off-screen vertices cannot overflow.
-        self.pixel_in(y)
-            .map(|p| [p.x.round() as i64, p.y.round() as i64])
+        self.pixel_in(y).and_then(round_pixel)
     }
+
+    /// Why a stage is missing: the error of Step IV, or of Step V where normalized coordinates
+    /// exist but a pixel coordinate would be beyond f64. `None` when every stage exists.
+    #[must_use]
+    pub fn error(&self) -> Option<MathError> {
+        match &self.ndc {
+            Err(e) => Some(e.clone()),
+            Ok(_) if self.pixel.is_none() || self.pixel_y_up.is_none() => {
+                Some(MathError::Overflow { step: STEP_V })
+            }
+            Ok(_) => None,
+        }
+    }
+}
+
+const STEP_V: &str = "Step V: (S_w − 1)/2 · (1 + x_n), (S_h − 1)/2 · (1 ∓ y_n)";
+
+/// The closest integers, where they fit an `i64`.
+fn round_pixel(p: DVec2) -> Option<[i64; 2]> {
+    // 2⁶³: every rounded value in [−2⁶³, 2⁶³) converts exactly.
+    const LIMIT: f64 = 9_223_372_036_854_775_808.0;
+    let r = p.round();
+    let fits = |v: f64| (-LIMIT..LIMIT).contains(&v);
+    (fits(r.x) && fits(r.y)).then_some([r.x as i64, r.y as i64])
 }
 
 /// The whole trace of a scene.
@@ -266,14 +418,16 @@ pub struct Trace {
     pub gpu: GpuStep,
     /// The per-vertex stages, in order.
     pub stages: Vec<Stage>,
-    /// Every vertex through every stage.
-    pub vertices: Vec<VertexTrace>,
-    /// Edges as indices into `vertices`.
+    /// Every vertex's pixel and flags, in model order; [`Trace::vertex_at`] gives all stages.
+    pub projected: Vec<ProjectedVertex>,
+    /// Edges as indices into the model's vertices.
     pub edges: Vec<[usize; 2]>,
     /// The screen.
     pub screen: Screen,
     /// The depth convention of M_P.
     pub depth: DepthRange,
+    /// M_V · M_W, for p_V; not a matrix of the slides, so not in `matrices`.
+    view_from_object: DMat4,
 }
 
 fn deg(v: f64) -> String {
@@ -376,7 +530,7 @@ fn world_matrices(scene: &Scene) -> Result<(Quaternion, Vec<MatrixInfo>), SceneE
     }
 }
 
-fn view_matrices(view: &View) -> Result<Vec<MatrixInfo>, SceneError> {
+fn view_matrices(view: &View) -> Result<Vec<MatrixInfo>, Failure> {
     match *view {
         View::LookInDirection {
             position,
@@ -389,7 +543,10 @@ fn view_matrices(view: &View) -> Result<Vec<MatrixInfo>, SceneError> {
             let b = check_num("camera.view.look_in_direction.pitch_deg", pitch_deg)?;
             let r = check_num("camera.view.look_in_direction.roll_deg", roll_deg)?;
             let f = look_in_direction(c, a.to_radians(), b.to_radians(), r.to_radians())
-                .map_err(|e| SceneError::invalid("camera.view.look_in_direction", e))?;
+                .map_err(|e| match e {
+                    MathError::Overflow { .. } => Failure::Overflow(Step::ViewMatrix),
+                    e => SceneError::invalid("camera.view.look_in_direction", e).into(),
+                })?;
             Ok(vec![
                 MatrixInfo::new(
                     "view_roll",
@@ -427,10 +584,11 @@ fn view_matrices(view: &View) -> Result<Vec<MatrixInfo>, SceneError> {
             let u = check_vec("camera.view.look_at.up", up)?;
             let f = look_at(e, t, u).map_err(|err| {
                 let field = match err {
+                    MathError::Overflow { .. } => return Failure::Overflow(Step::ViewMatrix),
                     MathError::EyeEqualsTarget => "camera.view.look_at.target",
                     _ => "camera.view.look_at.up",
                 };
-                SceneError::invalid(field, err)
+                SceneError::invalid(field, err).into()
             })?;
             Ok(vec![
                 MatrixInfo::new(
@@ -457,7 +615,7 @@ fn view_matrices(view: &View) -> Result<Vec<MatrixInfo>, SceneError> {
     }
 }
 
-fn projection_matrix(p: &Projection, depth: DepthRange) -> Result<MatrixInfo, SceneError> {
+fn projection_matrix(p: &Projection, depth: DepthRange) -> Result<MatrixInfo, Failure> {
     // One match gives each variant's matrix, labels and leading formula term.
     let (kind, symbol, name, result, lead, aspect, near, far) = match *p {
         Projection::Perspective {
@@ -492,6 +650,9 @@ fn projection_matrix(p: &Projection, depth: DepthRange) -> Result<MatrixInfo, Sc
         ),
     };
     let m = result.map_err(|e| {
+        if let MathError::Overflow { .. } = e {
+            return Failure::Overflow(Step::Projection);
+        }
         let param = match &e {
             MathError::FovOutOfRange { .. } => Some("fov_y_deg"),
             MathError::HalfHeightNotPositive { .. } => Some("half_height"),
@@ -512,7 +673,7 @@ fn projection_matrix(p: &Projection, depth: DepthRange) -> Result<MatrixInfo, Sc
             Some(param) => format!("camera.projection.{kind}.{param}"),
             None => format!("camera.projection.{kind}"),
         };
-        SceneError::invalid(field, e)
+        SceneError::invalid(field, e).into()
     })?;
     let formula = format!(
         "{kind}({lead}, a = {}, n = {}, f = {}), {}",
@@ -524,61 +685,97 @@ fn projection_matrix(p: &Projection, depth: DepthRange) -> Result<MatrixInfo, Sc
     Ok(MatrixInfo::new("clip_from_view", symbol, name, formula, m))
 }
 
-fn validate_model(scene: &Scene) -> Result<Vec<[usize; 2]>, SceneError> {
+/// Checks the model and returns its edges as indices and the largest |coordinate|.
+///
+/// Linear in the model's size: names are looked up in a map, and a field path is formatted
+/// only for the vertex at fault.
+fn validate_model(scene: &Scene) -> Result<(Vec<[usize; 2]>, f64), SceneError> {
     let vs = &scene.model.vertices;
     if vs.is_empty() {
         return Err(SceneError::NoVertices);
     }
+    let mut index: HashMap<&str, usize> = HashMap::with_capacity(vs.len());
+    let mut max_abs = 0.0_f64;
     for (i, v) in vs.iter().enumerate() {
         if v.name.trim().is_empty() {
             return Err(SceneError::EmptyVertexName { index: i });
         }
-        if vs[..i].iter().any(|w| w.name == v.name) {
+        if index.insert(v.name.as_str(), i).is_some() {
             return Err(SceneError::DuplicateVertexName {
                 index: i,
                 name: v.name.clone(),
             });
         }
-        check_vec(&format!("model.vertices[{i}].position"), v.position)?;
+        for (k, c) in v.position.iter().enumerate() {
+            if !c.is_finite() {
+                return Err(SceneError::invalid(
+                    format!("model.vertices[{i}].position[{k}]"),
+                    MathError::NonFinite {
+                        what: "coordinate",
+                        value: *c,
+                    },
+                ));
+            }
+            max_abs = max_abs.max(c.abs());
+        }
     }
     let find = |edge: usize, name: &str| {
-        vs.iter()
-            .position(|v| v.name == name)
+        index
+            .get(name)
+            .copied()
             .ok_or_else(|| SceneError::UnknownEdgeVertex {
                 edge,
                 name: name.to_string(),
             })
     };
-    scene
+    let edges = scene
         .model
         .edges
         .iter()
         .enumerate()
         .map(|(i, [a, b])| Ok([find(i, a)?, find(i, b)?]))
-        .collect()
+        .collect::<Result<_, SceneError>>()?;
+    Ok((edges, max_abs))
 }
 
 /// Step IV: the perspective divide (x_C, y_C, z_C) / w_C.
 ///
 /// # Errors
-/// [`MathError::NonPositiveW`] when w_C ≤ 0: the vertex is behind the camera (or on its plane)
-/// and has no normalized coordinates.
+/// [`MathError::NonFinite`] for a NaN or infinite coordinate (a NaN w is not "behind the
+/// camera": it is no number at all), [`MathError::NonPositiveW`] when w_C ≤ 0 (the vertex is
+/// behind the camera or on its plane), [`MathError::NdcOverflow`] when w_C > 0 is so small
+/// that a quotient overflows (x_C = 1, w_C = 1e-310).
 pub fn perspective_divide(clip: DVec4) -> Result<DVec3, MathError> {
-    if clip.w.is_nan() || clip.w <= 0.0 {
-        return Err(MathError::NonPositiveW { w: clip.w });
+    for v in clip.to_array() {
+        finite("clip coordinate", v)?;
     }
-    Ok(clip.truncate() / clip.w)
+    divide(clip)
 }
 
-/// Step V: normalized x_n, y_n to pixel coordinates on an S_w × S_h screen.
-///
-/// x_s = (S_w − 1)/2 · (1 + x_n); y_s = (S_h − 1)/2 · (1 − y_n) for [`PixelY::Down`] (the
-/// formula), (1 + y_n) for [`PixelY::Up`] (the slide's table). Pixel centres sit on integers,
-/// x_n = −1 on column 0 and x_n = +1 on column S_w − 1.
-#[must_use]
-pub fn pixel_from_ndc(ndc: DVec3, width: u32, height: u32, y: PixelY) -> DVec2 {
-    let hw = (f64::from(width) - 1.0) / 2.0;
-    let hh = (f64::from(height) - 1.0) / 2.0;
+/// The divide for a finite clip point.
+#[inline]
+fn divide(clip: DVec4) -> Result<DVec3, MathError> {
+    if clip.w <= 0.0 {
+        return Err(MathError::NonPositiveW { w: clip.w });
+    }
+    let n = clip.truncate() / clip.w;
+    if n.is_finite() {
+        Ok(n)
+    } else {
+        Err(MathError::NdcOverflow { w: clip.w })
+    }
+}
+
+/// (S_w − 1)/2 and (S_h − 1)/2.
+fn half_screen(width: u32, height: u32) -> (f64, f64) {
+    (
+        (f64::from(width) - 1.0) / 2.0,
+        (f64::from(height) - 1.0) / 2.0,
+    )
+}
+
+#[inline]
+fn step_v(ndc: DVec3, hw: f64, hh: f64, y: PixelY) -> DVec2 {
     let ys = match y {
         PixelY::Down => hh * (1.0 - ndc.y),
         PixelY::Up => hh * (1.0 + ndc.y),
@@ -586,29 +783,41 @@ pub fn pixel_from_ndc(ndc: DVec3, width: u32, height: u32, y: PixelY) -> DVec2 {
     DVec2::new(hw * (1.0 + ndc.x), ys)
 }
 
-/// The planes of the view volume a clip-space point lies outside of.
+/// Step V: normalized x_n, y_n to pixel coordinates on an S_w × S_h screen.
+///
+/// x_s = (S_w − 1)/2 · (1 + x_n); y_s = (S_h − 1)/2 · (1 − y_n) for [`PixelY::Down`] (the
+/// formula), (1 + y_n) for [`PixelY::Up`] (the slide's table). Pixel centres sit on integers,
+/// x_n = −1 on column 0 and x_n = +1 on column S_w − 1. The formula as it stands: for |x_n|
+/// beyond about 1.8e308 / (S_w − 1) the result is ±∞, which [`trace`] reports as no pixel.
 #[must_use]
-pub fn outside_planes(clip: DVec4, depth: DepthRange) -> Vec<Plane> {
+pub fn pixel_from_ndc(ndc: DVec3, width: u32, height: u32, y: PixelY) -> DVec2 {
+    let (hw, hh) = half_screen(width, height);
+    step_v(ndc, hw, hh, y)
+}
+
+/// The planes of the view volume a clip-space point lies outside of.
+///
+/// Each test is written as the negation of "inside", so a NaN coordinate, which passes no
+/// comparison, is outside every plane it takes part in and never inside.
+#[must_use]
+#[inline]
+pub fn outside_planes(clip: DVec4, depth: DepthRange) -> Planes {
     let w = clip.w;
     let near_bound = match depth {
         DepthRange::NegativeOneToOne => -w,
         DepthRange::ZeroToOne => 0.0,
     };
-    let mut out = Vec::new();
-    let tests = [
-        (clip.x < -w, Plane::Left),
-        (clip.x > w, Plane::Right),
-        (clip.y < -w, Plane::Bottom),
-        (clip.y > w, Plane::Top),
-        (clip.z < near_bound, Plane::Near),
-        (clip.z > w, Plane::Far),
-    ];
-    for (hit, plane) in tests {
-        if hit {
-            out.push(plane);
-        }
-    }
-    out
+    // `passes(a, b)` is a ≤ b, false for NaN; a plane's bit is set when its test does not pass.
+    let passes = |a: f64, b: f64| a <= b;
+    let bit = |pass: bool, plane: Plane| if pass { 0 } else { plane.bit() };
+    Planes(
+        bit(passes(-w, clip.x), Plane::Left)
+            | bit(passes(clip.x, w), Plane::Right)
+            | bit(passes(-w, clip.y), Plane::Bottom)
+            | bit(passes(clip.y, w), Plane::Top)
+            | bit(passes(near_bound, clip.z), Plane::Near)
+            | bit(passes(clip.z, w), Plane::Far),
+    )
 }
 
 fn stages(scene: &Scene) -> Vec<Stage> {
@@ -687,47 +896,109 @@ fn stages(scene: &Scene) -> Vec<Stage> {
     ]
 }
 
-/// Traces a scene through the whole pipeline.
-///
-/// A vertex behind the camera is not an error of the scene: its `ndc` holds
-/// [`MathError::NonPositiveW`] and its flags say why.
-///
-/// # Errors
-/// A [`SceneError`] naming the field when the scene is degenerate: a bad projection, look-at
-/// with up parallel to the view direction, a zero quaternion, NaN or infinite numbers, a screen
-/// smaller than 2 × 2, unknown edge vertices.
-pub fn trace(scene: &Scene) -> Result<Trace, SceneError> {
-    let screen = scene.screen;
-    if screen.width < 2 || screen.height < 2 {
-        return Err(SceneError::invalid(
-            "screen",
-            MathError::ScreenTooSmall {
-                width: screen.width,
-                height: screen.height,
-            },
-        ));
+/// The steps that can overflow, in the order they are computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Step {
+    WorldMatrix,
+    ViewMatrix,
+    Projection,
+    ViewProjection,
+    ViewWorld,
+    Wvp,
+    Gpu,
+    World,
+    View,
+    Clip,
+}
+
+impl Step {
+    fn name(self) -> &'static str {
+        match self {
+            Self::WorldMatrix => "M_W",
+            Self::ViewMatrix => "M_V",
+            Self::Projection => "M_P",
+            Self::ViewProjection => "M_P · M_V",
+            Self::ViewWorld => "M_V · M_W",
+            Self::Wvp => "M_WVP",
+            Self::Gpu => "C_wgpu · M_WVP",
+            Self::World => "p_W = M_W × p_L",
+            Self::View => "p_V = M_V × p_W",
+            Self::Clip => "p_C = M_WVP × p_L",
+        }
     }
-    let edges = validate_model(scene)?;
+}
+
+/// Why the matrices could not be built: a rejected field, or a product beyond f64.
+enum Failure {
+    Scene(SceneError),
+    Overflow(Step),
+}
+
+impl From<SceneError> for Failure {
+    fn from(e: SceneError) -> Self {
+        Self::Scene(e)
+    }
+}
+
+fn finite_matrix(m: MatrixInfo, step: Step) -> Result<MatrixInfo, Failure> {
+    if m.matrix.is_finite() {
+        Ok(m)
+    } else {
+        Err(Failure::Overflow(step))
+    }
+}
+
+/// Every matrix of a scene, without its model.
+struct Built {
+    orientation: Quaternion,
+    world_factors: Vec<MatrixInfo>,
+    world: MatrixInfo,
+    view_factors: Vec<MatrixInfo>,
+    view: MatrixInfo,
+    proj: MatrixInfo,
+    clip_from_world: MatrixInfo,
+    wvp: MatrixInfo,
+    view_from_object: DMat4,
+    gpu: GpuStep,
+}
+
+fn build(scene: &Scene) -> Result<Built, Failure> {
     let (orientation, world_factors) = world_matrices(scene)?;
     let world_refs: Vec<&MatrixInfo> = world_factors.iter().collect();
-    let world = MatrixInfo::product("world_from_object", "M_W", "World matrix", &world_refs);
+    let world = finite_matrix(
+        MatrixInfo::product("world_from_object", "M_W", "World matrix", &world_refs),
+        Step::WorldMatrix,
+    )?;
     let view_factors = view_matrices(&scene.camera.view)?;
     let view_refs: Vec<&MatrixInfo> = view_factors.iter().collect();
-    let view = MatrixInfo::product("view_from_world", "M_V", "View matrix", &view_refs);
+    let view = finite_matrix(
+        MatrixInfo::product("view_from_world", "M_V", "View matrix", &view_refs),
+        Step::ViewMatrix,
+    )?;
     let depth = scene.camera.depth;
     let proj = projection_matrix(&scene.camera.projection, depth)?;
-    let clip_from_world = MatrixInfo::product(
-        "clip_from_world",
-        "M_VP",
-        "View-projection",
-        &[&proj, &view],
-    );
-    let wvp = MatrixInfo::product(
-        "clip_from_object",
-        "M_WVP",
-        "World-View-Projection",
-        &[&proj, &view, &world],
-    );
+    let clip_from_world = finite_matrix(
+        MatrixInfo::product(
+            "clip_from_world",
+            "M_VP",
+            "View-projection",
+            &[&proj, &view],
+        ),
+        Step::ViewProjection,
+    )?;
+    let view_from_object = view.matrix * world.matrix;
+    if !view_from_object.is_finite() {
+        return Err(Failure::Overflow(Step::ViewWorld));
+    }
+    let wvp = finite_matrix(
+        MatrixInfo::product(
+            "clip_from_object",
+            "M_WVP",
+            "World-View-Projection",
+            &[&proj, &view, &world],
+        ),
+        Step::Wvp,
+    )?;
     let conversion = MatrixInfo::new(
         "gpu_clip_from_clip",
         "C_wgpu",
@@ -740,61 +1011,380 @@ pub fn trace(scene: &Scene) -> Result<Trace, SceneError> {
         },
         zero_to_one_from(depth),
     );
-    let gpu = GpuStep {
-        clip_from_object: conversion.matrix * wvp.matrix,
-        conversion,
-    };
-    let vertices = scene
-        .model
-        .vertices
-        .iter()
-        .map(|v| {
-            let object = DVec3::from_array(v.position);
-            let local = object.extend(1.0);
-            let world_p = world.matrix * local;
-            let view_p = view.matrix * world_p;
-            let clip = proj.matrix * view_p;
-            let ndc = perspective_divide(clip);
-            let pixel = |y| {
-                ndc.as_ref()
-                    .ok()
-                    .map(|n| pixel_from_ndc(*n, screen.width, screen.height, y))
-            };
-            let outside = outside_planes(clip, depth);
-            VertexTrace {
-                name: v.name.clone(),
-                object,
-                local,
-                world: world_p,
-                view: view_p,
-                clip,
-                pixel: pixel(PixelY::Down),
-                pixel_y_up: pixel(PixelY::Up),
-                inside: outside.is_empty() && ndc.is_ok(),
-                behind_camera: view_p.z > 0.0 || clip.w.is_nan() || clip.w <= 0.0,
-                outside,
-                ndc,
+    let gpu_matrix = conversion.matrix * wvp.matrix;
+    if !gpu_matrix.is_finite() {
+        return Err(Failure::Overflow(Step::Gpu));
+    }
+    Ok(Built {
+        orientation,
+        world_factors,
+        world,
+        view_factors,
+        view,
+        proj,
+        clip_from_world,
+        wvp,
+        view_from_object,
+        gpu: GpuStep {
+            conversion,
+            clip_from_object: gpu_matrix,
+        },
+    })
+}
+
+/// The per-vertex part of [`trace`]: what a big model costs per vertex.
+struct Projector {
+    world: DMat4,
+    view_from_object: DMat4,
+    wvp: DMat4,
+    depth: DepthRange,
+    perspective: bool,
+    hw: f64,
+    hh: f64,
+    pixel_y: PixelY,
+}
+
+/// No partial sum of M · (x, y, z, 1) can leave f64 when every |coordinate| ≤ `max_abs` and
+/// this holds: each row's Σ|m|·max_abs + |translation| stays below a quarter of f64::MAX, with
+/// room for the rounding of the sum.
+fn bounded(m: &DMat4, max_abs: f64) -> bool {
+    let t = m.transpose();
+    [t.x_axis, t.y_axis, t.z_axis, t.w_axis].iter().all(|row| {
+        let b = (row.x.abs() + row.y.abs() + row.z.abs()) * max_abs + row.w.abs();
+        b <= f64::MAX / 4.0
+    })
+}
+
+impl Projector {
+    fn new(built: &Built, scene: &Scene) -> Self {
+        let (hw, hh) = half_screen(scene.screen.width, scene.screen.height);
+        Self {
+            world: built.world.matrix,
+            view_from_object: built.view_from_object,
+            wvp: built.wvp.matrix,
+            depth: scene.camera.depth,
+            perspective: matches!(scene.camera.projection, Projection::Perspective { .. }),
+            hw,
+            hh,
+            pixel_y: scene.screen.pixel_y,
+        }
+    }
+
+    /// Behind the camera: for a perspective w_C = −z_V exactly (M_P's last row is (0, 0, −1, 0),
+    /// and M_WVP's last row is then −(M_V · M_W)'s third row to the bit), so w_C ≤ 0 decides
+    /// without computing p_V; a parallel projection has w_C = 1 and needs z_V > 0.
+    #[inline]
+    fn behind(&self, local: DVec4, clip: DVec4) -> bool {
+        if self.perspective {
+            clip.w <= 0.0
+        } else {
+            (self.view_from_object * local).z > 0.0
+        }
+    }
+
+    /// Steps IV and V and the flags of a finite clip point.
+    #[inline]
+    fn finish(&self, local: DVec4, clip: DVec4) -> ProjectedVertex {
+        let outside = outside_planes(clip, self.depth);
+        let mut flags = if self.behind(local, clip) { BEHIND } else { 0 };
+        let mut pixel = DVec2::ZERO;
+        if clip.w > 0.0 {
+            let ndc = clip.truncate() / clip.w;
+            let p = step_v(ndc, self.hw, self.hh, self.pixel_y);
+            // One test for the common case; a sum that is not finite (it can also overflow
+            // when every term is finite) sends the vertex to the exact tests.
+            if (ndc.x + ndc.y + ndc.z + p.x + p.y).is_finite() {
+                flags |= HAS_NDC | HAS_PIXEL;
+                pixel = p;
+            } else if ndc.is_finite() {
+                flags |= HAS_NDC;
+                if p.is_finite() {
+                    flags |= HAS_PIXEL;
+                    pixel = p;
+                }
             }
-        })
+        }
+        ProjectedVertex {
+            pixel,
+            outside,
+            flags,
+        }
+    }
+
+    /// Projects every vertex. When the bound shows that no stage can overflow, the loop
+    /// computes only p_C = M_WVP · p_L per vertex (plus z_V for a parallel projection);
+    /// otherwise it also computes and checks p_W and p_V.
+    fn project(
+        &self,
+        vertices: &[NamedVertex],
+        max_abs: f64,
+    ) -> Result<Vec<ProjectedVertex>, (usize, Step)> {
+        let local = |v: &NamedVertex| DVec4::new(v.position[0], v.position[1], v.position[2], 1.0);
+        if bounded(&self.world, max_abs)
+            && bounded(&self.view_from_object, max_abs)
+            && bounded(&self.wvp, max_abs)
+        {
+            return Ok(vertices
+                .iter()
+                .map(|v| {
+                    let l = local(v);
+                    self.finish(l, self.wvp * l)
+                })
+                .collect());
+        }
+        vertices
+            .iter()
+            .enumerate()
+            .map(|(i, v)| {
+                let l = local(v);
+                self.check(l).map_err(|step| (i, step))?;
+                Ok(self.finish(l, self.wvp * l))
+            })
+            .collect()
+    }
+
+    /// The first of p_W, p_V, p_C that is not finite, exactly.
+    fn check(&self, local: DVec4) -> Result<(), Step> {
+        if !(self.world * local).is_finite() {
+            return Err(Step::World);
+        }
+        if !(self.view_from_object * local).is_finite() {
+            return Err(Step::View);
+        }
+        if !(self.wvp * local).is_finite() {
+            return Err(Step::Clip);
+        }
+        Ok(())
+    }
+}
+
+/// Visits the inputs that can drive a matrix or a vertex beyond f64, with their field paths:
+/// positions, scales, the camera position, the projection's parameters, and the coordinates of
+/// the model's first vertex, under the path `vertex` (its place in the original scene). Angles and
+/// quaternions are left out: rotations have entries in [−1, 1].
+fn visit_inputs(scene: &mut Scene, vertex: Option<&str>, f: &mut dyn FnMut(String, &mut f64)) {
+    for (k, v) in scene.ship.position.iter_mut().enumerate() {
+        f(format!("ship.position[{k}]"), v);
+    }
+    for (k, v) in scene.ship.scale.iter_mut().enumerate() {
+        f(format!("ship.scale[{k}]"), v);
+    }
+    match &mut scene.camera.view {
+        View::LookInDirection { position, .. } => {
+            for (k, v) in position.iter_mut().enumerate() {
+                f(format!("camera.view.look_in_direction.position[{k}]"), v);
+            }
+        }
+        View::LookAt { eye, target, .. } => {
+            for (k, v) in eye.iter_mut().enumerate() {
+                f(format!("camera.view.look_at.eye[{k}]"), v);
+            }
+            for (k, v) in target.iter_mut().enumerate() {
+                f(format!("camera.view.look_at.target[{k}]"), v);
+            }
+        }
+    }
+    let (kind, params) = match &mut scene.camera.projection {
+        Projection::Perspective {
+            fov_y_deg,
+            aspect,
+            near,
+            far,
+        } => (
+            "perspective",
+            [("fov_y_deg", fov_y_deg), ("aspect", aspect), ("near", near), ("far", far)],
+        ),
+        Projection::Parallel {
+            half_height,
+            aspect,
+            near,
+            far,
+        } => (
+            "parallel",
+            [
+                ("half_height", half_height),
+                ("aspect", aspect),
+                ("near", near),
+                ("far", far),
+            ],
+        ),
+    };
+    for (name, v) in params {
+        f(format!("camera.projection.{kind}.{name}"), v);
+    }
+    if let (Some(path), Some(first)) = (vertex, scene.model.vertices.first_mut()) {
+        for (k, v) in first.position.iter_mut().enumerate() {
+            f(format!("{path}.position[{k}]"), v);
+        }
+    }
+}
+
+/// Where a scene first overflows: `Err(())` when it is rejected for another reason, `Ok(None)`
+/// when its matrices and the first vertex's stages (if `vertex`) are all finite.
+fn first_overflow(scene: &Scene, vertex: bool) -> Result<Option<Step>, ()> {
+    match build(scene) {
+        Err(Failure::Overflow(step)) => Ok(Some(step)),
+        Err(Failure::Scene(_)) => Err(()),
+        Ok(built) => {
+            let Some(v) = scene.model.vertices.first().filter(|_| vertex) else {
+                return Ok(None);
+            };
+            let p = v.position;
+            let local = DVec4::new(p[0], p[1], p[2], 1.0);
+            Ok(Projector::new(&built, scene).check(local).err())
+        }
+    }
+}
+
+/// The error for an overflow at `step`, naming the inputs that drive it there.
+///
+/// An input is named when replacing it by an ordinary value (1, or 90° for the field of view,
+/// far/2 for near and 2·near for far) lets the scene past `step`; when no single input does,
+/// the most extreme are replaced one by one until it passes, and those are named. Only inputs
+/// of extreme magnitude (beyond 2^±10) are candidates.
+fn overflow_error(
+    scene: &Scene,
+    step: Step,
+    vertex: Option<(&NamedVertex, String)>,
+) -> SceneError {
+    let (vertex, path) = vertex.unzip();
+    let path = path.as_deref();
+    // A small scene with only the vertex concerned, so that a million-vertex model is not
+    // copied once per candidate.
+    let mut small = Scene {
+        model: Model {
+            vertices: vertex.cloned().into_iter().collect(),
+            edges: Vec::new(),
+        },
+        ship: scene.ship.clone(),
+        camera: scene.camera.clone(),
+        screen: scene.screen,
+    };
+    let mut inputs: Vec<InputValue> = Vec::new();
+    visit_inputs(&mut small, path, &mut |field, v| {
+        inputs.push(InputValue { field, value: *v });
+    });
+    let (near, far) = match scene.camera.projection {
+        Projection::Perspective { near, far, .. } | Projection::Parallel { near, far, .. } => {
+            (near, far)
+        }
+    };
+    let ordinary = |field: &str| {
+        if field.ends_with(".near") {
+            far / 2.0
+        } else if field.ends_with(".far") {
+            near * 2.0
+        } else if field.ends_with(".fov_y_deg") {
+            90.0
+        } else {
+            1.0
+        }
+    };
+    let extremeness = |v: f64| if v == 0.0 { 0.0 } else { v.abs().log2().abs() };
+    let candidates: Vec<usize> = (0..inputs.len())
+        .filter(|&i| extremeness(inputs[i].value) > 10.0)
         .collect();
+    let replaced = |base: &Scene, which: &[usize]| {
+        let mut s = base.clone();
+        let mut k = 0;
+        visit_inputs(&mut s, path, &mut |field, v| {
+            if which.contains(&k) {
+                *v = ordinary(&field);
+            }
+            k += 1;
+        });
+        s
+    };
+    let passes = |s: &Scene| match first_overflow(s, vertex.is_some()) {
+        Ok(None) => true,
+        Ok(Some(later)) => later > step,
+        Err(()) => false,
+    };
+    let mut named: Vec<usize> = candidates
+        .iter()
+        .copied()
+        .filter(|&i| passes(&replaced(&small, &[i])))
+        .collect();
+    if named.is_empty() {
+        let mut by_extremeness = candidates.clone();
+        by_extremeness.sort_by(|&a, &b| {
+            extremeness(inputs[b].value).total_cmp(&extremeness(inputs[a].value))
+        });
+        for i in by_extremeness {
+            named.push(i);
+            if passes(&replaced(&small, &named)) {
+                break;
+            }
+        }
+        named.sort_unstable();
+    }
+    let step = match path {
+        Some(path) => format!("{} of {path}", step.name()),
+        None => step.name().to_string(),
+    };
+    SceneError::Overflow {
+        step,
+        inputs: named.into_iter().map(|i| inputs[i].clone()).collect(),
+    }
+}
+
+/// Traces a scene through the whole pipeline.
+///
+/// A vertex behind the camera is not an error of the scene: it has no normalized coordinates
+/// ([`MathError::NonPositiveW`], or [`MathError::NdcOverflow`] just in front of the camera's
+/// plane) and its flags say why. Every number an `Ok` trace holds, or computes on demand in
+/// [`Trace::vertex_at`], is finite; a stage without a finite value is `None` or an `Err`.
+///
+/// Linear in the model's size; per vertex it stores 24 bytes ([`ProjectedVertex`]).
+///
+/// # Errors
+/// A [`SceneError`] naming the field when the scene is degenerate: a bad projection, look-at
+/// with up parallel to the view direction, a zero quaternion, NaN or infinite numbers, a screen
+/// smaller than 2 × 2, unknown edge vertices; [`SceneError::Overflow`] naming the step and the
+/// inputs when a matrix or a vertex's p_W, p_V or p_C is beyond f64 although every input is
+/// finite (ship.position[2] = 1e308 with aspect = 1e-7 overflows M_WVP).
+pub fn trace(scene: &Scene) -> Result<Trace, SceneError> {
+    let screen = scene.screen;
+    if screen.width < 2 || screen.height < 2 {
+        return Err(SceneError::invalid(
+            "screen",
+            MathError::ScreenTooSmall {
+                width: screen.width,
+                height: screen.height,
+            },
+        ));
+    }
+    let (edges, max_abs) = validate_model(scene)?;
+    let built = match build(scene) {
+        Ok(b) => b,
+        Err(Failure::Scene(e)) => return Err(e),
+        Err(Failure::Overflow(step)) => return Err(overflow_error(scene, step, None)),
+    };
+    let projected = Projector::new(&built, scene)
+        .project(&scene.model.vertices, max_abs)
+        .map_err(|(i, step)| {
+            let vertex = scene.model.vertices.get(i);
+            overflow_error(scene, step, vertex.map(|v| (v, format!("model.vertices[{i}]"))))
+        })?;
     Ok(Trace {
         scene: scene.clone(),
-        orientation,
+        orientation: built.orientation,
         matrices: Matrices {
-            world_factors,
-            world_from_object: world,
-            view_factors,
-            view_from_world: view,
-            clip_from_view: proj,
-            clip_from_world,
-            clip_from_object: wvp,
+            world_factors: built.world_factors,
+            world_from_object: built.world,
+            view_factors: built.view_factors,
+            view_from_world: built.view,
+            clip_from_view: built.proj,
+            clip_from_world: built.clip_from_world,
+            clip_from_object: built.wvp,
         },
-        gpu,
+        gpu: built.gpu,
         stages: stages(scene),
-        vertices,
+        projected,
         edges,
         screen,
-        depth,
+        depth: scene.camera.depth,
+        view_from_object: built.view_from_object,
     })
 }
 
@@ -809,10 +1399,118 @@ fn matrix_json(m: &MatrixInfo) -> Value {
 }
 
 impl Trace {
+    /// Every stage of vertex `index`, computed now from the trace's matrices: p_W = M_W · p_L,
+    /// p_V = (M_V · M_W) · p_L, p_C = M_WVP · p_L, then Steps IV and V; the flags are those
+    /// [`trace`] decided, with the same arithmetic. `None` past the end of the model.
+    #[must_use]
+    pub fn vertex_at(&self, index: usize) -> Option<VertexTrace> {
+        let v = self.scene.model.vertices.get(index)?;
+        let pv = self.projected.get(index)?;
+        let object = DVec3::from_array(v.position);
+        let local = object.extend(1.0);
+        let clip = self.matrices.clip_from_object.matrix * local;
+        let ndc = divide(clip);
+        let pixel = |y| {
+            ndc.as_ref()
+                .ok()
+                .map(|n| pixel_from_ndc(*n, self.screen.width, self.screen.height, y))
+                .filter(|p| p.is_finite())
+        };
+        Some(VertexTrace {
+            index,
+            name: v.name.clone(),
+            object,
+            local,
+            world: self.matrices.world_from_object.matrix * local,
+            view: self.view_from_object * local,
+            clip,
+            pixel: pixel(PixelY::Down),
+            pixel_y_up: pixel(PixelY::Up),
+            inside: pv.inside(),
+            outside: pv.outside(),
+            behind_camera: pv.behind_camera(),
+            ndc,
+        })
+    }
+
+    /// Every vertex's full trace, in model order, built now (for the few vertices a table
+    /// shows; [`Trace::projected`] is what a big model needs).
+    #[must_use]
+    pub fn vertices(&self) -> Vec<VertexTrace> {
+        (0..self.projected.len())
+            .filter_map(|i| self.vertex_at(i))
+            .collect()
+    }
+
     /// The vertex with this name.
     #[must_use]
-    pub fn vertex(&self, name: &str) -> Option<&VertexTrace> {
-        self.vertices.iter().find(|v| v.name == name)
+    pub fn vertex(&self, name: &str) -> Option<VertexTrace> {
+        let i = self
+            .scene
+            .model
+            .vertices
+            .iter()
+            .position(|v| v.name == name)?;
+        self.vertex_at(i)
+    }
+
+    /// The name of vertex `index`, if it exists.
+    #[must_use]
+    pub fn vertex_name(&self, index: usize) -> Option<&str> {
+        self.scene
+            .model
+            .vertices
+            .get(index)
+            .map(|v| v.name.as_str())
+    }
+
+    /// Projects `vertices` with this trace's matrices and screen, exactly as [`trace`] does for
+    /// the scene's own model: for a model that changes under a fixed camera, and for measuring
+    /// the per-vertex cost.
+    ///
+    /// # Errors
+    /// [`SceneError::Invalid`] for a NaN or infinite coordinate, [`SceneError::Overflow`] when
+    /// a vertex's p_W, p_V or p_C is beyond f64.
+    pub fn project_vertices(
+        &self,
+        vertices: &[NamedVertex],
+    ) -> Result<Vec<ProjectedVertex>, SceneError> {
+        let mut max_abs = 0.0_f64;
+        for (i, v) in vertices.iter().enumerate() {
+            for (k, c) in v.position.iter().enumerate() {
+                if !c.is_finite() {
+                    return Err(SceneError::invalid(
+                        format!("vertices[{i}].position[{k}]"),
+                        MathError::NonFinite {
+                            what: "coordinate",
+                            value: *c,
+                        },
+                    ));
+                }
+                max_abs = max_abs.max(c.abs());
+            }
+        }
+        let (hw, hh) = half_screen(self.screen.width, self.screen.height);
+        let projector = Projector {
+            world: self.matrices.world_from_object.matrix,
+            view_from_object: self.view_from_object,
+            wvp: self.matrices.clip_from_object.matrix,
+            depth: self.depth,
+            perspective: matches!(
+                self.scene.camera.projection,
+                Projection::Perspective { .. }
+            ),
+            hw,
+            hh,
+            pixel_y: self.screen.pixel_y,
+        };
+        projector.project(vertices, max_abs).map_err(|(i, step)| {
+            overflow_error(
+                &self.scene,
+                step,
+                vertices.get(i).map(|v| (v, format!("vertices[{i}]"))),
+            )
+        })
     }
 
     /// Edge labels such as "AB", in the model's order.
@@ -820,7 +1518,13 @@ impl Trace {
     pub fn edge_names(&self) -> Vec<String> {
         self.edges
             .iter()
-            .map(|[a, b]| format!("{}{}", self.vertices[*a].name, self.vertices[*b].name))
+            .map(|[a, b]| {
+                format!(
+                    "{}{}",
+                    self.vertex_name(*a).unwrap_or_default(),
+                    self.vertex_name(*b).unwrap_or_default()
+                )
+            })
             .collect()
     }
 
@@ -846,7 +1550,7 @@ impl Trace {
             }),
         );
         let vertices: Vec<Value> = self
-            .vertices
+            .vertices()
             .iter()
             .map(|v| {
                 json!({
@@ -862,12 +1566,13 @@ impl Trace {
                     "pixel_rounded": v.pixel_rounded(PixelY::Down),
                     "pixel_y_up_rounded": v.pixel_rounded(PixelY::Up),
                     "inside": v.inside,
-                    "outside": v.outside.iter().map(|p| p.name()).collect::<Vec<_>>(),
+                    "outside": v.outside,
                     "behind_camera": v.behind_camera,
-                    "error": v.ndc.as_ref().err().map(ToString::to_string),
+                    "error": v.error().map(|e| e.to_string()),
                 })
             })
             .collect();
+        let name = |i: usize| self.vertex_name(i).unwrap_or_default();
         json!({
             "conventions": {
                 "vectors": "column vectors, p' = M · p; rows listed top to bottom, translation in the last column",
@@ -881,7 +1586,7 @@ impl Trace {
             "matrices": Value::Object(matrices),
             "stages": self.stages,
             "vertices": vertices,
-            "edges": self.edges.iter().map(|[a, b]| [self.vertices[*a].name.clone(), self.vertices[*b].name.clone()]).collect::<Vec<_>>(),
+            "edges": self.edges.iter().map(|[a, b]| [name(*a), name(*b)]).collect::<Vec<_>>(),
             "screen": { "width": self.screen.width, "height": self.screen.height, "pixel_y": self.screen.pixel_y },
         })
     }

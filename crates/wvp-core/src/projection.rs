@@ -65,6 +65,59 @@ fn check_aspect(aspect: f64) -> Result<(), MathError> {
     Ok(())
 }
 
+/// 1 / (a · b) for positive a, b, without the overflow or underflow of the product when the
+/// quotient itself is representable (a = 1e-310 with b = 1e10 gives 1e300).
+fn recip_product(a: f64, b: f64) -> f64 {
+    let p = a * b;
+    if p.is_finite() && p >= f64::MIN_POSITIVE {
+        1.0 / p
+    } else {
+        // Divide by the larger first: 1/max cannot overflow unless max itself is subnormal,
+        // and then both are, and so is the product: the quotient really is beyond f64.
+        1.0 / a.max(b) / a.min(b)
+    }
+}
+
+/// The z row of M_P. The usual forms (GLM's, so ordinary inputs give GLM's bits) are used
+/// where their intermediates stay normal f64 numbers; otherwise they are rearranged so that no
+/// intermediate leaves f64 when the entries do not: with d = n − f, (f + n)/d = f/d + n/d and
+/// 2fn/d = 2 · n · (f/d). near = 1e154 with far = 1.0000000000000002e154 (2fn = 2e308
+/// overflows) or near = 1e-200, far = 1e-150 (fn underflows to 0) get their true entries.
+fn depth_row(near: f64, far: f64, depth: DepthRange, perspective: bool) -> (f64, f64) {
+    let d = near - far;
+    let normal = |v: f64| v.is_finite() && v.abs() >= f64::MIN_POSITIVE;
+    let sum = |plain: f64| {
+        if normal(plain) {
+            plain / d
+        } else {
+            far / d + near / d
+        }
+    };
+    match (perspective, depth) {
+        (true, DepthRange::NegativeOneToOne) => {
+            let p = 2.0 * far * near;
+            let zw = if normal(p) { p / d } else { 2.0 * near * (far / d) };
+            (sum(far + near), zw)
+        }
+        (true, DepthRange::ZeroToOne) => {
+            let p = far * near;
+            let zw = if normal(p) { p / d } else { near * (far / d) };
+            (far / d, zw)
+        }
+        // −2/(f − n) = 2/d; −(f + n)/(f − n) = (f + n)/d; −n/(f − n) = n/d.
+        (false, DepthRange::NegativeOneToOne) => (2.0 / d, sum(far + near)),
+        (false, DepthRange::ZeroToOne) => (1.0 / d, near / d),
+    }
+}
+
+fn check_matrix(m: DMat4, step: &'static str) -> Result<DMat4, MathError> {
+    if m.is_finite() {
+        Ok(m)
+    } else {
+        Err(MathError::Overflow { step })
+    }
+}
+
 /// The perspective matrix for vertical field of view `fov_y` (radians), aspect ratio a = w/h,
 /// and near/far distances n, f (positive, in front of the camera).
 ///
@@ -78,9 +131,15 @@ fn check_aspect(aspect: f64) -> Result<(), MathError> {
 /// | 0        0    −1           0          |     | 0        0    −1         0          |
 /// ```
 ///
+/// The entries are computed in an order that cannot overflow or underflow where the entry
+/// itself is representable (GLM's order, 2·f·n/(f − n), overflows for n = 1e154); the results
+/// differ from GLM's in the last bit at most.
+///
 /// # Errors
 /// [`MathError::FovOutOfRange`] unless 0 < fov_y < π, [`MathError::AspectNotPositive`],
-/// [`MathError::NearNotPositive`], [`MathError::NearNotLessThanFar`], [`MathError::NonFinite`].
+/// [`MathError::NearNotPositive`], [`MathError::NearNotLessThanFar`], [`MathError::NonFinite`],
+/// [`MathError::Overflow`] when an entry is beyond f64 (aspect = 1e-310, fov = 1e-310°, or near
+/// and far both near 1e300 and closer than a few ulps).
 pub fn perspective(
     fov_y: f64,
     aspect: f64,
@@ -97,18 +156,16 @@ pub fn perspective(
     check_aspect(aspect)?;
     check_near_far(near, far)?;
     let t = (fov_y / 2.0).tan();
-    let (zz, zw) = match depth {
-        DepthRange::NegativeOneToOne => {
-            ((far + near) / (near - far), 2.0 * far * near / (near - far))
-        }
-        DepthRange::ZeroToOne => (far / (near - far), far * near / (near - far)),
-    };
-    Ok(DMat4::from_cols(
-        DVec4::new(1.0 / (aspect * t), 0.0, 0.0, 0.0),
-        DVec4::new(0.0, 1.0 / t, 0.0, 0.0),
-        DVec4::new(0.0, 0.0, zz, -1.0),
-        DVec4::new(0.0, 0.0, zw, 0.0),
-    ))
+    let (zz, zw) = depth_row(near, far, depth, true);
+    check_matrix(
+        DMat4::from_cols(
+            DVec4::new(recip_product(aspect, t), 0.0, 0.0, 0.0),
+            DVec4::new(0.0, 1.0 / t, 0.0, 0.0),
+            DVec4::new(0.0, 0.0, zz, -1.0),
+            DVec4::new(0.0, 0.0, zw, 0.0),
+        ),
+        "M_P",
+    )
 }
 
 /// The parallel (orthographic) projection of the box x ∈ [−a·h, a·h], y ∈ [−h, h],
@@ -124,7 +181,8 @@ pub fn perspective(
 ///
 /// # Errors
 /// [`MathError::HalfHeightNotPositive`], [`MathError::AspectNotPositive`],
-/// [`MathError::NearNotPositive`], [`MathError::NearNotLessThanFar`], [`MathError::NonFinite`].
+/// [`MathError::NearNotPositive`], [`MathError::NearNotLessThanFar`], [`MathError::NonFinite`],
+/// [`MathError::Overflow`] when an entry is beyond f64.
 pub fn parallel(
     half_height: f64,
     aspect: f64,
@@ -138,16 +196,16 @@ pub fn parallel(
     }
     check_aspect(aspect)?;
     check_near_far(near, far)?;
-    let (zz, zw) = match depth {
-        DepthRange::NegativeOneToOne => (-2.0 / (far - near), -(far + near) / (far - near)),
-        DepthRange::ZeroToOne => (-1.0 / (far - near), -near / (far - near)),
-    };
-    Ok(DMat4::from_cols(
-        DVec4::new(1.0 / (aspect * half_height), 0.0, 0.0, 0.0),
-        DVec4::new(0.0, 1.0 / half_height, 0.0, 0.0),
-        DVec4::new(0.0, 0.0, zz, 0.0),
-        DVec4::new(0.0, 0.0, zw, 1.0),
-    ))
+    let (zz, zw) = depth_row(near, far, depth, false);
+    check_matrix(
+        DMat4::from_cols(
+            DVec4::new(recip_product(aspect, half_height), 0.0, 0.0, 0.0),
+            DVec4::new(0.0, 1.0 / half_height, 0.0, 0.0),
+            DVec4::new(0.0, 0.0, zz, 0.0),
+            DVec4::new(0.0, 0.0, zw, 1.0),
+        ),
+        "M_P",
+    )
 }
 
 /// The matrix that turns clip coordinates of the [−1, 1] convention into the [0, 1] one:

@@ -134,21 +134,24 @@ impl Quaternion {
 
     /// The rotation of `angle` radians about `axis`: q = cos(θ/2) + sin(θ/2)(ix + jy + kz).
     ///
-    /// The axis is normalized first, so any non-zero length works; the result is unitary.
+    /// The axis is normalized first (with a scaled norm, so any finite non-zero length works,
+    /// 1e-300 or 1e300 alike); the result is unitary. This is the course's definition; GLM's
+    /// `angleAxis` does not normalize and `rotate` only sometimes, see [`crate::glm`].
     ///
     /// # Errors
-    /// [`MathError::ZeroAxis`] for a zero (or vanishingly short) axis, [`MathError::NonFinite`]
-    /// for NaN or infinite input.
+    /// [`MathError::ZeroAxis`] for the zero axis, [`MathError::NonFinite`] for NaN or infinite
+    /// input.
     pub fn from_axis_angle(axis: DVec3, angle: f64) -> Result<Self, MathError> {
         finite("axis x", axis.x)?;
         finite("axis y", axis.y)?;
         finite("axis z", axis.z)?;
         finite("angle", angle)?;
-        let len = axis.length();
-        if len < 1e-12 {
+        let m = axis.abs().max_element();
+        if m == 0.0 {
             return Err(MathError::ZeroAxis);
         }
-        let v = axis / len;
+        let scaled = axis / m;
+        let v = scaled / scaled.length();
         let (s, c) = (angle / 2.0).sin_cos();
         Ok(Self::from_scalar_vector(c, v * s))
     }
@@ -190,13 +193,37 @@ impl Quaternion {
         )
     }
 
-    /// The norm ‖q‖ = √(a² + b² + c² + d²).
+    /// The norm ‖q‖ = √(a² + b² + c² + d²), computed as `hypot` does: scaled by the largest
+    /// component before squaring, so components up to f64::MAX or down to subnormals give the
+    /// right norm instead of ∞ or 0. ∞ only when the norm itself exceeds f64 (it can reach
+    /// 2 · f64::MAX); NaN for NaN input.
     #[must_use]
     pub fn norm(self) -> f64 {
-        self.dot(self).sqrt()
+        let m = self.max_abs();
+        if m == 0.0 || !m.is_finite() {
+            // 0, ∞ or NaN: the scaled sum would be 0/0 or ∞/∞.
+            return if self.to_array().iter().any(|v| v.is_nan()) {
+                f64::NAN
+            } else {
+                m
+            };
+        }
+        m * self.divide(m).dot(self.divide(m)).sqrt()
     }
 
-    /// The dot product a1a2 + b1b2 + c1c2 + d1d2 (GLM's `dot`).
+    /// The largest |component|.
+    fn max_abs(self) -> f64 {
+        self.a.abs().max(self.b.abs()).max(self.c.abs()).max(self.d.abs())
+    }
+
+    /// Each component divided by `s` (a division, not a product with 1/s, which overflows for
+    /// subnormal s).
+    fn divide(self, s: f64) -> Self {
+        Self::new(self.a / s, self.b / s, self.c / s, self.d / s)
+    }
+
+    /// The dot product a1a2 + b1b2 + c1c2 + d1d2 (GLM's `dot`), as IEEE arithmetic gives it:
+    /// ±∞ when the exact value is beyond f64.
     #[must_use]
     pub fn dot(self, rhs: Self) -> f64 {
         self.a * rhs.a + self.b * rhs.b + self.c * rhs.c + self.d * rhs.d
@@ -207,12 +234,15 @@ impl Quaternion {
     /// # Errors
     /// [`MathError::ZeroQuaternionPhase`] for the zero quaternion.
     pub fn phase(self) -> Result<f64, MathError> {
-        let n = self.norm();
-        if n == 0.0 || !n.is_finite() {
+        self.check_finite()?;
+        let m = self.max_abs();
+        if m == 0.0 {
             return Err(MathError::ZeroQuaternionPhase);
         }
+        // The phase is scale-free: q/m has norm in [1, 2], so nothing overflows or underflows.
+        let s = self.divide(m);
         // Rounding can push a/‖q‖ a hair past ±1, where acos is NaN.
-        Ok((self.a / n).clamp(-1.0, 1.0).acos())
+        Ok((s.a / s.norm()).clamp(-1.0, 1.0).acos())
     }
 
     /// The power q^α = ‖q‖^α (cos(αθ) + (ib + jc + kd)/√(b² + c² + d²) · sin(αθ)), θ the phase.
@@ -222,10 +252,16 @@ impl Quaternion {
     ///
     /// # Errors
     /// [`MathError::ZeroToNonPositivePower`] for 0^α with α ≤ 0, [`MathError::PowerOfNegativeReal`]
-    /// for a negative real quaternion (vector part zero, so no axis) and a non-integer α.
+    /// for a negative real quaternion (vector part zero, so no axis) and a non-integer α,
+    /// [`MathError::Overflow`] when ‖q‖^α is beyond f64 (e.g. ‖q‖ = 1e200, α = 2),
+    /// [`MathError::NonFinite`] for NaN or infinite input.
     pub fn powf(self, alpha: f64) -> Result<Self, MathError> {
         finite("exponent", alpha)?;
+        self.check_finite()?;
         let n = self.norm();
+        if !n.is_finite() {
+            return Err(MathError::Overflow { step: "‖q‖" });
+        }
         if n == 0.0 {
             return if alpha > 0.0 {
                 Ok(Self::ZERO)
@@ -235,9 +271,9 @@ impl Quaternion {
         }
         let theta = self.phase()?;
         let v = self.vector();
-        let vlen = v.length();
+        let vlen = norm3(v);
         let scale = n.powf(alpha);
-        if vlen <= 1e-300 {
+        if vlen == 0.0 {
             // A real quaternion: positive reals have θ = 0, where sin(αθ) = 0 and any axis works.
             if self.a > 0.0 {
                 return Ok(Self::new(scale, 0.0, 0.0, 0.0));
@@ -247,6 +283,9 @@ impl Quaternion {
                 return Ok(Self::new(scale * (alpha * theta).cos(), 0.0, 0.0, 0.0));
             }
             return Err(MathError::PowerOfNegativeReal);
+        }
+        if !scale.is_finite() {
+            return Err(MathError::Overflow { step: "‖q‖^α" });
         }
         let (s, c) = (alpha * theta).sin_cos();
         Ok(Self::from_scalar_vector(scale * c, v / vlen * (scale * s)))
@@ -260,28 +299,44 @@ impl Quaternion {
 
     /// The inverse q⁻¹ = q* / ‖q‖², so that q · q⁻¹ = 1.
     ///
-    /// # Errors
-    /// [`MathError::ZeroQuaternionInverse`] for the zero quaternion.
-    pub fn try_inverse(self) -> Result<Self, MathError> {
-        self.check_finite()?;
-        let n2 = self.dot(self);
-        if n2 <= f64::MIN_POSITIVE {
-            return Err(MathError::ZeroQuaternionInverse);
-        }
-        Ok(self.conjugate().scale(1.0 / n2))
-    }
-
-    /// The unit quaternion q / ‖q‖ (GLM's `normalize`).
+    /// Computed as (q* / ‖q‖) / ‖q‖ with the scaled norm, so ‖q‖² never has to exist in f64:
+    /// q = 1e200 has the inverse 1e-200.
     ///
     /// # Errors
-    /// [`MathError::ZeroQuaternionNormalize`] for the zero quaternion.
-    pub fn try_normalize(self) -> Result<Self, MathError> {
+    /// [`MathError::ZeroQuaternionInverse`] for the zero quaternion, [`MathError::Overflow`]
+    /// when 1/‖q‖ is beyond f64 (‖q‖ below about 5.6e-309), [`MathError::NonFinite`].
+    pub fn try_inverse(self) -> Result<Self, MathError> {
         self.check_finite()?;
         let n = self.norm();
-        if n <= f64::MIN_POSITIVE {
+        if n == 0.0 {
+            return Err(MathError::ZeroQuaternionInverse);
+        }
+        let inv = self.conjugate().divide(n).divide(n);
+        if inv.to_array().iter().all(|v| v.is_finite()) {
+            Ok(inv)
+        } else {
+            Err(MathError::Overflow {
+                step: "q⁻¹ = q* / ‖q‖²",
+            })
+        }
+    }
+
+    /// The unit quaternion q / ‖q‖ (GLM's `normalize`, which multiplies by 1/‖q‖ and so
+    /// differs from this in the last bit at most).
+    ///
+    /// q is first divided by its largest component, so every finite non-zero q normalizes,
+    /// {1, 1, f64::MAX, 1} to {0, 0, 1, 0} and 1e-310 to 1.
+    ///
+    /// # Errors
+    /// [`MathError::ZeroQuaternionNormalize`] for the zero quaternion, [`MathError::NonFinite`].
+    pub fn try_normalize(self) -> Result<Self, MathError> {
+        self.check_finite()?;
+        let m = self.max_abs();
+        if m == 0.0 {
             return Err(MathError::ZeroQuaternionNormalize);
         }
-        Ok(self.scale(1.0 / n))
+        let s = self.divide(m);
+        Ok(s.divide(s.norm()))
     }
 
     /// Whether ‖q‖ is 1 within `tolerance`.
@@ -395,6 +450,17 @@ impl Quaternion {
         let d2 = self.sum(rhs).norm();
         d1.min(d2)
     }
+}
+
+/// |v| with the scaling `hypot` uses: no overflow for components up to f64::MAX, no underflow
+/// to 0 for subnormal ones. ∞ only when |v| itself exceeds f64.
+#[must_use]
+pub fn norm3(v: DVec3) -> f64 {
+    let m = v.abs().max_element();
+    if m == 0.0 || !m.is_finite() {
+        return if v.is_nan() { f64::NAN } else { m };
+    }
+    m * (v / m).length()
 }
 
 impl Add for Quaternion {

@@ -222,7 +222,7 @@ fn a_vertex_behind_the_camera_is_flagged_not_fatal() {
         roll_deg: 0.0,
     };
     let t = trace(&s).unwrap();
-    for v in &t.vertices {
+    for v in &t.vertices() {
         assert!(v.behind_camera && !v.inside, "{}", v.name);
         assert!(matches!(v.ndc, Err(MathError::NonPositiveW { .. })));
         assert!(v.pixel.is_none() && v.pixel_y_up.is_none());
@@ -247,7 +247,11 @@ fn outside_planes_are_reported() {
     assert!(t.vertex("A").unwrap().inside);
     for name in ["B", "C", "D"] {
         let v = t.vertex(name).unwrap();
-        assert_eq!(v.outside, [wvp_core::pipeline::Plane::Far], "{name}");
+        assert_eq!(
+            v.outside.iter().collect::<Vec<_>>(),
+            [wvp_core::pipeline::Plane::Far],
+            "{name}"
+        );
     }
 }
 

@@ -362,7 +362,7 @@ fn switching_representations_keeps_the_pipeline() {
     lid.camera.view = la.camera.view.as_look_in_direction().unwrap();
     for scene in [q, e, la, lid] {
         let t = wvp_core::trace(&scene).unwrap();
-        for (a, b) in t.vertices.iter().zip(&base.vertices) {
+        for (a, b) in t.vertices().iter().zip(&base.vertices()) {
             assert!((a.clip - b.clip).length() < 1e-9, "{scene:?}");
         }
     }

@@ -33,7 +33,7 @@ fn the_step_v_formula_differs_from_the_table_only_in_pixel_y() {
             .all(|c| c.table == "pixel_y_up_rounded" && c.row == 1)
     );
     let ys: Vec<i64> = t
-        .vertices
+        .vertices()
         .iter()
         .map(|v| v.pixel_rounded(PixelY::Down).unwrap()[1])
         .collect();
@@ -51,7 +51,7 @@ fn full_precision_values_of_the_starship() {
     assert!(close(a.world.y, -1.0 + 2.0 * s, 1e-12));
     assert!(close(a.world.z, -5.0 + 2.0 * 0.5 * s, 1e-12));
     // w_C = −z_V for a perspective projection.
-    for v in &t.vertices {
+    for v in &t.vertices() {
         assert!(close(v.clip.w, -v.view.z, 1e-12));
         assert!(v.inside && !v.behind_camera && v.outside.is_empty());
     }
