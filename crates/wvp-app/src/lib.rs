@@ -101,7 +101,7 @@ pub fn camera_frame(t: &Trace) -> WireframeFrame {
     WireframeFrame {
         clip_from_object: t.gpu.clip_from_object.as_mat4().to_cols_array_2d(),
         vertices: t
-            .vertices
+            .vertices()
             .iter()
             .map(|v| v.object.as_vec3().to_array())
             .collect(),

@@ -57,7 +57,7 @@ fn line(out: &mut String, kind: &str, name: &str, part: &str, values: &[f64]) {
 pub fn render(trace: &Trace) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "{HEADER}");
-    for v in &trace.vertices {
+    for v in &trace.vertices() {
         for stage in &trace.stages {
             let values = stage_values(v, stage.key)
                 .and_then(Result::ok)

@@ -43,7 +43,7 @@ fn header(out: &mut String, trace: &Trace, precision: usize) {
         "model".into(),
         format!(
             "{} vertices, {} edges",
-            trace.vertices.len(),
+            trace.projected.len(),
             trace.edges.len()
         ),
     ]);
@@ -163,7 +163,7 @@ fn stages(out: &mut String, trace: &Trace, precision: usize) {
             head.push("closest".into());
         }
         g.row(head);
-        for v in &trace.vertices {
+        for v in &trace.vertices() {
             let mut row = vec![v.name.clone()];
             match stage_values(v, stage.key) {
                 Some(Ok(values)) => {
@@ -200,7 +200,7 @@ fn flags(out: &mut String, trace: &Trace) {
         "outside planes".into(),
         "behind camera".into(),
     ]);
-    for v in &trace.vertices {
+    for v in &trace.vertices() {
         let outside = if v.outside.is_empty() {
             "none".to_string()
         } else {
@@ -218,8 +218,8 @@ fn flags(out: &mut String, trace: &Trace) {
         ]);
     }
     out.push_str(&g.render(2));
-    for v in &trace.vertices {
-        if let Err(e) = &v.ndc {
+    for v in &trace.vertices() {
+        if let Some(e) = v.error() {
             let _ = writeln!(out, "  {}: {e}", v.name);
         }
     }
@@ -227,8 +227,7 @@ fn flags(out: &mut String, trace: &Trace) {
 
 fn rounded(trace: &Trace, i: usize, y: PixelY) -> String {
     trace
-        .vertices
-        .get(i)
+        .vertex_at(i)
         .and_then(|v| v.pixel_rounded(y))
         .map_or_else(|| "—".to_string(), |[x, y]| format!("({x}, {y})"))
 }
@@ -249,7 +248,7 @@ fn pixels(out: &mut String, trace: &Trace) {
         label(PixelY::Down, "y down (Step V formula)"),
         label(PixelY::Up, "y up (the slide's table)"),
     ]);
-    for (i, v) in trace.vertices.iter().enumerate() {
+    for (i, v) in trace.vertices().iter().enumerate() {
         g.row(vec![
             v.name.clone(),
             format!("  {}", rounded(trace, i, PixelY::Down)),
@@ -286,7 +285,7 @@ fn edges(out: &mut String, trace: &Trace) {
         out.push_str(&g.render(2));
     }
     if trace
-        .vertices
+        .vertices()
         .iter()
         .any(|v| v.pixel_in(selected).is_none())
     {

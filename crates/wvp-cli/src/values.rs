@@ -20,7 +20,12 @@ pub fn stage_len(key: &str) -> usize {
 /// vertex has no value at this stage, such as NDC and pixels for w ≤ 0.
 #[must_use]
 pub fn stage_values(v: &VertexTrace, key: &str) -> Option<Result<Vec<f64>, String>> {
-    let no_pixel = || "no pixel: no normalized coordinates (w ≤ 0)".to_string();
+    let no_pixel = || {
+        v.error().map_or_else(
+            || "no pixel".to_string(),
+            |e| format!("no pixel: {e}"),
+        )
+    };
     Some(match key {
         "object" => Ok(v.object.to_array().to_vec()),
         "local" => Ok(v.local.to_array().to_vec()),

@@ -149,7 +149,7 @@ fn stage_table(ui: &mut Ui, t: &Trace, s: Settings) {
                 .show(ui, |ui| {
                     ui.label(RichText::new("Step").strong());
                     ui.label(RichText::new("Stage").strong());
-                    for v in &t.vertices {
+                    for v in &t.vertices() {
                         ui.label(RichText::new(&v.name).strong());
                     }
                     ui.end_row();
@@ -157,7 +157,7 @@ fn stage_table(ui: &mut Ui, t: &Trace, s: Settings) {
                         ui.label(st.step);
                         ui.label(st.name)
                             .on_hover_text(format!("{}\n{}", st.formula, st.convention));
-                        for v in &t.vertices {
+                        for v in &t.vertices() {
                             let text = match st.key {
                                 "object" => tuple(&v.object.to_array(), p),
                                 "local" => tuple(&v.local.to_array(), p),
@@ -191,7 +191,7 @@ fn stage_table(ui: &mut Ui, t: &Trace, s: Settings) {
                     }
                     ui.label("Step V");
                     ui.label("Closest pixel");
-                    for v in &t.vertices {
+                    for v in &t.vertices() {
                         let text = v
                             .pixel_rounded(t.screen.pixel_y)
                             .map_or("—".into(), |q| format!("({}, {})", q[0], q[1]));
@@ -200,7 +200,7 @@ fn stage_table(ui: &mut Ui, t: &Trace, s: Settings) {
                     ui.end_row();
                     ui.label("");
                     ui.label("Flags");
-                    for v in &t.vertices {
+                    for v in &t.vertices() {
                         ui.vertical(|ui| {
                             if v.inside {
                                 tag(ui, "inside", theme::OK);
@@ -213,7 +213,7 @@ fn stage_table(ui: &mut Ui, t: &Trace, s: Settings) {
                             if v.behind_camera {
                                 tag(ui, "behind the camera", theme::WARN);
                             }
-                            if let Err(e) = &v.ndc {
+                            if let Some(e) = v.error() {
                                 tag(ui, &e.to_string(), theme::ERROR);
                             }
                         });

@@ -52,7 +52,7 @@ pub fn ui(ui: &mut Ui, t: &Trace) {
         egui::StrokeKind::Inside,
     );
     let pts: Vec<Option<Pos2>> = t
-        .vertices
+        .vertices()
         .iter()
         .map(|v| v.pixel_in(t.screen.pixel_y).map(|p| to_screen(p.x, p.y)))
         .collect();
@@ -63,7 +63,7 @@ pub fn ui(ui: &mut Ui, t: &Trace) {
     }
     let font = FontId::monospace(11.0);
     let mut legend = Vec::new();
-    for (v, p) in t.vertices.iter().zip(&pts) {
+    for (v, p) in t.vertices().iter().zip(&pts) {
         match (p, v.pixel_rounded(t.screen.pixel_y)) {
             (Some(p), Some([x, y])) => {
                 if rect.expand(1.0).contains(*p) {

@@ -36,7 +36,7 @@ fn frame(trace: &Trace, marker_px: f32) -> WireframeFrame {
     WireframeFrame {
         clip_from_object: trace.gpu.clip_from_object.as_mat4().to_cols_array_2d(),
         vertices: trace
-            .vertices
+            .vertices()
             .iter()
             .map(|v| v.object.as_vec3().to_array())
             .collect(),
@@ -53,7 +53,7 @@ fn frame(trace: &Trace, marker_px: f32) -> WireframeFrame {
 
 fn vertex_px(trace: &Trace) -> Vec<Px> {
     trace
-        .vertices
+        .vertices()
         .iter()
         .map(|v| {
             let p = v.pixel.unwrap_or_else(|| panic!("{} has no pixel", v.name));
@@ -95,7 +95,7 @@ fn starship_lines_pass_through_the_computed_pixels() {
     let line = rgba8(LINE);
     let px = vertex_px(&trace);
 
-    for (v, &p) in trace.vertices.iter().zip(&px) {
+    for (v, &p) in trace.vertices().iter().zip(&px) {
         assert!(
             color_within_1px(&image, p, line),
             "no line pixel within 1 px of {} at {p:?}",
@@ -109,8 +109,8 @@ fn starship_lines_pass_through_the_computed_pixels() {
             assert!(
                 color_within_1px(&image, p, line),
                 "no line pixel within 1 px of {p:?}, t = {t} along edge {}{}",
-                trace.vertices[a].name,
-                trace.vertices[b].name
+                trace.vertices()[a].name,
+                trace.vertices()[b].name
             );
         }
     }
@@ -141,7 +141,7 @@ fn starship_vertex_markers_cover_the_computed_pixels() {
     let vertex = rgba8(VERTEX);
     let px = vertex_px(&trace);
 
-    for (v, &p) in trace.vertices.iter().zip(&px) {
+    for (v, &p) in trace.vertices().iter().zip(&px) {
         let at = [p[0].round() as u32, p[1].round() as u32];
         assert_eq!(
             image.pixel(at[0], at[1]),
