@@ -3,7 +3,9 @@
 // Matrices are printed row by row (GLM stores columns: m[col][row]).
 #include <cstdio>
 #define GLM_FORCE_RADIANS
+#define GLM_ENABLE_EXPERIMENTAL
 #include <glm/glm.hpp>
+#include <glm/gtx/euler_angles.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/ext/matrix_clip_space.hpp>
@@ -55,5 +57,30 @@ int main() {
     w = glm::rotate(w, glm::radians(120.0), dvec3(0, 1, 0));
     w = glm::rotate(w, glm::radians(45.0), dvec3(1, 0, 0));
     m("world", w);
+    // rotate re-normalizes the axis only when |length - 1| > 0.001; angleAxis never does.
+    // A unit direction (0.48, 0.6, 0.64) scaled to each length; 0 gives GLM's 0 * (1/0) = NaN.
+    const double lengths[] = {1.0005, 0.9995, 1.002, 0.0};
+    const char* names[] = {"1.0005", "0.9995", "1.002", "0"};
+    for (int i = 0; i < 4; ++i) {
+        const dvec3 axis = lengths[i] * dvec3(0.48, 0.6, 0.64);
+        char name[64];
+        std::snprintf(name, sizeof name, "rotate_len_%s", names[i]);
+        q(name, glm::rotate(qc, glm::radians(50.0), axis));
+        std::snprintf(name, sizeof name, "angle_axis_len_%s", names[i]);
+        q(name, glm::angleAxis(glm::radians(50.0), axis));
+    }
+    // extractEulerAngleYXZ near the lock, from GLM's own Ry(yaw)·Rx(pitch)·Rz(roll): the
+    // matrix's rows, then yaw, pitch, roll.
+    const double pitches[] = {89.999, 89.9999999, -89.9999999};
+    const char* pitch_names[] = {"89.999", "89.9999999", "-89.9999999"};
+    for (int i = 0; i < 3; ++i) {
+        const dmat4 e = glm::eulerAngleYXZ(glm::radians(37.0), glm::radians(pitches[i]), glm::radians(-23.0));
+        char name[64];
+        std::snprintf(name, sizeof name, "euler_yxz_%s", pitch_names[i]);
+        m(name, e);
+        double t1, t2, t3;
+        glm::extractEulerAngleYXZ(e, t1, t2, t3);
+        std::printf("extract_yxz_%s %.17g %.17g %.17g\n", pitch_names[i], t1, t2, t3);
+    }
     return 0;
 }
