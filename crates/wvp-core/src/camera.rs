@@ -106,7 +106,8 @@ pub fn look_at(eye: DVec3, target: DVec3, up: DVec3) -> Result<LookAt, MathError
     // of `back` is used, and the lengths go through scaled norms for the same reason.
     let back = eye * 0.5 - target * 0.5;
     let len = norm3(back);
-    if len <= 0.5e-12 * (1.0 + norm3(eye)) {
+    // |eye − target| ≤ 1e-12 · (1 + |eye|), with both sides halved.
+    if len <= 0.5e-12 + 1e-12 * norm3(eye * 0.5) {
         return Err(MathError::EyeEqualsTarget);
     }
     let w = unit(back, len);

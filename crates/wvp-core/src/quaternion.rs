@@ -273,6 +273,9 @@ impl Quaternion {
         let v = self.vector();
         let vlen = norm3(v);
         let scale = n.powf(alpha);
+        if !scale.is_finite() {
+            return Err(MathError::Overflow { step: "‖q‖^α" });
+        }
         if vlen == 0.0 {
             // A real quaternion: positive reals have θ = 0, where sin(αθ) = 0 and any axis works.
             if self.a > 0.0 {
@@ -283,9 +286,6 @@ impl Quaternion {
                 return Ok(Self::new(scale * (alpha * theta).cos(), 0.0, 0.0, 0.0));
             }
             return Err(MathError::PowerOfNegativeReal);
-        }
-        if !scale.is_finite() {
-            return Err(MathError::Overflow { step: "‖q‖^α" });
         }
         let (s, c) = (alpha * theta).sin_cos();
         Ok(Self::from_scalar_vector(scale * c, v / vlen * (scale * s)))
