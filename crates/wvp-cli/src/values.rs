@@ -21,10 +21,8 @@ pub fn stage_len(key: &str) -> usize {
 #[must_use]
 pub fn stage_values(v: &VertexTrace, key: &str) -> Option<Result<Vec<f64>, String>> {
     let no_pixel = || {
-        v.error().map_or_else(
-            || "no pixel".to_string(),
-            |e| format!("no pixel: {e}"),
-        )
+        v.error()
+            .map_or_else(|| "no pixel".to_string(), |e| format!("no pixel: {e}"))
     };
     Some(match key {
         "object" => Ok(v.object.to_array().to_vec()),

@@ -66,15 +66,18 @@ impl MatrixInfo {
         symbol: &'static str,
         name: &'static str,
         factors: &[&MatrixInfo],
+        labels: bool,
     ) -> Self {
         let matrix = factors
             .iter()
             .fold(DMat4::IDENTITY, |acc, f| acc * f.matrix);
-        let formula = factors
-            .iter()
-            .map(|f| f.symbol)
-            .collect::<Vec<_>>()
-            .join(" · ");
+        let formula = text(labels, || {
+            factors
+                .iter()
+                .map(|f| f.symbol)
+                .collect::<Vec<_>>()
+                .join(" · ")
+        });
         Self {
             key,
             symbol,
@@ -434,17 +437,35 @@ fn deg(v: f64) -> String {
     format!("{}°", fmt_num(v))
 }
 
-/// Formats a number for formulas: up to 4 decimals, trailing zeros dropped, − for minus.
+/// Formats a number for formulas: up to 4 decimals, trailing zeros dropped, − for minus; from
+/// 1e9 on, a mantissa with up to 4 decimals and an exponent (`1e308`, `1.2346e9`), where fixed
+/// notation would spell out every digit.
 #[must_use]
 pub fn fmt_num(v: f64) -> String {
-    let s = format!("{v:.4}");
-    let s = if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    fn trim(s: &str) -> &str {
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            s
+        }
+    }
+    let s = if v.is_finite() && v.abs() >= 1e9 {
+        let e = format!("{v:.4e}");
+        match e.split_once('e') {
+            Some((mantissa, exponent)) => format!("{}e{exponent}", trim(mantissa)),
+            None => e,
+        }
     } else {
-        s
+        trim(&format!("{v:.4}")).to_string()
     };
     let s = if s == "-0" { "0".to_string() } else { s };
     s.replace('-', "−")
+}
+
+/// The text `f` builds, or nothing when no labels are wanted (the overflow search rebuilds the
+/// matrices many times and reads only their numbers).
+fn text(labels: bool, f: impl FnOnce() -> String) -> String {
+    if labels { f() } else { String::new() }
 }
 
 fn vec_text(v: [f64; 3]) -> String {
@@ -462,7 +483,10 @@ fn check_num(field: &str, v: f64) -> Result<f64, SceneError> {
     finite("value", v).map_err(|e| SceneError::invalid(field, e))
 }
 
-fn world_matrices(scene: &Scene) -> Result<(Quaternion, Vec<MatrixInfo>), SceneError> {
+fn world_matrices(
+    scene: &Scene,
+    labels: bool,
+) -> Result<(Quaternion, Vec<MatrixInfo>), SceneError> {
     let pose = &scene.ship;
     let p = check_vec("ship.position", pose.position)?;
     let s = check_vec("ship.scale", pose.scale)?;
@@ -470,14 +494,14 @@ fn world_matrices(scene: &Scene) -> Result<(Quaternion, Vec<MatrixInfo>), SceneE
         "world_translation",
         "T",
         "Translation",
-        format!("T({})", vec_text(pose.position)),
+        text(labels, || format!("T({})", vec_text(pose.position))),
         translation(p),
     );
     let sc = MatrixInfo::new(
         "world_scale",
         "S",
         "Scaling",
-        format!("S({})", vec_text(pose.scale)),
+        text(labels, || format!("S({})", vec_text(pose.scale))),
         scaling(s),
     );
     match pose.rotation {
@@ -494,21 +518,21 @@ fn world_matrices(scene: &Scene) -> Result<(Quaternion, Vec<MatrixInfo>), SceneE
                 "world_yaw",
                 "Ry",
                 "Yaw",
-                format!("Ry({})", deg(y)),
+                text(labels, || format!("Ry({})", deg(y))),
                 rotation_y(angles.yaw),
             );
             let rx = MatrixInfo::new(
                 "world_pitch",
                 "Rx",
                 "Pitch",
-                format!("Rx({})", deg(x)),
+                text(labels, || format!("Rx({})", deg(x))),
                 rotation_x(angles.pitch),
             );
             let rz = MatrixInfo::new(
                 "world_roll",
                 "Rz",
                 "Roll",
-                format!("Rz({})", deg(z)),
+                text(labels, || format!("Rz({})", deg(z))),
                 rotation_z(angles.roll),
             );
             Ok((angles.to_quaternion(), vec![t, ry, rx, rz, sc]))
@@ -522,7 +546,7 @@ fn world_matrices(scene: &Scene) -> Result<(Quaternion, Vec<MatrixInfo>), SceneE
                 "world_rotation",
                 "R(q)",
                 "Rotation",
-                format!("R({q:.4})"),
+                text(labels, || format!("R({q:.4})")),
                 q.to_mat4(),
             );
             Ok((q, vec![t, r, sc]))
@@ -530,7 +554,7 @@ fn world_matrices(scene: &Scene) -> Result<(Quaternion, Vec<MatrixInfo>), SceneE
     }
 }
 
-fn view_matrices(view: &View) -> Result<Vec<MatrixInfo>, Failure> {
+fn view_matrices(view: &View, labels: bool) -> Result<Vec<MatrixInfo>, Failure> {
     match *view {
         View::LookInDirection {
             position,
@@ -542,38 +566,41 @@ fn view_matrices(view: &View) -> Result<Vec<MatrixInfo>, Failure> {
             let a = check_num("camera.view.look_in_direction.yaw_deg", yaw_deg)?;
             let b = check_num("camera.view.look_in_direction.pitch_deg", pitch_deg)?;
             let r = check_num("camera.view.look_in_direction.roll_deg", roll_deg)?;
-            let f = look_in_direction(c, a.to_radians(), b.to_radians(), r.to_radians())
-                .map_err(|e| match e {
+            let f = look_in_direction(c, a.to_radians(), b.to_radians(), r.to_radians()).map_err(
+                |e| match e {
                     MathError::Overflow { .. } => Failure::Overflow(Step::ViewMatrix),
                     e => SceneError::invalid("camera.view.look_in_direction", e).into(),
-                })?;
+                },
+            )?;
             Ok(vec![
                 MatrixInfo::new(
                     "view_roll",
                     "Rz",
                     "Roll⁻¹",
-                    format!("Rz(−ρ) = Rz({})", deg(-r)),
+                    text(labels, || format!("Rz(−ρ) = Rz({})", deg(-r))),
                     f.roll,
                 ),
                 MatrixInfo::new(
                     "view_pitch",
                     "Rx",
                     "Pitch⁻¹",
-                    format!("Rx(−β) = Rx({})", deg(-b)),
+                    text(labels, || format!("Rx(−β) = Rx({})", deg(-b))),
                     f.pitch,
                 ),
                 MatrixInfo::new(
                     "view_yaw",
                     "Ry",
                     "Yaw⁻¹",
-                    format!("Ry(−α) = Ry({})", deg(-a)),
+                    text(labels, || format!("Ry(−α) = Ry({})", deg(-a))),
                     f.yaw,
                 ),
                 MatrixInfo::new(
                     "view_translation",
                     "T",
                     "Translation⁻¹",
-                    format!("T(−c) = T({})", vec_text((-c).to_array())),
+                    text(labels, || {
+                        format!("T(−c) = T({})", vec_text((-c).to_array()))
+                    }),
                     f.translation,
                 ),
             ])
@@ -595,19 +622,23 @@ fn view_matrices(view: &View) -> Result<Vec<MatrixInfo>, Failure> {
                     "view_rotation",
                     "R_c",
                     "Camera axes (rows u, v, w)",
-                    format!(
-                        "rows u = ({}), v = ({}), w = ({})",
-                        vec_text(f.u.to_array()),
-                        vec_text(f.v.to_array()),
-                        vec_text(f.w.to_array())
-                    ),
+                    text(labels, || {
+                        format!(
+                            "rows u = ({}), v = ({}), w = ({})",
+                            vec_text(f.u.to_array()),
+                            vec_text(f.v.to_array()),
+                            vec_text(f.w.to_array())
+                        )
+                    }),
                     f.rotation,
                 ),
                 MatrixInfo::new(
                     "view_translation",
                     "T",
                     "Translation⁻¹",
-                    format!("T(−c) = T({})", vec_text((-e).to_array())),
+                    text(labels, || {
+                        format!("T(−c) = T({})", vec_text((-e).to_array()))
+                    }),
                     f.translation,
                 ),
             ])
@@ -615,7 +646,11 @@ fn view_matrices(view: &View) -> Result<Vec<MatrixInfo>, Failure> {
     }
 }
 
-fn projection_matrix(p: &Projection, depth: DepthRange) -> Result<MatrixInfo, Failure> {
+fn projection_matrix(
+    p: &Projection,
+    depth: DepthRange,
+    labels: bool,
+) -> Result<MatrixInfo, Failure> {
     // One match gives each variant's matrix, labels and leading formula term.
     let (kind, symbol, name, result, lead, aspect, near, far) = match *p {
         Projection::Perspective {
@@ -628,7 +663,7 @@ fn projection_matrix(p: &Projection, depth: DepthRange) -> Result<MatrixInfo, Fa
             "M_P-Persp",
             "Perspective projection",
             perspective(fov_y_deg.to_radians(), aspect, near, far, depth),
-            format!("fovy = {}", deg(fov_y_deg)),
+            text(labels, || format!("fovy = {}", deg(fov_y_deg))),
             aspect,
             near,
             far,
@@ -643,7 +678,7 @@ fn projection_matrix(p: &Projection, depth: DepthRange) -> Result<MatrixInfo, Fa
             "M_P-Ort",
             "Parallel projection",
             parallel(half_height, aspect, near, far, depth),
-            format!("h = {}", fmt_num(half_height)),
+            text(labels, || format!("h = {}", fmt_num(half_height))),
             aspect,
             near,
             far,
@@ -675,13 +710,15 @@ fn projection_matrix(p: &Projection, depth: DepthRange) -> Result<MatrixInfo, Fa
         };
         SceneError::invalid(field, e).into()
     })?;
-    let formula = format!(
-        "{kind}({lead}, a = {}, n = {}, f = {}), {}",
-        fmt_num(aspect),
-        fmt_num(near),
-        fmt_num(far),
-        depth.label()
-    );
+    let formula = text(labels, || {
+        format!(
+            "{kind}({lead}, a = {}, n = {}, f = {}), {}",
+            fmt_num(aspect),
+            fmt_num(near),
+            fmt_num(far),
+            depth.label()
+        )
+    });
     Ok(MatrixInfo::new("clip_from_view", symbol, name, formula, m))
 }
 
@@ -962,27 +999,34 @@ struct Built {
     gpu: GpuStep,
 }
 
-fn build(scene: &Scene) -> Result<Built, Failure> {
-    let (orientation, world_factors) = world_matrices(scene)?;
+fn build(scene: &Scene, labels: bool) -> Result<Built, Failure> {
+    let (orientation, world_factors) = world_matrices(scene, labels)?;
     let world_refs: Vec<&MatrixInfo> = world_factors.iter().collect();
     let world = finite_matrix(
-        MatrixInfo::product("world_from_object", "M_W", "World matrix", &world_refs),
+        MatrixInfo::product(
+            "world_from_object",
+            "M_W",
+            "World matrix",
+            &world_refs,
+            labels,
+        ),
         Step::WorldMatrix,
     )?;
-    let view_factors = view_matrices(&scene.camera.view)?;
+    let view_factors = view_matrices(&scene.camera.view, labels)?;
     let view_refs: Vec<&MatrixInfo> = view_factors.iter().collect();
     let view = finite_matrix(
-        MatrixInfo::product("view_from_world", "M_V", "View matrix", &view_refs),
+        MatrixInfo::product("view_from_world", "M_V", "View matrix", &view_refs, labels),
         Step::ViewMatrix,
     )?;
     let depth = scene.camera.depth;
-    let proj = projection_matrix(&scene.camera.projection, depth)?;
+    let proj = projection_matrix(&scene.camera.projection, depth, labels)?;
     let clip_from_world = finite_matrix(
         MatrixInfo::product(
             "clip_from_world",
             "M_VP",
             "View-projection",
             &[&proj, &view],
+            labels,
         ),
         Step::ViewProjection,
     )?;
@@ -996,6 +1040,7 @@ fn build(scene: &Scene) -> Result<Built, Failure> {
             "M_WVP",
             "World-View-Projection",
             &[&proj, &view, &world],
+            labels,
         ),
         Step::Wvp,
     )?;
@@ -1085,8 +1130,15 @@ impl Projector {
     /// Steps IV and V and the flags of a finite clip point.
     #[inline]
     fn finish(&self, local: DVec4, clip: DVec4) -> ProjectedVertex {
-        let outside = outside_planes(clip, self.depth);
-        let mut flags = if self.behind(local, clip) { BEHIND } else { 0 };
+        let mut outside = outside_planes(clip, self.depth);
+        let mut flags = 0;
+        if self.behind(local, clip) {
+            flags |= BEHIND;
+            // z_V ≥ 0 > −n is beyond the near plane. The clip-space test says so too, except
+            // where a parallel projection's z_C rounds onto the plane (far = 1e300 with near = 1
+            // gives z_C = −1 for every z_V up to about 1e284).
+            outside = outside.with(Plane::Near);
+        }
         let mut pixel = DVec2::ZERO;
         if clip.w > 0.0 {
             let ndc = clip.truncate() / clip.w;
@@ -1162,25 +1214,32 @@ impl Projector {
 /// positions, scales, the camera position, the projection's parameters, and the coordinates of
 /// the model's first vertex, under the path `vertex` (its place in the original scene). Angles and
 /// quaternions are left out: rotations have entries in [−1, 1].
-fn visit_inputs(scene: &mut Scene, vertex: Option<&str>, f: &mut dyn FnMut(String, &mut f64)) {
+fn visit_inputs(
+    scene: &mut Scene,
+    vertex: Option<&str>,
+    f: &mut dyn FnMut(&dyn Fn() -> String, &mut f64),
+) {
     for (k, v) in scene.ship.position.iter_mut().enumerate() {
-        f(format!("ship.position[{k}]"), v);
+        f(&|| format!("ship.position[{k}]"), v);
     }
     for (k, v) in scene.ship.scale.iter_mut().enumerate() {
-        f(format!("ship.scale[{k}]"), v);
+        f(&|| format!("ship.scale[{k}]"), v);
     }
     match &mut scene.camera.view {
         View::LookInDirection { position, .. } => {
             for (k, v) in position.iter_mut().enumerate() {
-                f(format!("camera.view.look_in_direction.position[{k}]"), v);
+                f(
+                    &|| format!("camera.view.look_in_direction.position[{k}]"),
+                    v,
+                );
             }
         }
         View::LookAt { eye, target, .. } => {
             for (k, v) in eye.iter_mut().enumerate() {
-                f(format!("camera.view.look_at.eye[{k}]"), v);
+                f(&|| format!("camera.view.look_at.eye[{k}]"), v);
             }
             for (k, v) in target.iter_mut().enumerate() {
-                f(format!("camera.view.look_at.target[{k}]"), v);
+                f(&|| format!("camera.view.look_at.target[{k}]"), v);
             }
         }
     }
@@ -1192,7 +1251,12 @@ fn visit_inputs(scene: &mut Scene, vertex: Option<&str>, f: &mut dyn FnMut(Strin
             far,
         } => (
             "perspective",
-            [("fov_y_deg", fov_y_deg), ("aspect", aspect), ("near", near), ("far", far)],
+            [
+                ("fov_y_deg", fov_y_deg),
+                ("aspect", aspect),
+                ("near", near),
+                ("far", far),
+            ],
         ),
         Projection::Parallel {
             half_height,
@@ -1210,11 +1274,11 @@ fn visit_inputs(scene: &mut Scene, vertex: Option<&str>, f: &mut dyn FnMut(Strin
         ),
     };
     for (name, v) in params {
-        f(format!("camera.projection.{kind}.{name}"), v);
+        f(&|| format!("camera.projection.{kind}.{name}"), v);
     }
     if let (Some(path), Some(first)) = (vertex, scene.model.vertices.first_mut()) {
         for (k, v) in first.position.iter_mut().enumerate() {
-            f(format!("{path}.position[{k}]"), v);
+            f(&|| format!("{path}.position[{k}]"), v);
         }
     }
 }
@@ -1222,7 +1286,7 @@ fn visit_inputs(scene: &mut Scene, vertex: Option<&str>, f: &mut dyn FnMut(Strin
 /// Where a scene first overflows: `Err(())` when it is rejected for another reason, `Ok(None)`
 /// when its matrices and the first vertex's stages (if `vertex`) are all finite.
 fn first_overflow(scene: &Scene, vertex: bool) -> Result<Option<Step>, ()> {
-    match build(scene) {
+    match build(scene, false) {
         Err(Failure::Overflow(step)) => Ok(Some(step)),
         Err(Failure::Scene(_)) => Err(()),
         Ok(built) => {
@@ -1242,11 +1306,7 @@ fn first_overflow(scene: &Scene, vertex: bool) -> Result<Option<Step>, ()> {
 /// far/2 for near and 2·near for far) lets the scene past `step`; when no single input does,
 /// the most extreme are replaced one by one until it passes, and those are named. Only inputs
 /// of extreme magnitude (beyond 2^±10) are candidates.
-fn overflow_error(
-    scene: &Scene,
-    step: Step,
-    vertex: Option<(&NamedVertex, String)>,
-) -> SceneError {
+fn overflow_error(scene: &Scene, step: Step, vertex: Option<(&NamedVertex, String)>) -> SceneError {
     let (vertex, path) = vertex.unzip();
     let path = path.as_deref();
     // A small scene with only the vertex concerned, so that a million-vertex model is not
@@ -1262,7 +1322,10 @@ fn overflow_error(
     };
     let mut inputs: Vec<InputValue> = Vec::new();
     visit_inputs(&mut small, path, &mut |field, v| {
-        inputs.push(InputValue { field, value: *v });
+        inputs.push(InputValue {
+            field: field(),
+            value: *v,
+        });
     });
     let (near, far) = match scene.camera.projection {
         Projection::Perspective { near, far, .. } | Projection::Parallel { near, far, .. } => {
@@ -1287,9 +1350,9 @@ fn overflow_error(
     let replaced = |base: &Scene, which: &[usize]| {
         let mut s = base.clone();
         let mut k = 0;
-        visit_inputs(&mut s, path, &mut |field, v| {
+        visit_inputs(&mut s, path, &mut |_, v| {
             if which.contains(&k) {
-                *v = ordinary(&field);
+                *v = ordinary(&inputs[k].field);
             }
             k += 1;
         });
@@ -1355,7 +1418,7 @@ pub fn trace(scene: &Scene) -> Result<Trace, SceneError> {
         ));
     }
     let (edges, max_abs) = validate_model(scene)?;
-    let built = match build(scene) {
+    let built = match build(scene, true) {
         Ok(b) => b,
         Err(Failure::Scene(e)) => return Err(e),
         Err(Failure::Overflow(step)) => return Err(overflow_error(scene, step, None)),
@@ -1364,7 +1427,11 @@ pub fn trace(scene: &Scene) -> Result<Trace, SceneError> {
         .project(&scene.model.vertices, max_abs)
         .map_err(|(i, step)| {
             let vertex = scene.model.vertices.get(i);
-            overflow_error(scene, step, vertex.map(|v| (v, format!("model.vertices[{i}]"))))
+            overflow_error(
+                scene,
+                step,
+                vertex.map(|v| (v, format!("model.vertices[{i}]"))),
+            )
         })?;
     Ok(Trace {
         scene: scene.clone(),
@@ -1496,10 +1563,7 @@ impl Trace {
             view_from_object: self.view_from_object,
             wvp: self.matrices.clip_from_object.matrix,
             depth: self.depth,
-            perspective: matches!(
-                self.scene.camera.projection,
-                Projection::Perspective { .. }
-            ),
+            perspective: matches!(self.scene.camera.projection, Projection::Perspective { .. }),
             hw,
             hh,
             pixel_y: self.screen.pixel_y,

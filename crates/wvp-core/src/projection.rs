@@ -96,7 +96,11 @@ fn depth_row(near: f64, far: f64, depth: DepthRange, perspective: bool) -> (f64,
     match (perspective, depth) {
         (true, DepthRange::NegativeOneToOne) => {
             let p = 2.0 * far * near;
-            let zw = if normal(p) { p / d } else { 2.0 * near * (far / d) };
+            let zw = if normal(p) {
+                p / d
+            } else {
+                2.0 * near * (far / d)
+            };
             (sum(far + near), zw)
         }
         (true, DepthRange::ZeroToOne) => {

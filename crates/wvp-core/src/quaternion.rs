@@ -213,7 +213,11 @@ impl Quaternion {
 
     /// The largest |component|.
     fn max_abs(self) -> f64 {
-        self.a.abs().max(self.b.abs()).max(self.c.abs()).max(self.d.abs())
+        self.a
+            .abs()
+            .max(self.b.abs())
+            .max(self.c.abs())
+            .max(self.d.abs())
     }
 
     /// Each component divided by `s` (a division, not a product with 1/s, which overflows for

@@ -167,7 +167,10 @@ fn quat(g: &[f64]) -> Quaternion {
 }
 
 fn q_diff(a: Quaternion, b: Quaternion) -> f64 {
-    a.sum(-b).to_array().iter().fold(0.0_f64, |m, v| m.max(v.abs()))
+    a.sum(-b)
+        .to_array()
+        .iter()
+        .fold(0.0_f64, |m, v| m.max(v.abs()))
 }
 
 #[test]
@@ -199,8 +202,14 @@ fn glm_rotate_and_angle_axis_normalize_as_glm_does() {
         }
         let glm_angle_axis = quat(&g[&format!("angle_axis_len_{name}")]);
         let ours = glm::angle_axis(angle, axis).unwrap();
-        assert!(q_diff(ours, glm_angle_axis) <= 1e-15, "angleAxis, |axis| = {name}");
-        assert!((ours.norm() - 1.0).abs() > 1e-5, "angleAxis never normalizes");
+        assert!(
+            q_diff(ours, glm_angle_axis) <= 1e-15,
+            "angleAxis, |axis| = {name}"
+        );
+        assert!(
+            (ours.norm() - 1.0).abs() > 1e-5,
+            "angleAxis never normalizes"
+        );
     }
     // The zero axis: GLM's rotate computes 0 · (1/0) = NaN; ours says why instead.
     assert!(g["rotate_len_0"].iter().all(|v| v.is_nan()));
@@ -224,7 +233,11 @@ fn euler_extraction_agrees_with_glm_near_the_lock() {
             panic!("extract_yxz_{name}")
         };
         let ours = wvp_core::euler::extract_course_order(m).unwrap().primary();
-        for (what, a, b) in [("yaw", ours.yaw, gy), ("pitch", ours.pitch, gp), ("roll", ours.roll, gr)] {
+        for (what, a, b) in [
+            ("yaw", ours.yaw, gy),
+            ("pitch", ours.pitch, gp),
+            ("roll", ours.roll, gr),
+        ] {
             assert!((a - b).abs() <= 1e-12, "{name}°: {what} GLM {b}, ours {a}");
         }
         let err = (ours.to_mat3() - m)

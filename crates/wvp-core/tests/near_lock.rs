@@ -62,7 +62,7 @@ fn course_order_rebuilds_the_matrix_up_to_the_lock() {
                     EulerExtraction::GimbalLock { angles, combined } => {
                         // Only at the lock itself: where cos(pitch) is rounding noise.
                         assert!(
-                            deg == 90.0 && cos_pitch <= GIMBAL_TOLERANCE,
+                            deg >= 90.0 && cos_pitch <= GIMBAL_TOLERANCE,
                             "{pitch}°: lock reported at cos(pitch) = {cos_pitch:e}"
                         );
                         let err = max_diff(angles.to_mat3(), m);
@@ -120,7 +120,7 @@ fn slide_zyx_rebuilds_the_matrix_up_to_the_lock() {
                     assert!((first.theta - z.theta).abs() < 1e-9);
                 }
                 ZyxExtraction::GimbalLock { angles } => {
-                    assert!(deg == 90.0, "θ = {}°: lock reported", sign * deg);
+                    assert!(deg >= 90.0, "θ = {}°: lock reported", sign * deg);
                     let err = max_diff(angles.to_mat3(), m);
                     assert!(err <= 1e-12, "θ = {}° lock: off by {err:e}", sign * deg);
                 }

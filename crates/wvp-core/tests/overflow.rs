@@ -85,7 +85,11 @@ fn near_and_far_at_1e154_give_the_true_projection() {
     let k = 2f64.powi(-512);
     let zw = 2.0 * (f * k) * (n * k) / ((n - f) * k) / k;
     let zz = (f + n) / (n - f);
-    assert!(((m.w_axis.z - zw) / zw).abs() < 1e-15, "{} vs {zw}", m.w_axis.z);
+    assert!(
+        ((m.w_axis.z - zw) / zw).abs() < 1e-15,
+        "{} vs {zw}",
+        m.w_axis.z
+    );
     assert!(((m.z_axis.z - zz) / zz).abs() < 1e-15);
     // The plain formula overflows here: this is what was wrong.
     assert!(!(2.0 * f * n / (n - f)).is_finite());
@@ -95,7 +99,11 @@ fn near_and_far_at_1e154_give_the_true_projection() {
     let t = trace(&s).unwrap();
     assert!(t.matrices.clip_from_view.matrix.is_finite());
     for v in t.vertices() {
-        assert!(v.clip.is_finite() && v.ndc.unwrap().is_finite(), "{}", v.name);
+        assert!(
+            v.clip.is_finite() && v.ndc.unwrap().is_finite(),
+            "{}",
+            v.name
+        );
     }
     // fn underflows to 0 for tiny near and far, and the entry does not.
     let m = perspective(1.0, 1.0, 1e-200, 1e-150, DepthRange::ZeroToOne).unwrap();
@@ -143,11 +151,15 @@ fn pixels_exist_only_where_finite_and_round_only_where_they_fit() {
 
 #[test]
 fn a_huge_quaternion_normalizes_to_its_direction() {
-    let q = Quaternion::new(1.0, 1.0, f64::MAX, 1.0).try_normalize().unwrap();
+    let q = Quaternion::new(1.0, 1.0, f64::MAX, 1.0)
+        .try_normalize()
+        .unwrap();
     assert!((q.c - 1.0).abs() < 1e-15 && q.a.abs() < 1e-300);
     assert!((q.norm() - 1.0).abs() < 1e-15);
     // And a subnormal one.
-    let q = Quaternion::new(0.0, 1e-310, 0.0, 0.0).try_normalize().unwrap();
+    let q = Quaternion::new(0.0, 1e-310, 0.0, 0.0)
+        .try_normalize()
+        .unwrap();
     assert!((q.b - 1.0).abs() < 1e-15);
     assert!((Quaternion::new(1e-310, 0.0, 0.0, 0.0).norm() - 1e-310).abs() < 1e-320);
     assert!((Quaternion::new(1e300, 1e300, 1e300, 1e300).norm() - 2e300).abs() < 1e285);
@@ -188,7 +200,10 @@ fn nan_is_never_inside_and_never_behind_the_camera() {
         ));
     }
     let planes = outside_planes(DVec4::new(f64::NAN, 0.0, 0.0, 1.0), DepthRange::ZeroToOne);
-    assert_eq!(planes.iter().collect::<Vec<_>>(), [Plane::Left, Plane::Right]);
+    assert_eq!(
+        planes.iter().collect::<Vec<_>>(),
+        [Plane::Left, Plane::Right]
+    );
     assert!(matches!(
         perspective_divide(DVec4::new(1.0, 0.0, 0.0, -0.0)),
         Err(MathError::NonPositiveW { .. })
