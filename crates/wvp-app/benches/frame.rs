@@ -60,7 +60,10 @@ fn measure(fragment: &str, edit: bool) -> (f64, f64) {
 
 fn main() {
     println!("CPU per frame, 1920 × 1080, egui pass + tessellation (no GPU), {FRAMES} frames");
-    println!("{:<22} {:>16} {:>16}", "tab", "idle med / p90", "editing med / p90");
+    println!(
+        "{:<22} {:>16} {:>16}",
+        "tab", "idle med / p90", "editing med / p90"
+    );
     let mut worst: f64 = 0.0;
     for (name, fragment) in [
         ("Starship pipeline", ""),
@@ -71,9 +74,7 @@ fn main() {
         let (idle, idle90) = measure(fragment, false);
         let (edit, edit90) = measure(fragment, true);
         worst = worst.max(idle).max(edit);
-        println!(
-            "{name:<22} {idle:>7.2} / {idle90:>5.2} ms {edit:>7.2} / {edit90:>5.2} ms"
-        );
+        println!("{name:<22} {idle:>7.2} / {idle90:>5.2} ms {edit:>7.2} / {edit90:>5.2} ms");
     }
     let verdict = if worst <= BUDGET_MS { "within" } else { "OVER" };
     println!("densest tab median {worst:.2} ms: {verdict} the {BUDGET_MS} ms budget");

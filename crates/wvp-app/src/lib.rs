@@ -8,7 +8,6 @@
 //! It runs natively (`cargo run -p wvp-app`) and on the web through the `wvp-web` crate, which
 //! bridges [`Hooks`] and [`PageInput`] to the browser.
 
-mod camera_view;
 pub mod format;
 pub mod layout;
 pub mod link;
@@ -24,10 +23,9 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use wvp_core::notes::SeedNote;
-use wvp_core::pipeline::Trace;
+use wvp_core::pipeline::{Trace, VertexTrace};
 use wvp_core::seed::{self, Comparison};
 use wvp_core::{Scene, SceneError};
-use wvp_render::WireframeFrame;
 
 pub use page::PageInput;
 pub use state::{AppState, Display, Tab, ThemeChoice};
@@ -113,6 +111,9 @@ pub struct Computed {
     pub scene: Scene,
     /// Its trace, or why it has none.
     pub trace: Result<Trace, SceneError>,
+    /// Every stage of every vertex (empty without a trace): the trace keeps only pixels and
+    /// flags per vertex, the tables and views show all stages.
+    pub vertices: Vec<VertexTrace>,
     /// Every printed number of the slide next to the computed one (empty without a trace).
     pub comparisons: Vec<Comparison>,
     /// The trace as the export JSON, or `{"error": …, "field": …}`.
@@ -126,6 +127,7 @@ impl Computed {
             .as_ref()
             .map(|t| seed::compare(t, t.screen.pixel_y))
             .unwrap_or_default();
+        let vertices = trace.as_ref().map(Trace::vertices).unwrap_or_default();
         let json = match &trace {
             Ok(t) => t.to_json(),
             Err(e) => serde_json::json!({ "error": e.to_string(), "field": e.field() }).to_string(),
@@ -133,6 +135,7 @@ impl Computed {
         Self {
             scene: scene.clone(),
             trace,
+            vertices,
             comparisons,
             json,
         }
@@ -154,14 +157,12 @@ pub struct ExplorerApp {
     gpu: Option<views3d::Gpu>,
 }
 
-/// The eframe options the app needs on the web.
+/// The eframe options the app needs on the web (the 3D views draw into textures of their
+/// own, so eframe's pass needs no depth buffer).
 #[cfg(target_arch = "wasm32")]
 #[must_use]
 pub fn web_options() -> eframe::WebOptions {
-    eframe::WebOptions {
-        depth_buffer: camera_view::DEPTH_BUFFER_BITS,
-        ..Default::default()
-    }
+    eframe::WebOptions::default()
 }
 
 /// The eframe options the app needs natively.
@@ -169,33 +170,10 @@ pub fn web_options() -> eframe::WebOptions {
 #[must_use]
 pub fn native_options() -> eframe::NativeOptions {
     eframe::NativeOptions {
-        depth_buffer: camera_view::DEPTH_BUFFER_BITS,
         viewport: egui::ViewportBuilder::default()
             .with_title("wvp-explorer")
             .with_inner_size([1400.0, 900.0]),
         ..Default::default()
-    }
-}
-
-/// The data the GPU draws: the trace's `gpu.clip_from_object` (f32, column-major), the model's
-/// vertices and edges. A conversion of types, not of values.
-#[must_use]
-pub fn camera_frame(t: &Trace, palette: &theme::Palette) -> WireframeFrame {
-    WireframeFrame {
-        clip_from_object: t.gpu.clip_from_object.as_mat4().to_cols_array_2d(),
-        vertices: t
-            .vertices
-            .iter()
-            .map(|v| v.object.as_vec3().to_array())
-            .collect(),
-        edges: t
-            .edges
-            .iter()
-            .filter_map(|[a, b]| Some([u32::try_from(*a).ok()?, u32::try_from(*b).ok()?]))
-            .collect(),
-        line_color: theme::rgba(palette.edge),
-        vertex_color: theme::rgba(palette.vertex),
-        marker_px: 7.0,
     }
 }
 
@@ -225,7 +203,6 @@ impl ExplorerApp {
     pub fn new(cc: &eframe::CreationContext<'_>, hooks: Hooks, start: &StartOptions) -> Self {
         let mut app = Self::with_context(&cc.egui_ctx, hooks, start);
         if let Some(rs) = cc.wgpu_render_state.as_ref() {
-            camera_view::init(rs);
             app.gpu = Some(views3d::Gpu::new(rs));
         }
         app
@@ -467,6 +444,8 @@ impl ExplorerApp {
                         conversion_problem: &mut self.conversion_problem,
                         editable,
                         ui_state: &mut self.ui_state,
+                        views: &mut self.state.views,
+                        gpu: self.gpu.as_mut(),
                     },
                 ),
                 Tab::Quaternions => panels::quaternions::ui(

@@ -156,7 +156,13 @@ impl Gpu {
 
     /// The texture showing `list` at `size_px`, drawn again only if the list, the clear colour
     /// or the size changed since the last frame.
-    fn texture(&mut self, id: Id, size_px: [u32; 2], list: &DrawList, clear: [f32; 4]) -> egui::TextureId {
+    fn texture(
+        &mut self,
+        id: Id,
+        size_px: [u32; 2],
+        list: &DrawList,
+        clear: [f32; 4],
+    ) -> egui::TextureId {
         let Self {
             state,
             format,
@@ -179,12 +185,15 @@ impl Gpu {
             }
         });
         if slot.target.resize(device, size_px) {
-            state.renderer.write().update_egui_texture_from_wgpu_texture(
-                device,
-                slot.target.color_view(),
-                wgpu::FilterMode::Linear,
-                slot.texture,
-            );
+            state
+                .renderer
+                .write()
+                .update_egui_texture_from_wgpu_texture(
+                    device,
+                    slot.target.color_view(),
+                    wgpu::FilterMode::Linear,
+                    slot.texture,
+                );
             slot.drawn = None;
         }
         let current = slot
@@ -221,9 +230,7 @@ fn ring_axis(order: EulerOrder, level: RingLevel) -> Axis {
         (EulerOrder::Course, RingLevel::Middle) | (EulerOrder::GlmVec3, RingLevel::Inner) => {
             Axis::X
         }
-        (EulerOrder::Course, RingLevel::Inner) | (EulerOrder::GlmVec3, RingLevel::Outer) => {
-            Axis::Z
-        }
+        (EulerOrder::Course, RingLevel::Inner) | (EulerOrder::GlmVec3, RingLevel::Outer) => Axis::Z,
     }
 }
 
@@ -266,7 +273,10 @@ pub fn style(p: &Palette, prim: &Primitive, ppp: f32) -> Option<Style> {
             let c = axis_colour(p, ring_axis(order, level));
             if locked { (p.warn, 5.0) } else { (c, 3.5) }
         }
-        Role::RingAxle { order, level } => (with_alpha(axis_colour(p, ring_axis(order, level)), 0.6), 1.5),
+        Role::RingAxle { order, level } => (
+            with_alpha(axis_colour(p, ring_axis(order, level)), 0.6),
+            1.5,
+        ),
         Role::RingMark { order, level } => (axis_colour(p, ring_axis(order, level)), 10.0),
         Role::BodyEdge(b) => (body_colour(p, b), 2.5),
         Role::BodyAxis(_, a) => (axis_colour(p, a), 2.5),

@@ -64,7 +64,7 @@ fn label_rect(h: &Harness<'_, ExplorerApp>, text: &str) -> Option<egui::Rect> {
 fn tables_right(p: &Page) -> f32 {
     let h = &p.harness;
     let table_left = label_rect(h, "Step I · World matrix").unwrap().left();
-    match label_rect(h, "Screen plot") {
+    match label_rect(h, "Observer: world, camera and view volume") {
         Some(views) if views.left() > table_left + 50.0 => views.left(),
         _ => p.size.x,
     }
@@ -184,7 +184,7 @@ fn no_label_is_narrower_than_one_word() {
 fn a_phone_gets_one_column_with_the_views_reachable() {
     let p = open(390.0, 844.0, 1.0, "");
     let inputs = label_rect(&p.harness, "Inputs").unwrap();
-    let plot = label_rect(&p.harness, "Screen plot").unwrap();
+    let plot = label_rect(&p.harness, "Observer: world, camera and view volume").unwrap();
     let tables = label_rect(&p.harness, "Step I · World matrix").unwrap();
     assert!(
         inputs.top() < plot.top() && plot.top() < tables.top(),

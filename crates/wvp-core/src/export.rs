@@ -42,7 +42,10 @@ pub fn stage_len(key: &str) -> usize {
 /// at this stage, such as NDC and pixels for w ≤ 0.
 #[must_use]
 pub fn stage_values(v: &VertexTrace, key: &str) -> Option<Result<Vec<f64>, String>> {
-    let no_pixel = || "no pixel: no normalized coordinates (w ≤ 0)".to_string();
+    let no_pixel = || {
+        v.error()
+            .map_or_else(|| "no pixel".to_string(), |e| format!("no pixel: {e}"))
+    };
     Some(match key {
         "object" => Ok(v.object.to_array().to_vec()),
         "local" => Ok(v.local.to_array().to_vec()),
@@ -79,7 +82,7 @@ fn record(kind: &str, name: &str, part: &str, values: &[f64]) -> [String; 7] {
 #[must_use]
 pub fn records(trace: &Trace) -> Vec<[String; 7]> {
     let mut out = Vec::new();
-    for v in &trace.vertices {
+    for v in &trace.vertices() {
         for stage in &trace.stages {
             let values = stage_values(v, stage.key)
                 .and_then(Result::ok)
@@ -115,7 +118,7 @@ mod tests {
         let t = crate::trace(&Scene::starship()).unwrap();
         let r = records(&t);
         let vertex_rows = r.iter().filter(|x| x[0] == "vertex").count();
-        assert_eq!(vertex_rows, t.vertices.len() * t.stages.len());
+        assert_eq!(vertex_rows, t.vertices().len() * t.stages.len());
         let a_local = r.iter().find(|x| x[1] == "A" && x[2] == "local").unwrap();
         assert_eq!(&a_local[3..], ["0.0", "0.0", "-2.0", "1.0"]);
         let a_pixel = r.iter().find(|x| x[1] == "A" && x[2] == "pixel").unwrap();

@@ -147,8 +147,8 @@ fn observer_scene_holds_the_traced_ship_camera_and_volume() {
     let edges = f.find(Role::ShipEdge, Kind::Lines).unwrap();
     assert_eq!(edges.points.len(), 2 * t.edges.len());
     for (k, &[a, b]) in t.edges.iter().enumerate() {
-        assert_eq!(edges.points[2 * k], t.vertices[a].world.truncate());
-        assert_eq!(edges.points[2 * k + 1], t.vertices[b].world.truncate());
+        assert_eq!(edges.points[2 * k], t.vertices()[a].world.truncate());
+        assert_eq!(edges.points[2 * k + 1], t.vertices()[b].world.truncate());
     }
 
     // The eye is the scene's camera position; the camera looks along Ry(α)·Rx(β)·(0, 0, −1).
@@ -205,7 +205,7 @@ fn observer_scene_holds_the_traced_ship_camera_and_volume() {
     }
 
     // A ray and a flagged marker per vertex, from the eye.
-    for (i, v) in t.vertices.iter().enumerate() {
+    for (i, v) in t.vertices().iter().enumerate() {
         let ray = f.find(Role::Ray { vertex: i }, Kind::Lines).unwrap();
         assert_eq!(ray.points, vec![obs.eye, v.world.truncate()]);
         let flag = if v.behind_camera {
@@ -320,9 +320,9 @@ fn the_journey_stops_at_the_traced_stages() {
         let t = trace(&scene).unwrap();
         let obs = observer(&t).unwrap();
         let journey = Journey::new(&t);
-        let n = t.vertices.len();
+        let n = t.vertices().len();
         let at = |s| vertex_positions(&journey.figure(&obs.figure, s).unwrap(), n);
-        for (i, v) in t.vertices.iter().enumerate() {
+        for (i, v) in t.vertices().iter().enumerate() {
             assert!(close3(at(0.0)[i], v.object, 1e-12), "object {}", v.name);
             assert_eq!(at(1.0)[i], v.world.truncate(), "world {}", v.name);
             assert!(
@@ -427,7 +427,7 @@ fn in_view_space_the_camera_sits_at_the_origin_looking_down_minus_z() {
 fn between_stops_points_interpolate_and_the_divide_is_interpolated_too() {
     let t = starship();
     let journey = Journey::new(&t);
-    for v in &t.vertices {
+    for v in &t.vertices() {
         let p = v.world.truncate();
         let at = |s| journey.point(p, s).unwrap().position;
         let mid_wv = (v.world.truncate() + v.view.truncate()) / 2.0;
@@ -478,7 +478,7 @@ fn vertices_behind_the_camera_stay_undivided_and_segments_are_clipped_before_the
     assert!((journey.min_w - 0.125).abs() < 1e-15);
     for s in [3.25, 3.5, 4.0] {
         let f = journey.figure(&obs.figure, s).unwrap();
-        for (i, v) in t.vertices.iter().enumerate() {
+        for (i, v) in t.vertices().iter().enumerate() {
             let marker = f
                 .primitives
                 .iter()
@@ -1414,11 +1414,11 @@ fn the_camera_image_is_the_model_through_the_gpu_matrix() {
     assert_eq!(img.clip_from_object, t.gpu.clip_from_object);
     let edges = img.figure.find(Role::ShipEdge, Kind::Lines).unwrap();
     assert_eq!(edges.points.len(), 12);
-    assert_eq!(edges.points[0], t.vertices[t.edges[0][0]].object);
+    assert_eq!(edges.points[0], t.vertices()[t.edges[0][0]].object);
     // Through the matrix, every vertex reaches the pixel the table prints, mapped onto an image
     // of any size: Step V's centres on integers 0 … S − 1, the rasterizer's on [0, W].
     for size in [[960u32, 540u32], [480, 270], [1920, 1080]] {
-        for v in &t.vertices {
+        for v in &t.vertices() {
             let gpu = project_to_pixels(img.clip_from_object, v.object, size)
                 .unwrap()
                 .px;

@@ -55,7 +55,7 @@ pub fn ui(
     let shown = views3d::show(
         ui,
         gpu,
-        ui.id().with("camera_image"),
+        ui.scope_id().with("camera_image"),
         egui::vec2(width, height),
         &Scene3d {
             figure: &image.figure,
@@ -66,7 +66,11 @@ pub fn ui(
     let rect = shown.rect;
     let painter = ui.painter_at(rect);
     let to_screen = |px: DVec2| {
-        let q = image_from_step_v_in(px, region, [f64::from(rect.width()), f64::from(rect.height())]);
+        let q = image_from_step_v_in(
+            px,
+            region,
+            [f64::from(rect.width()), f64::from(rect.height())],
+        );
         Pos2::new(rect.left() + q.x as f32, rect.top() + q.y as f32)
     };
     // The Step V grid: pixel boundaries (centres are on integers) when a pixel is large enough
@@ -80,7 +84,10 @@ pub fn ui(
     let boundaries = per_px >= 10.0;
     let font = FontId::monospace(theme::MIN_TEXT_SIZE);
     let grid = Stroke::new(1.0, p.plot_grid);
-    let (y_up, h) = (t.screen.pixel_y == PixelY::Up, f64::from(t.screen.height) - 1.0);
+    let (y_up, h) = (
+        t.screen.pixel_y == PixelY::Up,
+        f64::from(t.screen.height) - 1.0,
+    );
     let mut x = (region.min.x / step).floor() * step;
     while x <= region.max.x {
         let at = if boundaries { x + 0.5 } else { x };
@@ -88,7 +95,13 @@ pub fn ui(
         let b = to_screen(DVec2::new(at, region.max.y));
         painter.line_segment([a, b], grid);
         if !boundaries || (x / step).round() as i64 % 5 == 0 {
-            painter.text(a + egui::vec2(2.0, 2.0), Align2::LEFT_TOP, format!("{x}"), font.clone(), p.plot_text);
+            painter.text(
+                a + egui::vec2(2.0, 2.0),
+                Align2::LEFT_TOP,
+                format!("{x}"),
+                font.clone(),
+                p.plot_text,
+            );
         }
         x += if boundaries { 1.0 } else { step };
     }
@@ -101,16 +114,24 @@ pub fn ui(
         if !boundaries || (y / step).round() as i64 % 5 == 0 {
             // Numbered as the chosen convention counts them.
             let shown_y = if y_up { h - y } else { y };
-            painter.text(a + egui::vec2(2.0, 2.0), Align2::LEFT_TOP, format!("{shown_y}"), font.clone(), p.plot_text);
+            painter.text(
+                a + egui::vec2(2.0, 2.0),
+                Align2::LEFT_TOP,
+                format!("{shown_y}"),
+                font.clone(),
+                p.plot_text,
+            );
         }
         y += if boundaries { 1.0 } else { step };
     }
     // The tables' pixels: a ring around where the GPU drew each vertex, the closest pixel's
     // cell when pixels are large, and the coordinates in the chosen convention.
     for v in vertices {
-        let (Some(px), Some(shown_px), Some(rounded)) =
-            (v.pixel, v.pixel_in(t.screen.pixel_y), v.pixel_rounded(PixelY::Down))
-        else {
+        let (Some(px), Some(shown_px), Some(rounded)) = (
+            v.pixel,
+            v.pixel_in(t.screen.pixel_y),
+            v.pixel_rounded(PixelY::Down),
+        ) else {
             continue;
         };
         let at = to_screen(px);
@@ -119,7 +140,12 @@ pub fn ui(
                 to_screen(DVec2::new(rounded[0] as f64 - 0.5, rounded[1] as f64 - 0.5)),
                 to_screen(DVec2::new(rounded[0] as f64 + 0.5, rounded[1] as f64 + 0.5)),
             );
-            painter.rect_stroke(cell, 0.0, Stroke::new(1.5, p.vertex), egui::StrokeKind::Inside);
+            painter.rect_stroke(
+                cell,
+                0.0,
+                Stroke::new(1.5, p.vertex),
+                egui::StrokeKind::Inside,
+            );
         }
         painter.circle_stroke(at, 9.0, Stroke::new(1.5, p.vertex));
         painter.text(
@@ -136,7 +162,8 @@ pub fn ui(
         .map(|v| v.name.clone())
         .collect();
     let legend = if off.is_empty() {
-        "Rings: the tables' Step V pixels; inside them, the vertices as the GPU drew them".to_string()
+        "Rings: the tables' Step V pixels; inside them, the vertices as the GPU drew them"
+            .to_string()
     } else {
         format!(
             "Rings: the tables' Step V pixels. No pixel for {} (behind the camera)",
@@ -147,7 +174,11 @@ pub fn ui(
     ui.label(
         RichText::new(format!(
             "Grid: Step V pixels ({}), pixel centres on the integers",
-            if y_up { "y up, as the slide's table" } else { "y down, as the formula" }
+            if y_up {
+                "y up, as the slide's table"
+            } else {
+                "y down, as the formula"
+            }
         ))
         .small()
         .color(Color32::from(p.weak)),

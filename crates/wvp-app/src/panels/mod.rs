@@ -1,12 +1,13 @@
 //! One panel per file; each shows data the core computed and edits its part of the state.
 
+pub mod camera_image;
 pub mod editor;
 pub mod euler;
 pub mod export;
 pub mod notes;
+pub mod observer;
 pub mod pipeline;
 pub mod quaternions;
-pub mod screen_plot;
 pub mod stages;
 
 /// What the panels remember between frames that is not a user choice (it is not in the link).
@@ -20,4 +21,6 @@ pub struct UiState {
     pub screenshot_requested: bool,
     /// The screenshot asked for, once the painter delivers it.
     pub screenshot: Option<export::PendingShot>,
+    /// The stop the journey through the spaces is moving to.
+    pub journey_target: Option<f64>,
 }

@@ -79,7 +79,10 @@ pub fn animate(ui: &Ui, views: &mut Views, target: &mut Option<f64>) {
 
 fn flags_text(v: &VertexTrace) -> String {
     if v.behind_camera {
-        return format!("{}: behind the camera (w ≤ 0), no normalized coordinates", v.name);
+        return format!(
+            "{}: behind the camera (w ≤ 0), no normalized coordinates",
+            v.name
+        );
     }
     let planes: Vec<&str> = v.outside.iter().map(|p| p.name()).collect();
     if planes.is_empty() {
@@ -158,7 +161,10 @@ pub fn ui(
     let figure = match Journey::new(t).figure(&scene.figure, views.stop) {
         Ok(f) => f,
         Err(e) => {
-            widgets::error(ui, &format!("This stop of the journey cannot be drawn: {e}"));
+            widgets::error(
+                ui,
+                &format!("This stop of the journey cannot be drawn: {e}"),
+            );
             return;
         }
     };
@@ -189,7 +195,7 @@ pub fn ui(
     let shown = views3d::show(
         ui,
         gpu,
-        ui.id().with("observer"),
+        ui.scope_id().with("observer"),
         egui::vec2(width, height),
         &Scene3d {
             figure: &figure,
@@ -202,7 +208,8 @@ pub fn ui(
         && let Some(pick) = screen::pick(&figure, clip, shown.size_px, px, 14.0, |p| {
             matches!(p.role, Role::Vertex { .. })
         })
-        && let Some(Role::Vertex { vertex, .. }) = figure.primitives.get(pick.primitive).map(|p| p.role)
+        && let Some(Role::Vertex { vertex, .. }) =
+            figure.primitives.get(pick.primitive).map(|p| p.role)
         && let Some(v) = vertices.get(vertex)
     {
         shown.response.clone().on_hover_text(flags_text(v));

@@ -12,7 +12,8 @@ use wvp_core::{Scene, SceneError};
 
 use super::UiState;
 use crate::layout::{self, Layout};
-use crate::state::Display;
+use crate::state::{Display, Views};
+use crate::views3d::Gpu;
 use crate::widgets::{self, error, matrix};
 use crate::{Computed, page};
 
@@ -32,10 +33,15 @@ pub struct Cx<'a> {
     pub editable: bool,
     /// What the panel remembers between frames.
     pub ui_state: &'a mut UiState,
+    /// The 3D views' state (orbit, journey stop).
+    pub views: &'a mut Views,
+    /// The GPU side of the 3D views, when eframe runs on wgpu.
+    pub gpu: Option<&'a mut Gpu>,
 }
 
-impl Cx<'_> {
-    fn comparisons(&self) -> &[Comparison] {
+impl<'a> Cx<'a> {
+    /// The comparisons with the slide, or none when comparing is off.
+    fn comparisons(&self) -> &'a [Comparison] {
         if self.display.compare {
             &self.computed.comparisons
         } else {
@@ -231,7 +237,15 @@ fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
     notes_about(ui, cx.notes, Topic::Wvp);
     ui.separator();
     heading(ui, "Every vertex through every stage");
-    super::stages::ui(ui, t, p, cmp, None);
+    let highlight = super::observer::SPACES
+        .iter()
+        .find(|s| (s.stop() - cx.views.stop).abs() < 0.5)
+        .map(|s| s.stage_key());
+    if let Some(key) = super::stages::ui(ui, t, &cx.computed.vertices, p, cmp, highlight)
+        && let Some(space) = super::observer::space_of_stage(key)
+    {
+        cx.ui_state.journey_target = Some(space.stop());
+    }
     super::stages::pixel_comparison(ui, t, cmp);
     for key in ["clip", "ndc"] {
         widgets::comparison(ui, cmp, key, &format!("{key} values"));
@@ -243,7 +257,7 @@ fn heading(ui: &mut Ui, text: &str) {
     ui.add(egui::Label::new(RichText::new(text).heading()).wrap());
 }
 
-/// What the camera sees: the screen plot and the GPU's image.
+/// The 3D views: the observer with the journey through the spaces, and the camera image.
 fn views(ui: &mut Ui, cx: &mut Cx<'_>) {
     let t: &Trace = match &cx.computed.trace {
         Ok(t) => t,
@@ -252,15 +266,26 @@ fn views(ui: &mut Ui, cx: &mut Cx<'_>) {
             return;
         }
     };
-    heading(ui, "Screen plot");
-    let rect = super::screen_plot::ui(ui, t);
-    cx.ui_state.plot_rect = Some(rect);
-    notes_about(ui, cx.notes, Topic::Screen);
+    heading(ui, "Observer: world, camera and view volume");
+    super::observer::ui(
+        ui,
+        t,
+        &cx.computed.vertices,
+        cx.views,
+        &mut cx.ui_state.journey_target,
+        cx.gpu.as_deref_mut(),
+        cx.editable,
+    );
     ui.separator();
-    heading(ui, "Camera view (wgpu)");
-    let aspect = t.screen.width as f32 / t.screen.height.max(1) as f32;
-    let palette = crate::theme::of(ui);
-    crate::camera_view::camera_view_ui(ui, crate::camera_frame(t, palette), aspect);
+    heading(ui, "Camera image: the GPU's drawing and the tables' pixels");
+    cx.ui_state.plot_rect = super::camera_image::ui(
+        ui,
+        t,
+        &cx.computed.vertices,
+        cx.views,
+        cx.gpu.as_deref_mut(),
+    );
+    notes_about(ui, cx.notes, Topic::Screen);
     widgets::caption(
         ui,
         &format!(

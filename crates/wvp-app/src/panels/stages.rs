@@ -33,6 +33,7 @@ const COMPONENTS: [&str; 4] = ["x", "y", "z", "w"];
 pub fn ui(
     ui: &mut Ui,
     t: &Trace,
+    vertices: &[VertexTrace],
     precision: usize,
     cmp: &[Comparison],
     highlight: Option<&str>,
@@ -43,8 +44,7 @@ pub fn ui(
         PixelY::Up => "pixel_y_up",
     };
     let mono = egui::TextStyle::Monospace.resolve(ui.style());
-    let value_width = t
-        .vertices
+    let value_width = vertices
         .iter()
         .flat_map(|v| {
             t.stages
@@ -78,21 +78,21 @@ pub fn ui(
     let mut clicked = None;
     page::scroll_horizontal(ui, "stages_scroll", |ui| {
         egui::Grid::new("stage_table")
-            .num_columns(2 + t.vertices.len())
+            .num_columns(2 + vertices.len())
             .spacing([8.0, 2.0])
             .min_col_width(value_width)
             .with_row_color(move |row, _| row_colours.get(row).copied().flatten())
             .show(ui, |ui| {
                 ui.label(RichText::new("Stage").strong());
                 ui.label("");
-                for v in &t.vertices {
+                for v in vertices {
                     ui.label(RichText::new(&v.name).strong());
                 }
                 ui.end_row();
                 for st in &t.stages {
                     let n = wvp_core::export::stage_len(st.key);
                     let table = seed_table(st.key);
-                    let m = table.map(|k| marks(cmp, k, n, t.vertices.len()));
+                    let m = table.map(|k| marks(cmp, k, n, vertices.len()));
                     for (c, comp) in COMPONENTS.iter().take(n).enumerate() {
                         if c == 0 {
                             let text = RichText::new(format!("{} · {}", st.step, st.name));
@@ -117,7 +117,7 @@ pub fn ui(
                             ui.label("");
                         }
                         ui.label(RichText::new(*comp).monospace().weak());
-                        for (vi, v) in t.vertices.iter().enumerate() {
+                        for (vi, v) in vertices.iter().enumerate() {
                             let mark = m
                                 .as_ref()
                                 .and_then(|m| m.get(c).and_then(|r| r.get(vi)))
@@ -132,7 +132,7 @@ pub fn ui(
                     }
                 }
                 // The slide's last table: the closest integer pixel.
-                let m = marks(cmp, "pixel_y_up_rounded", 2, t.vertices.len());
+                let m = marks(cmp, "pixel_y_up_rounded", 2, vertices.len());
                 for (c, comp) in ["x", "y"].iter().enumerate() {
                     if c == 0 {
                         ui.label(RichText::new("Step V · Closest pixel").strong());
@@ -140,7 +140,7 @@ pub fn ui(
                         ui.label("");
                     }
                     ui.label(RichText::new(*comp).monospace().weak());
-                    for (vi, v) in t.vertices.iter().enumerate() {
+                    for (vi, v) in vertices.iter().enumerate() {
                         let text = v
                             .pixel_rounded(t.screen.pixel_y)
                             .map_or_else(|| "—".to_string(), |q| q[c].to_string());
@@ -151,7 +151,7 @@ pub fn ui(
                 }
                 ui.label("Flags");
                 ui.label("");
-                for v in &t.vertices {
+                for v in vertices {
                     ui.vertical(|ui| {
                         ui.set_max_width(value_width.max(90.0));
                         flags(ui, v);
@@ -162,7 +162,7 @@ pub fn ui(
     });
     // The pixels of each vertex as a text the tests and screen readers can find.
     ui.horizontal_wrapped(|ui| {
-        for v in &t.vertices {
+        for v in vertices {
             if let Some(q) = v.pixel_rounded(t.screen.pixel_y) {
                 ui.label(RichText::new(format!("{} ({}, {})", v.name, q[0], q[1])).monospace());
             }

@@ -28,7 +28,7 @@ pub struct CameraImage {
 /// The camera image of a trace.
 #[must_use]
 pub fn camera_image(trace: &Trace) -> CameraImage {
-    let object: Vec<DVec3> = trace.vertices.iter().map(|v| v.object).collect();
+    let object: Vec<DVec3> = trace.vertices().iter().map(|v| v.object).collect();
     let mut figure = Figure::default();
     figure.push(super::model_edges(
         Role::ShipEdge,
@@ -36,7 +36,7 @@ pub fn camera_image(trace: &Trace) -> CameraImage {
         &trace.edges,
         DMat4::IDENTITY,
     ));
-    for (i, (v, p)) in trace.vertices.iter().zip(&object).enumerate() {
+    for (i, (v, p)) in trace.vertices().iter().zip(&object).enumerate() {
         let role = Role::Vertex {
             vertex: i,
             flag: VertexFlag::of(v),
@@ -136,17 +136,14 @@ pub fn zoom(region: Region, screen: Screen) -> Result<DMat4, super::ViewError> {
     }
     let whole = Region::whole(screen);
     // Step V: x_n = 2 x_s / (S_w − 1) − 1, y_n = 1 − 2 y_s / (S_h − 1).
-    let ndc = |p: DVec2| {
-        DVec2::new(
-            2.0 * p.x / whole.max.x - 1.0,
-            1.0 - 2.0 * p.y / whole.max.y,
-        )
-    };
+    let ndc = |p: DVec2| DVec2::new(2.0 * p.x / whole.max.x - 1.0, 1.0 - 2.0 * p.y / whole.max.y);
     let (a, b) = (ndc(region.min), ndc(region.max));
     let centre = (a + b) / 2.0;
     let half = ((b - a) / 2.0).abs();
-    for (what, v) in [("camera image region width", half.x), ("camera image region height", half.y)]
-    {
+    for (what, v) in [
+        ("camera image region width", half.x),
+        ("camera image region height", half.y),
+    ] {
         if v <= 0.0 {
             return Err(super::ViewError::NotPositive { what, value: v });
         }
@@ -210,9 +207,17 @@ mod zoom_tests {
         let pixels: Vec<DVec2> = t.vertices().iter().filter_map(|v| v.pixel).collect();
         let region = Region::around(&pixels, screen(), 0.25, 40.0);
         let size = region.size();
-        assert!((size.x / size.y - 959.0 / 539.0).abs() < 1e-12, "keeps the aspect");
+        assert!(
+            (size.x / size.y - 959.0 / 539.0).abs() < 1e-12,
+            "keeps the aspect"
+        );
         for p in &pixels {
-            assert!(p.x > region.min.x && p.x < region.max.x && p.y > region.min.y && p.y < region.max.y);
+            assert!(
+                p.x > region.min.x
+                    && p.x < region.max.x
+                    && p.y > region.min.y
+                    && p.y < region.max.y
+            );
         }
         let z = zoom(region, screen()).unwrap();
         let image = [800.0, 450.0];
@@ -220,7 +225,11 @@ mod zoom_tests {
             let clip = z * t.gpu.clip_from_object * v.object.extend(1.0);
             let gpu = raster(clip, image);
             let overlay = image_from_step_v_in(v.pixel.unwrap(), region, image);
-            assert!((gpu - overlay).length() < 1e-9, "{}: {gpu} vs {overlay}", v.name);
+            assert!(
+                (gpu - overlay).length() < 1e-9,
+                "{}: {gpu} vs {overlay}",
+                v.name
+            );
         }
     }
 
@@ -236,6 +245,9 @@ mod zoom_tests {
             max: DVec2::new(10.0, 20.0),
         };
         assert!(zoom(r, screen()).is_err());
-        assert_eq!(Region::around(&[], screen(), 0.2, 10.0), Region::whole(screen()));
+        assert_eq!(
+            Region::around(&[], screen(), 0.2, 10.0),
+            Region::whole(screen())
+        );
     }
 }

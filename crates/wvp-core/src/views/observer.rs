@@ -238,7 +238,11 @@ pub fn observer(trace: &Trace) -> Result<ObserverScene, ViewError> {
     )?;
     let eye = world_from_camera.transform_point3(DVec3::ZERO);
     let volume = ViewVolume::new(m.clip_from_world.matrix, trace.depth)?;
-    let world: Vec<DVec3> = trace.vertices.iter().map(|v| v.world.truncate()).collect();
+    let world: Vec<DVec3> = trace
+        .vertices()
+        .iter()
+        .map(|v| v.world.truncate())
+        .collect();
 
     let extent = Bounds::of(
         world
@@ -252,7 +256,7 @@ pub fn observer(trace: &Trace) -> Result<ObserverScene, ViewError> {
         max: DVec3::splat(1.0),
     });
     let ship_size = trace
-        .vertices
+        .vertices()
         .iter()
         .map(|v| v.object.length())
         .filter(|l| l.is_finite())
@@ -316,7 +320,7 @@ pub fn observer(trace: &Trace) -> Result<ObserverScene, ViewError> {
         ));
     }
 
-    for (i, (v, p)) in trace.vertices.iter().zip(&world).enumerate() {
+    for (i, (v, p)) in trace.vertices().iter().zip(&world).enumerate() {
         figure.push(Primitive::lines(Role::Ray { vertex: i }, vec![eye, *p]));
         let role = Role::Vertex {
             vertex: i,

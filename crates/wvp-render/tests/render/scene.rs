@@ -102,7 +102,7 @@ fn check_observer(sample_count: u32, tolerance: u8, name: &str) {
         .unwrap_or_else(|e| panic!("{e}"));
     let list = list_of(&obs.figure, m, observer_style);
     let image = render(&list, SIZE, sample_count, &format!("{name}_ship.png"));
-    for v in &t.vertices {
+    for v in &t.vertices() {
         let p = project(m, v.world.truncate());
         let (c, n) = centroid(&image, p, 6, VERTEX);
         assert!(n >= 20, "{}'s marker has {n} pixels", v.name);
@@ -114,8 +114,8 @@ fn check_observer(sample_count: u32, tolerance: u8, name: &str) {
     }
     for &[a, b] in &t.edges {
         let (pa, pb) = (
-            project(m, t.vertices[a].world.truncate()),
-            project(m, t.vertices[b].world.truncate()),
+            project(m, t.vertices()[a].world.truncate()),
+            project(m, t.vertices()[b].world.truncate()),
         );
         for k in 1..8 {
             let p = pa + (pb - pa) * (f64::from(k) / 8.0);
@@ -196,7 +196,7 @@ fn the_ndc_cube_at_the_last_stop_lands_where_the_core_projects_it() {
             );
         }
         // The vertices sit at the trace's NDC coordinates.
-        for v in &t.vertices {
+        for v in &t.vertices() {
             let n = v.ndc.clone().unwrap_or_else(|e| panic!("{e}"));
             let p = project(m, n);
             let (c, count) = centroid(&image, p, 6, VERTEX);
@@ -336,10 +336,10 @@ fn the_camera_image_puts_the_vertices_on_the_tables_pixels() {
     let image = render(&list, size, 1, "scene_camera_image.png");
     let extent = [f64::from(size[0]), f64::from(size[1])];
     let at = |i: usize| {
-        let p = t.vertices[i].pixel.unwrap_or_else(|| panic!("no pixel"));
+        let p = t.vertices()[i].pixel.unwrap_or_else(|| panic!("no pixel"));
         image_from_step_v(p, t.screen, extent)
     };
-    for (i, v) in t.vertices.iter().enumerate() {
+    for (i, v) in t.vertices().iter().enumerate() {
         let (c, n) = centroid(&image, at(i), 6, VERTEX);
         assert!(
             n >= 20 && (c - at(i)).length() <= 1.0,
@@ -581,7 +581,7 @@ fn figures_become_lists_with_their_styles() {
             .sum::<usize>()
     };
     assert_eq!(list.lines.len(), segments(|_| true));
-    assert_eq!(list.points.len(), t.vertices.len());
+    assert_eq!(list.points.len(), t.vertices().len());
     assert!(list.triangles.is_empty(), "faces hidden by the style");
     let frustum = list.lines.iter().filter(|l| l.color_a == FRUSTUM).count();
     assert_eq!(frustum, segments(|r| matches!(r, Role::FrustumEdges(_))));
