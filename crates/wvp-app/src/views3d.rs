@@ -199,7 +199,8 @@ impl Gpu {
         let current = slot
             .drawn
             .as_ref()
-            .is_some_and(|(l, c)| l == list && *c == clear);
+            // The same colour bit for bit: a change of theme, not a numerical comparison.
+            .is_some_and(|(l, c)| l == list && c.map(f32::to_bits) == clear.map(f32::to_bits));
         if !current {
             slot.renderer
                 .render(device, &state.queue, list, &slot.target, clear);

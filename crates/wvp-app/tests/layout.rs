@@ -20,22 +20,29 @@ struct Page {
 }
 
 fn open(width: f32, height: f32, ppp: f32, fragment: &str) -> Page {
+    open_with(width, height, ppp, fragment, false)
+}
+
+fn open_with(width: f32, height: f32, ppp: f32, fragment: &str, gpu: bool) -> Page {
     let input = Rc::new(RefCell::new(PageInput::default()));
     let shared = Rc::clone(&input);
     let start = StartOptions {
         query: String::new(),
         fragment: fragment.into(),
     };
-    let mut harness = Harness::builder()
+    let mut builder = Harness::builder()
         .with_size(egui::Vec2::new(width, height))
-        .with_pixels_per_point(ppp)
-        .build_eframe(move |cc| {
-            let hooks = Hooks {
-                page_input: Some(Rc::clone(&shared)),
-                ..Hooks::default()
-            };
-            ExplorerApp::new(cc, hooks, &start)
-        });
+        .with_pixels_per_point(ppp);
+    if gpu {
+        builder = builder.wgpu();
+    }
+    let mut harness = builder.build_eframe(move |cc| {
+        let hooks = Hooks {
+            page_input: Some(Rc::clone(&shared)),
+            ..Hooks::default()
+        };
+        ExplorerApp::new(cc, hooks, &start)
+    });
     harness.run();
     Page {
         harness,
@@ -232,12 +239,19 @@ fn the_theme_follows_the_link_and_the_toggle() {
 #[test]
 #[ignore = "for looking at"]
 fn tall_page_picture() {
-    let mut p = open(1280.0, 2600.0, 1.0, "");
     let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
-    p.harness
-        .render()
-        .unwrap()
-        .save(dir.join("tall-1280.png"))
-        .unwrap();
-    println!("{:?}", p.input.borrow().zones);
+    for (name, fragment) in [
+        ("world", ""),
+        ("view", "views.stop=2"),
+        ("clip", "views.stop=3"),
+        ("ndc", "views.stop=4&theme=light"),
+        ("between", "views.stop=3.5"),
+    ] {
+        let mut p = open_with(1280.0, 2600.0, 1.0, fragment, true);
+        p.harness
+            .render()
+            .unwrap()
+            .save(dir.join(format!("tall-1280-{name}.png")))
+            .unwrap();
+    }
 }

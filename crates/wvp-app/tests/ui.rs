@@ -311,3 +311,107 @@ fn copying_a_matrix_gives_plain_numbers_csv_or_glm_code() {
         assert!(copied[0].contains(expected), "{item}: {}", copied[0]);
     }
 }
+
+#[test]
+fn orbiting_the_observer_turns_its_camera_and_leaves_the_scene_alone() {
+    let mut h = harness_at(egui::Vec2::new(1280.0, 800.0), "");
+    h.run();
+    let scene = h.state().state.scene.clone();
+    let before = h.state().state.views.observer;
+    let heading = h
+        .get_by_label("Observer: world, camera and view volume")
+        .rect();
+    // The view sits under its heading, the journey control and a caption.
+    let start = egui::pos2(heading.center().x, heading.bottom() + 200.0);
+    h.event(egui::Event::PointerMoved(start));
+    h.event(egui::Event::PointerButton {
+        pos: start,
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: egui::Modifiers::NONE,
+    });
+    h.step();
+    for i in 1..=10 {
+        h.event(egui::Event::PointerMoved(
+            start + egui::vec2(6.0 * i as f32, 2.0 * i as f32),
+        ));
+        h.step();
+    }
+    let end = start + egui::vec2(60.0, 20.0);
+    h.event(egui::Event::PointerButton {
+        pos: end,
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: egui::Modifiers::NONE,
+    });
+    h.run();
+    let after = h.state().state.views.observer;
+    assert!(
+        (after.yaw_deg - before.yaw_deg).abs() > 5.0
+            && (after.pitch_deg - before.pitch_deg).abs() > 1.0,
+        "{before:?} → {after:?}"
+    );
+    assert_eq!(h.state().state.scene, scene, "the scene did not move");
+    assert!(
+        h.state()
+            .state_fragment()
+            .contains("views.observer.yaw_deg=")
+    );
+    h.get_by_label("Reset view").click();
+    h.run();
+    assert_eq!(h.state().state.views.observer, before);
+}
+
+#[test]
+fn the_space_control_and_the_stage_table_move_the_journey() {
+    // Tall enough to show the stage table without scrolling.
+    let mut h = harness_at(egui::Vec2::new(1280.0, 2600.0), "");
+    h.run();
+    assert!(
+        (h.state().state.views.stop - 1.0).abs() < 1e-12,
+        "world space at first"
+    );
+    h.get_by_label("NDC").click();
+    // The journey animates to its stop, then stops asking for frames.
+    h.run_steps(120);
+    h.run();
+    assert!(
+        (h.state().state.views.stop - 4.0).abs() < 1e-12,
+        "stop {}",
+        h.state().state.views.stop
+    );
+    assert!(
+        h.query_all_by_label_contains("after the divide by w the view volume is the cube")
+            .next()
+            .is_some()
+    );
+    // A click on a stage of the table takes the journey there.
+    h.get_by_label("Step II · Camera space").click();
+    h.run_steps(120);
+    h.run();
+    assert!(
+        (h.state().state.views.stop - 2.0).abs() < 1e-12,
+        "stop {}",
+        h.state().state.views.stop
+    );
+    // The slider goes anywhere in between.
+    h.get_by_label("Journey").set_value_accesskit(3.5);
+    h.run();
+    assert!((h.state().state.views.stop - 3.5).abs() < 1e-9);
+    assert!(h.query_all_by_label("Clip → NDC 50 %").next().is_some());
+}
+
+#[test]
+fn the_camera_image_shows_the_tables_pixels() {
+    let mut h = harness_at(egui::Vec2::new(1280.0, 800.0), "");
+    h.run();
+    assert!(
+        h.query_all_by_label_contains("Rings: the tables' Step V pixels")
+            .next()
+            .is_some()
+    );
+    h.get_by_label("Zoom to the ship").click();
+    h.run();
+    assert!(!h.state().state.views.zoom_to_ship);
+    save(&mut h, "camera-image-whole-screen");
+}

@@ -2,7 +2,7 @@
 //! `gpu.clip_from_object`, and over that picture go the Step V pixel grid, the pixels the
 //! tables computed and their coordinates, so the agreement of GPU and tables shows.
 
-use egui::{Align2, Color32, FontId, Pos2, RichText, Stroke, Ui};
+use egui::{Align2, FontId, Pos2, RichText, Stroke, Ui};
 use wvp_core::glam::DVec2;
 use wvp_core::pipeline::{Trace, VertexTrace};
 use wvp_core::scene::PixelY;
@@ -41,7 +41,10 @@ pub fn ui(
     } else {
         Region::whole(t.screen)
     };
-    let image = camera_image(t);
+    let mut image = camera_image(t);
+    // The overlay names the vertices with their coordinates; the figure's own labels would
+    // say it twice.
+    image.figure.labels.clear();
     let z = match zoom(region, t.screen) {
         Ok(z) => z,
         Err(e) => {
@@ -148,13 +151,22 @@ pub fn ui(
             );
         }
         painter.circle_stroke(at, 9.0, Stroke::new(1.5, p.vertex));
-        painter.text(
-            at + egui::vec2(11.0, -11.0),
-            Align2::LEFT_BOTTOM,
-            format!("{} ({:.2}, {:.2})", v.name, shown_px.x, shown_px.y),
-            FontId::monospace(13.0),
-            p.vertex,
-        );
+        let text = format!("{} ({:.2}, {:.2})", v.name, shown_px.x, shown_px.y);
+        let galley = painter.layout_no_wrap(text, FontId::monospace(13.0), p.vertex);
+        // Beside the ring, on the side where the text fits inside the image.
+        let right = at.x + 11.0 + galley.size().x <= rect.right();
+        let above = at.y - 11.0 - galley.size().y >= rect.top();
+        let x = if right {
+            at.x + 11.0
+        } else {
+            at.x - 11.0 - galley.size().x
+        };
+        let y = if above {
+            at.y - 11.0 - galley.size().y
+        } else {
+            at.y + 11.0
+        };
+        painter.galley(Pos2::new(x, y), galley, p.vertex);
     }
     let off: Vec<String> = vertices
         .iter()
@@ -181,7 +193,7 @@ pub fn ui(
             }
         ))
         .small()
-        .color(Color32::from(p.weak)),
+        .color(p.weak),
     );
     Some(rect)
 }

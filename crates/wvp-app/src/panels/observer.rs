@@ -113,9 +113,8 @@ fn journey_control(ui: &mut Ui, views: &mut Views, target: &mut Option<f64>, edi
         let r = ui
             .add_enabled(
                 editable,
-                egui::Slider::new(&mut views.stop, 0.0..=4.0)
-                    .step_by(0.01)
-                    .show_value(false),
+                // No step_by: a rounded value would count as a change and stop the animation.
+                egui::Slider::new(&mut views.stop, 0.0..=4.0).show_value(false),
             )
             .labelled_by(l.id);
         if r.changed() {
@@ -168,14 +167,15 @@ pub fn ui(
             return;
         }
     };
-    // Frame the subject (ship, camera, view volume), not the grid that reaches far out.
+    // Frame the subject (ship and view volume), not the grid that reaches far out, nor the
+    // camera's body, which the divide by w stretches towards infinity in NDC.
     let subject: Vec<_> = figure
         .primitives
         .iter()
         .filter(|p| {
             matches!(
                 p.role,
-                Role::ShipEdge | Role::Vertex { .. } | Role::CameraBody | Role::FrustumEdges(_)
+                Role::ShipEdge | Role::Vertex { .. } | Role::FrustumEdges(_)
             )
         })
         .flat_map(|p| p.points.iter().copied())
