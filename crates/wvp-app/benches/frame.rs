@@ -40,10 +40,8 @@ fn measure(fragment: &str, edit: bool) -> (f64, f64) {
     let mut app = ExplorerApp::with_context(&ctx, Hooks::default(), &start);
     let mut times = Vec::with_capacity(FRAMES);
     for i in 0..WARM_UP + FRAMES {
-        if edit {
-            if let Rotation::Euler { yaw_deg, .. } = &mut app.state.scene.ship.rotation {
-                *yaw_deg = 120.0 + (i % 90) as f64;
-            }
+        if edit && let Rotation::Euler { yaw_deg, .. } = &mut app.state.scene.ship.rotation {
+            *yaw_deg = 120.0 + (i % 90) as f64;
         }
         let t0 = Instant::now();
         let out = ctx.run_ui(raw_input(i as f64 / 60.0), |ui| app.show(ui));
