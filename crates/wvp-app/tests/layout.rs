@@ -52,7 +52,8 @@ fn open_with(width: f32, height: f32, ppp: f32, fragment: &str, gpu: bool) -> Pa
 }
 
 /// The sizes of the issue, in points (CSS pixels at the page's zoom), with the device scale.
-const SIZES: [(&str, f32, f32, f32); 8] = [
+const SIZES: [(&str, f32, f32, f32); 10] = [
+    ("2560x1440", 2560.0, 1440.0, 1.0),
     ("1920x1080", 1920.0, 1080.0, 1.0),
     ("1366x768", 1366.0, 768.0, 1.0),
     ("1280x800", 1280.0, 800.0, 1.0),
@@ -61,6 +62,7 @@ const SIZES: [(&str, f32, f32, f32); 8] = [
     ("1280x800 at 200 %", 640.0, 400.0, 2.0),
     ("800x600 iframe", 800.0, 600.0, 1.0),
     ("390x844 phone", 390.0, 844.0, 1.0),
+    ("360x740 small phone", 360.0, 740.0, 1.0),
 ];
 
 fn label_rect(h: &Harness<'_, ExplorerApp>, text: &str) -> Option<egui::Rect> {
