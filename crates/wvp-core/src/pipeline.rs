@@ -275,59 +275,29 @@ pub struct Stage {
     pub convention: String,
 }
 
-const BEHIND: u8 = 1;
-const HAS_NDC: u8 = 2;
-const HAS_PIXEL: u8 = 4;
-
-/// What [`trace`] keeps of each vertex, in 24 bytes: its pixel in the screen's convention
-/// (`scene.screen.pixel_y`) and its flags. Every other stage is computed on demand, for the
+/// What [`trace`] keeps of each vertex, in 16 bytes: its pixel in the screen's convention
+/// (`scene.screen.pixel_y`), which is what drawing a big model needs. Every other stage and the
+/// flags (inside, outside which planes, behind the camera) are computed on demand, for the
 /// vertices shown, by [`Trace::vertex_at`], from the same matrices and with the same
 /// arithmetic, so the numbers agree to the bit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ProjectedVertex {
-    /// Meaningful only with `HAS_PIXEL`.
+    /// Step V, or NaN where there is none (w ≤ 0, or an NDC or pixel coordinate beyond f64).
     pixel: DVec2,
-    outside: Planes,
-    flags: u8,
 }
 
 impl ProjectedVertex {
-    /// Step V in the screen's convention; `None` without normalized coordinates (w ≤ 0, or
-    /// w so small that x/w overflows) or where the pixel itself would be beyond f64.
+    /// Step V in the screen's convention; `None` without normalized coordinates (w ≤ 0, or w
+    /// so small that x/w, y/w or z/w overflows) or where the pixel itself would be beyond f64.
     #[must_use]
     pub fn pixel(&self) -> Option<DVec2> {
-        (self.flags & HAS_PIXEL != 0).then_some(self.pixel)
+        self.pixel.is_finite().then_some(self.pixel)
     }
 
     /// The closest integer pixel, where the pixel exists and its rounded value fits an `i64`.
     #[must_use]
     pub fn pixel_rounded(&self) -> Option<[i64; 2]> {
         self.pixel().and_then(round_pixel)
-    }
-
-    /// The planes of the view volume it is outside of.
-    #[must_use]
-    pub fn outside(&self) -> Planes {
-        self.outside
-    }
-
-    /// Behind the camera or on its plane: z_V ≥ 0 for a perspective (w_C = −z_V ≤ 0), z_V > 0
-    /// for a parallel projection.
-    #[must_use]
-    pub fn behind_camera(&self) -> bool {
-        self.flags & BEHIND != 0
-    }
-
-    /// Whether Step IV has a finite result (w_C > 0 and x/w, y/w, z/w finite).
-    #[must_use]
-    pub fn has_ndc(&self) -> bool {
-        self.flags & HAS_NDC != 0
-    }
-
-    /// Inside the view volume: normalized coordinates exist and all six plane tests pass.
-    #[must_use]
-    pub fn inside(&self) -> bool {
-        self.has_ndc() && self.outside.is_empty()
     }
 }
 
@@ -722,17 +692,16 @@ fn projection_matrix(
     Ok(MatrixInfo::new("clip_from_view", symbol, name, formula, m))
 }
 
-/// Checks the model and returns its edges as indices and the largest |coordinate|.
+/// Checks the model and returns its edges as indices.
 ///
 /// Linear in the model's size: names are looked up in a map, and a field path is formatted
 /// only for the vertex at fault.
-fn validate_model(scene: &Scene) -> Result<(Vec<[usize; 2]>, f64), SceneError> {
+fn validate_model(scene: &Scene) -> Result<Vec<[usize; 2]>, SceneError> {
     let vs = &scene.model.vertices;
     if vs.is_empty() {
         return Err(SceneError::NoVertices);
     }
     let mut index: HashMap<&str, usize> = HashMap::with_capacity(vs.len());
-    let mut max_abs = 0.0_f64;
     for (i, v) in vs.iter().enumerate() {
         if v.name.trim().is_empty() {
             return Err(SceneError::EmptyVertexName { index: i });
@@ -753,7 +722,6 @@ fn validate_model(scene: &Scene) -> Result<(Vec<[usize; 2]>, f64), SceneError> {
                     },
                 ));
             }
-            max_abs = max_abs.max(c.abs());
         }
     }
     let find = |edge: usize, name: &str| {
@@ -765,14 +733,13 @@ fn validate_model(scene: &Scene) -> Result<(Vec<[usize; 2]>, f64), SceneError> {
                 name: name.to_string(),
             })
     };
-    let edges = scene
+    scene
         .model
         .edges
         .iter()
         .enumerate()
         .map(|(i, [a, b])| Ok([find(i, a)?, find(i, b)?]))
-        .collect::<Result<_, SceneError>>()?;
-    Ok((edges, max_abs))
+        .collect()
 }
 
 /// Step IV: the perspective divide (x_C, y_C, z_C) / w_C.
@@ -811,13 +778,19 @@ fn half_screen(width: u32, height: u32) -> (f64, f64) {
     )
 }
 
-#[inline]
-fn step_v(ndc: DVec3, hw: f64, hh: f64, y: PixelY) -> DVec2 {
-    let ys = match y {
-        PixelY::Down => hh * (1.0 - ndc.y),
-        PixelY::Up => hh * (1.0 + ndc.y),
-    };
-    DVec2::new(hw * (1.0 + ndc.x), ys)
+#[inline(always)]
+fn step_v(ndc: DVec3, hw: f64, hh: f64, y_sign: f64) -> DVec2 {
+    // 1 + (−1 · y_n) is 1 − y_n to the bit; a sign instead of a branch keeps the per-vertex
+    // loop straight.
+    DVec2::new(hw * (1.0 + ndc.x), hh * (1.0 + y_sign * ndc.y))
+}
+
+/// −1 for y down (1 − y_n), +1 for y up (1 + y_n).
+fn y_sign(y: PixelY) -> f64 {
+    match y {
+        PixelY::Down => -1.0,
+        PixelY::Up => 1.0,
+    }
 }
 
 /// Step V: normalized x_n, y_n to pixel coordinates on an S_w × S_h screen.
@@ -829,7 +802,7 @@ fn step_v(ndc: DVec3, hw: f64, hh: f64, y: PixelY) -> DVec2 {
 #[must_use]
 pub fn pixel_from_ndc(ndc: DVec3, width: u32, height: u32, y: PixelY) -> DVec2 {
     let (hw, hh) = half_screen(width, height);
-    step_v(ndc, hw, hh, y)
+    step_v(ndc, hw, hh, y_sign(y))
 }
 
 /// The planes of the view volume a clip-space point lies outside of.
@@ -837,7 +810,7 @@ pub fn pixel_from_ndc(ndc: DVec3, width: u32, height: u32, y: PixelY) -> DVec2 {
 /// Each test is written as the negation of "inside", so a NaN coordinate, which passes no
 /// comparison, is outside every plane it takes part in and never inside.
 #[must_use]
-#[inline]
+#[inline(always)]
 pub fn outside_planes(clip: DVec4, depth: DepthRange) -> Planes {
     let w = clip.w;
     let near_bound = match depth {
@@ -999,6 +972,17 @@ struct Built {
     gpu: GpuStep,
 }
 
+impl Built {
+    fn projector(&self, scene: &Scene) -> Projector {
+        Projector::new(
+            self.world.matrix,
+            self.view_from_object,
+            self.wvp.matrix,
+            scene,
+        )
+    }
+}
+
 fn build(scene: &Scene, labels: bool) -> Result<Built, Failure> {
     let (orientation, world_factors) = world_matrices(scene, labels)?;
     let world_refs: Vec<&MatrixInfo> = world_factors.iter().collect();
@@ -1082,43 +1066,41 @@ struct Projector {
     world: DMat4,
     view_from_object: DMat4,
     wvp: DMat4,
-    depth: DepthRange,
     perspective: bool,
     hw: f64,
     hh: f64,
-    pixel_y: PixelY,
+    y_sign: f64,
 }
 
-/// No partial sum of M · (x, y, z, 1) can leave f64 when every |coordinate| ≤ `max_abs` and
-/// this holds: each row's Σ|m|·max_abs + |translation| stays below a quarter of f64::MAX, with
-/// room for the rounding of the sum.
-fn bounded(m: &DMat4, max_abs: f64) -> bool {
+/// The largest |coordinate| for which no partial sum of M · (x, y, z, 1) can leave f64: each
+/// row's Σ|m|·limit + |translation| stays below a quarter of f64::MAX, which leaves room for the
+/// rounding of the sums and of this bound.
+fn coordinate_limit(m: &DMat4) -> f64 {
     let t = m.transpose();
-    [t.x_axis, t.y_axis, t.z_axis, t.w_axis].iter().all(|row| {
-        let b = (row.x.abs() + row.y.abs() + row.z.abs()) * max_abs + row.w.abs();
-        b <= f64::MAX / 4.0
-    })
+    [t.x_axis, t.y_axis, t.z_axis, t.w_axis]
+        .iter()
+        .map(|row| (f64::MAX / 4.0 - row.w.abs()) / (row.x.abs() + row.y.abs() + row.z.abs()))
+        .fold(f64::INFINITY, f64::min)
 }
 
 impl Projector {
-    fn new(built: &Built, scene: &Scene) -> Self {
+    fn new(world: DMat4, view_from_object: DMat4, wvp: DMat4, scene: &Scene) -> Self {
         let (hw, hh) = half_screen(scene.screen.width, scene.screen.height);
         Self {
-            world: built.world.matrix,
-            view_from_object: built.view_from_object,
-            wvp: built.wvp.matrix,
-            depth: scene.camera.depth,
+            world,
+            view_from_object,
+            wvp,
             perspective: matches!(scene.camera.projection, Projection::Perspective { .. }),
             hw,
             hh,
-            pixel_y: scene.screen.pixel_y,
+            y_sign: y_sign(scene.screen.pixel_y),
         }
     }
 
-    /// Behind the camera: for a perspective w_C = −z_V exactly (M_P's last row is (0, 0, −1, 0),
-    /// and M_WVP's last row is then −(M_V · M_W)'s third row to the bit), so w_C ≤ 0 decides
-    /// without computing p_V; a parallel projection has w_C = 1 and needs z_V > 0.
-    #[inline]
+    /// Behind the camera or on its plane, from p_L and p_C. For a perspective w_C = −z_V to the
+    /// bit (M_P's last row is (0, 0, −1, 0), so M_WVP's last row is −(M_V · M_W)'s third row,
+    /// and both dot products round alike), so w_C ≤ 0 is z_V ≥ 0; a parallel projection has
+    /// w_C = 1 and needs z_V > 0.
     fn behind(&self, local: DVec4, clip: DVec4) -> bool {
         if self.perspective {
             clip.w <= 0.0
@@ -1127,62 +1109,48 @@ impl Projector {
         }
     }
 
-    /// Steps IV and V and the flags of a finite clip point.
-    #[inline]
-    fn finish(&self, local: DVec4, clip: DVec4) -> ProjectedVertex {
-        let mut outside = outside_planes(clip, self.depth);
-        let mut flags = 0;
-        if self.behind(local, clip) {
-            flags |= BEHIND;
-            // z_V ≥ 0 > −n is beyond the near plane. The clip-space test says so too, except
-            // where a parallel projection's z_C rounds onto the plane (far = 1e300 with near = 1
-            // gives z_C = −1 for every z_V up to about 1e284).
-            outside = outside.with(Plane::Near);
-        }
-        let mut pixel = DVec2::ZERO;
-        if clip.w > 0.0 {
-            let ndc = clip.truncate() / clip.w;
-            let p = step_v(ndc, self.hw, self.hh, self.pixel_y);
-            // One test for the common case; a sum that is not finite (it can also overflow
-            // when every term is finite) sends the vertex to the exact tests.
-            if (ndc.x + ndc.y + ndc.z + p.x + p.y).is_finite() {
-                flags |= HAS_NDC | HAS_PIXEL;
-                pixel = p;
-            } else if ndc.is_finite() {
-                flags |= HAS_NDC;
-                if p.is_finite() {
-                    flags |= HAS_PIXEL;
-                    pixel = p;
-                }
-            }
-        }
+    /// Steps IV and V of a finite clip point, without a branch: the per-vertex cost of a big
+    /// model. The result is the pixel [`perspective_divide`] and [`pixel_from_ndc`] give, or
+    /// NaN where they give none.
+    #[inline(always)]
+    fn pixel(&self, clip: DVec4) -> ProjectedVertex {
+        let ndc = clip.truncate() / clip.w;
+        let p = step_v(ndc, self.hw, self.hh, self.y_sign);
+        // 0 · z_n is NaN exactly when z_n is not finite, and ±0 otherwise, which leaves x_s
+        // unchanged: the pixel vanishes with the normalized coordinates. x_s and y_s are not
+        // finite when x_n or y_n is not, or when the pixel itself overflows.
+        // Without w > 0 there is no divide: NaN is added. Adding +0 changes nothing, as no
+        // pixel coordinate is −0 (1 ± n is never −0). A select of two constants keeps the
+        // divides out of a branch.
+        let none = if clip.w > 0.0 { 0.0 } else { f64::NAN };
         ProjectedVertex {
-            pixel,
-            outside,
-            flags,
+            pixel: DVec2::new(p.x + 0.0 * ndc.z + none, p.y + none),
         }
     }
 
-    /// Projects every vertex. When the bound shows that no stage can overflow, the loop
-    /// computes only p_C = M_WVP · p_L per vertex (plus z_V for a parallel projection);
-    /// otherwise it also computes and checks p_W and p_V.
-    fn project(
-        &self,
-        vertices: &[NamedVertex],
-        max_abs: f64,
-    ) -> Result<Vec<ProjectedVertex>, (usize, Step)> {
+    /// Projects every vertex. While every coordinate stays within [`coordinate_limit`] of all
+    /// three matrices, no stage can overflow and the loop computes only p_C = M_WVP · p_L and
+    /// its pixel per vertex; the test is gathered without a branch. Otherwise (or for NaN
+    /// input) the vertices are projected again with p_W, p_V and p_C computed and checked, and
+    /// the first failure is returned.
+    fn project(&self, vertices: &[NamedVertex]) -> Result<Vec<ProjectedVertex>, (usize, Step)> {
+        let limit = coordinate_limit(&self.world)
+            .min(coordinate_limit(&self.view_from_object))
+            .min(coordinate_limit(&self.wvp));
         let local = |v: &NamedVertex| DVec4::new(v.position[0], v.position[1], v.position[2], 1.0);
-        if bounded(&self.world, max_abs)
-            && bounded(&self.view_from_object, max_abs)
-            && bounded(&self.wvp, max_abs)
-        {
-            return Ok(vertices
-                .iter()
-                .map(|v| {
-                    let l = local(v);
-                    self.finish(l, self.wvp * l)
-                })
-                .collect());
+        let mut within = true;
+        let fast: Vec<ProjectedVertex> = vertices
+            .iter()
+            .map(|v| {
+                let [x, y, z] = v.position;
+                // |x| + |y| + |z| ≤ limit bounds each coordinate: three additions and one
+                // comparison, which a NaN or an overflowing sum fails (the exact path decides).
+                within &= x.abs() + y.abs() + z.abs() <= limit;
+                self.pixel(self.wvp * local(v))
+            })
+            .collect();
+        if within {
+            return Ok(fast);
         }
         vertices
             .iter()
@@ -1190,7 +1158,7 @@ impl Projector {
             .map(|(i, v)| {
                 let l = local(v);
                 self.check(l).map_err(|step| (i, step))?;
-                Ok(self.finish(l, self.wvp * l))
+                Ok(self.pixel(self.wvp * l))
             })
             .collect()
     }
@@ -1295,7 +1263,7 @@ fn first_overflow(scene: &Scene, vertex: bool) -> Result<Option<Step>, ()> {
             };
             let p = v.position;
             let local = DVec4::new(p[0], p[1], p[2], 1.0);
-            Ok(Projector::new(&built, scene).check(local).err())
+            Ok(built.projector(scene).check(local).err())
         }
     }
 }
@@ -1398,7 +1366,7 @@ fn overflow_error(scene: &Scene, step: Step, vertex: Option<(&NamedVertex, Strin
 /// plane) and its flags say why. Every number an `Ok` trace holds, or computes on demand in
 /// [`Trace::vertex_at`], is finite; a stage without a finite value is `None` or an `Err`.
 ///
-/// Linear in the model's size; per vertex it stores 24 bytes ([`ProjectedVertex`]).
+/// Linear in the model's size; per vertex it stores 16 bytes ([`ProjectedVertex`]).
 ///
 /// # Errors
 /// A [`SceneError`] naming the field when the scene is degenerate: a bad projection, look-at
@@ -1417,14 +1385,15 @@ pub fn trace(scene: &Scene) -> Result<Trace, SceneError> {
             },
         ));
     }
-    let (edges, max_abs) = validate_model(scene)?;
+    let edges = validate_model(scene)?;
     let built = match build(scene, true) {
         Ok(b) => b,
         Err(Failure::Scene(e)) => return Err(e),
         Err(Failure::Overflow(step)) => return Err(overflow_error(scene, step, None)),
     };
-    let projected = Projector::new(&built, scene)
-        .project(&scene.model.vertices, max_abs)
+    let projected = built
+        .projector(scene)
+        .project(&scene.model.vertices)
         .map_err(|(i, step)| {
             let vertex = scene.model.vertices.get(i);
             overflow_error(
@@ -1472,7 +1441,6 @@ impl Trace {
     #[must_use]
     pub fn vertex_at(&self, index: usize) -> Option<VertexTrace> {
         let v = self.scene.model.vertices.get(index)?;
-        let pv = self.projected.get(index)?;
         let object = DVec3::from_array(v.position);
         let local = object.extend(1.0);
         let clip = self.matrices.clip_from_object.matrix * local;
@@ -1483,6 +1451,14 @@ impl Trace {
                 .map(|n| pixel_from_ndc(*n, self.screen.width, self.screen.height, y))
                 .filter(|p| p.is_finite())
         };
+        let behind_camera = self.projector().behind(local, clip);
+        let mut outside = outside_planes(clip, self.depth);
+        if behind_camera {
+            // z_V ≥ 0 > −n is beyond the near plane. The clip-space test says so too, except
+            // where a parallel projection's z_C rounds onto the plane (far = 1e300 with
+            // near = 1 gives z_C = −1 for every z_V up to about 1e284).
+            outside = outside.with(Plane::Near);
+        }
         Some(VertexTrace {
             index,
             name: v.name.clone(),
@@ -1493,11 +1469,21 @@ impl Trace {
             clip,
             pixel: pixel(PixelY::Down),
             pixel_y_up: pixel(PixelY::Up),
-            inside: pv.inside(),
-            outside: pv.outside(),
-            behind_camera: pv.behind_camera(),
+            // Inside the six planes with w > 0: then x/w, y/w ∈ [−1, 1] and z/w ∈ [near_z, 1].
+            inside: outside.is_empty() && clip.w > 0.0,
+            outside,
+            behind_camera,
             ndc,
         })
+    }
+
+    fn projector(&self) -> Projector {
+        Projector::new(
+            self.matrices.world_from_object.matrix,
+            self.view_from_object,
+            self.matrices.clip_from_object.matrix,
+            &self.scene,
+        )
     }
 
     /// Every vertex's full trace, in model order, built now (for the few vertices a table
@@ -1542,33 +1528,20 @@ impl Trace {
         &self,
         vertices: &[NamedVertex],
     ) -> Result<Vec<ProjectedVertex>, SceneError> {
-        let mut max_abs = 0.0_f64;
-        for (i, v) in vertices.iter().enumerate() {
-            for (k, c) in v.position.iter().enumerate() {
-                if !c.is_finite() {
-                    return Err(SceneError::invalid(
-                        format!("vertices[{i}].position[{k}]"),
-                        MathError::NonFinite {
-                            what: "coordinate",
-                            value: *c,
-                        },
-                    ));
-                }
-                max_abs = max_abs.max(c.abs());
+        self.projector().project(vertices).map_err(|(i, step)| {
+            // NaN or ∞ in the input shows as an overflow of p_W; name it for what it is.
+            if let Some(e) = vertices.iter().enumerate().find_map(|(i, v)| {
+                let (k, c) = v.position.iter().enumerate().find(|(_, c)| !c.is_finite())?;
+                Some(SceneError::invalid(
+                    format!("vertices[{i}].position[{k}]"),
+                    MathError::NonFinite {
+                        what: "coordinate",
+                        value: *c,
+                    },
+                ))
+            }) {
+                return e;
             }
-        }
-        let (hw, hh) = half_screen(self.screen.width, self.screen.height);
-        let projector = Projector {
-            world: self.matrices.world_from_object.matrix,
-            view_from_object: self.view_from_object,
-            wvp: self.matrices.clip_from_object.matrix,
-            depth: self.depth,
-            perspective: matches!(self.scene.camera.projection, Projection::Perspective { .. }),
-            hw,
-            hh,
-            pixel_y: self.screen.pixel_y,
-        };
-        projector.project(vertices, max_abs).map_err(|(i, step)| {
             overflow_error(
                 &self.scene,
                 step,

@@ -249,7 +249,6 @@ fn check(t: &Trace, json: bool) -> (usize, usize) {
         }
         let pv = t.projected[v.index];
         assert_eq!(pv.pixel(), v.pixel_in(t.screen.pixel_y), "{}", at());
-        assert_eq!(pv.inside(), v.inside);
     }
     if json {
         let j = t.to_json_value();

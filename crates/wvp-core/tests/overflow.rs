@@ -121,7 +121,7 @@ fn a_vertex_all_but_on_the_camera_plane_has_no_ndc() {
     assert!(v.pixel.is_none() && v.pixel_y_up.is_none());
     assert!(v.pixel_rounded(PixelY::Down).is_none());
     assert!(!v.inside && !v.behind_camera);
-    assert!(!t.projected[0].has_ndc() && t.projected[0].pixel().is_none());
+    assert!(t.projected[0].pixel().is_none());
     let json = t.to_json_value();
     let j = &json["vertices"][0];
     assert!(j["ndc"].is_null() && j["pixel"].is_null() && j["pixel_rounded"].is_null());
@@ -144,7 +144,7 @@ fn pixels_exist_only_where_finite_and_round_only_where_they_fit() {
     assert!(beyond.ndc.as_ref().unwrap().is_finite());
     assert!(beyond.pixel.is_none());
     assert!(matches!(beyond.error(), Some(MathError::Overflow { .. })));
-    assert!(t.projected[1].has_ndc() && t.projected[1].pixel().is_none());
+    assert!(t.projected[1].pixel().is_none());
     let centre = t.vertex_at(2).unwrap();
     assert_eq!(centre.pixel_rounded(PixelY::Down), Some([480, 270]));
 }
