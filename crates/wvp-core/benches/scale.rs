@@ -1,6 +1,7 @@
 //! Prints the scale figures of the README's Testing section:
 //!
-//! - a 1,000,000-vertex scene (and 999,999 edges): `Scene::from_json` + `trace`, budget 2 s;
+//! - a 1,000,000-vertex scene (and 999,999 edges): `Scene::from_json` + `trace_owned` (`trace`
+//!   without the copy of the scene it keeps), budget 2 s;
 //! - the per-vertex work of the trace (`Trace::project_vertices`, what `trace` runs per vertex)
 //!   against a bare glam loop doing the same M_WVP · p, divide and Step V over the same
 //!   vertices in the same run, budget 1.5×.
@@ -20,7 +21,7 @@ use std::time::{Duration, Instant};
 
 use wvp_core::glam::{DMat4, DVec2, DVec4};
 use wvp_core::scene::NamedVertex;
-use wvp_core::{Scene, trace};
+use wvp_core::{Scene, trace_owned};
 
 const VERTICES: usize = 1_000_000;
 
@@ -114,7 +115,7 @@ fn main() {
     for _ in 0..5 {
         let (scene, pw, pc) = timed(|| Scene::from_json(black_box(&text)));
         let scene = scene.expect("the generated scene parses");
-        let (t, tw, tc) = timed(|| trace(&scene));
+        let (t, tw, tc) = timed(|| trace_owned(scene));
         let t = t.expect("the generated scene traces");
         for (k, (w, c)) in [(pw, pc), (tw, tc), (pw + tw, pc.zip(tc).map(|(a, b)| a + b))]
             .into_iter()

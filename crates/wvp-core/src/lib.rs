@@ -40,7 +40,7 @@ pub mod transform;
 
 pub use error::{InputValue, MathError, SceneError};
 pub use euler::EulerAngles;
-pub use pipeline::{Plane, Planes, ProjectedVertex, Trace, VertexTrace, trace};
+pub use pipeline::{Plane, Planes, ProjectedVertex, Trace, VertexTrace, trace, trace_owned};
 pub use projection::DepthRange;
 pub use quaternion::Quaternion;
 pub use scene::{PixelY, Scene};

@@ -1375,6 +1375,16 @@ fn overflow_error(scene: &Scene, step: Step, vertex: Option<(&NamedVertex, Strin
 /// inputs when a matrix or a vertex's p_W, p_V or p_C is beyond f64 although every input is
 /// finite (ship.position[2] = 1e308 with aspect = 1e-7 overflows M_WVP).
 pub fn trace(scene: &Scene) -> Result<Trace, SceneError> {
+    trace_owned(scene.clone())
+}
+
+/// [`trace`], keeping `scene` in the trace instead of a copy of it: for a big model, whose names
+/// and edges are millions of strings, the copy costs more than the projection.
+///
+/// # Errors
+/// As [`trace`].
+pub fn trace_owned(scene_owned: Scene) -> Result<Trace, SceneError> {
+    let scene = &scene_owned;
     let screen = scene.screen;
     if screen.width < 2 || screen.height < 2 {
         return Err(SceneError::invalid(
@@ -1402,8 +1412,10 @@ pub fn trace(scene: &Scene) -> Result<Trace, SceneError> {
                 vertex.map(|v| (v, format!("model.vertices[{i}]"))),
             )
         })?;
+    let stages = stages(scene);
+    let depth = scene.camera.depth;
     Ok(Trace {
-        scene: scene.clone(),
+        scene: scene_owned,
         orientation: built.orientation,
         matrices: Matrices {
             world_factors: built.world_factors,
@@ -1415,11 +1427,11 @@ pub fn trace(scene: &Scene) -> Result<Trace, SceneError> {
             clip_from_object: built.wvp,
         },
         gpu: built.gpu,
-        stages: stages(scene),
+        stages,
         projected,
         edges,
         screen,
-        depth: scene.camera.depth,
+        depth,
         view_from_object: built.view_from_object,
     })
 }
