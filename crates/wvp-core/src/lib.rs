@@ -18,7 +18,15 @@
 //! | angles | radians in code, degrees in scene files and the UI |
 //!
 //! Nothing here panics on user input: degenerate input returns a typed [`MathError`] or
-//! [`SceneError`] that names the field.
+//! [`SceneError`] that names the field, and finite input never comes back as a silent ∞ or NaN.
+//! Where a finite result exists it is computed (norms are scaled as `hypot` scales them, the
+//! projection's entries are arranged so that no intermediate overflows); where none exists the
+//! error says so, naming the step and the inputs that drive it beyond f64
+//! (`M_WVP overflows: ship.position[2] = 1e308 with camera.projection.perspective.aspect = 1e-7`).
+//! A trace holds finite numbers only: a stage without a finite value is `None` or an `Err`.
+//! Functions that return a bare number, vector or matrix, such as [`Quaternion::dot`],
+//! [`Quaternion::hamilton`] or [`pipeline::pixel_from_ndc`], evaluate their formula in IEEE
+//! arithmetic, and their documentation says where that can overflow.
 //!
 //! The slides are the specification but not always right: [`notes`] lists every disagreement
 //! found, with evidence computed here.

@@ -1373,7 +1373,7 @@ fn overflow_error(scene: &Scene, step: Step, vertex: Option<(&NamedVertex, Strin
 /// with up parallel to the view direction, a zero quaternion, NaN or infinite numbers, a screen
 /// smaller than 2 × 2, unknown edge vertices; [`SceneError::Overflow`] naming the step and the
 /// inputs when a matrix or a vertex's p_W, p_V or p_C is beyond f64 although every input is
-/// finite (ship.position[2] = 1e308 with aspect = 1e-7 overflows M_WVP).
+/// finite (`ship.position[2] = 1e308` with `aspect = 1e-7` overflows M_WVP).
 pub fn trace(scene: &Scene) -> Result<Trace, SceneError> {
     trace_owned(scene.clone())
 }

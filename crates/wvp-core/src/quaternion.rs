@@ -181,6 +181,9 @@ impl Quaternion {
     /// + j(a1c2 + c1a2 + d1b2 − b1d2)
     /// + k(a1d2 + d1a2 + b1c2 − c1b2)
     /// ```
+    ///
+    /// In IEEE arithmetic, as GLM computes it: components whose products exceed f64 (beyond
+    /// about 1.3e154 each for unit-free input) give ±∞ or NaN; unit quaternions never do.
     #[must_use]
     pub fn hamilton(self, rhs: Self) -> Self {
         let (a1, b1, c1, d1) = (self.a, self.b, self.c, self.d);
@@ -356,6 +359,9 @@ impl Quaternion {
     /// | 2bc + 2ad       1 − 2b² − 2d²   2cd − 2ab     |
     /// | 2bd − 2ac       2cd + 2ab       1 − 2b² − 2c² |
     /// ```
+    ///
+    /// For a unit quaternion every entry lies in [−1, 1]; for another one the entries are the
+    /// IEEE products of its components (so beyond about 1e154 they overflow).
     ///
     /// This is GLM's `mat3_cast` and glam's `DMat3::from_quat`. The slides print its transpose
     /// (see [`Quaternion::to_mat3_as_printed`]). q and −q give the same matrix: every term is a

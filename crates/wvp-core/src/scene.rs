@@ -346,7 +346,8 @@ impl View {
 
 impl Projection {
     /// A parallel projection covering, at the middle of the depth range, what this perspective
-    /// covers: h = tan(fov/2) · (n + f)/2.
+    /// covers: h = tan(fov/2) · (n + f)/2 (∞ only where that exceeds f64, with fov near 180°
+    /// and far near f64::MAX).
     #[must_use]
     pub fn as_parallel(self) -> Self {
         match self {
@@ -357,7 +358,8 @@ impl Projection {
                 near,
                 far,
             } => Self::Parallel {
-                half_height: (fov_y_deg.to_radians() / 2.0).tan() * (near + far) / 2.0,
+                // n/2 + f/2, not (n + f)/2, which overflows for both near f64::MAX.
+                half_height: (fov_y_deg.to_radians() / 2.0).tan() * (near / 2.0 + far / 2.0),
                 aspect,
                 near,
                 far,
@@ -376,7 +378,7 @@ impl Projection {
                 near,
                 far,
             } => Self::Perspective {
-                fov_y_deg: (2.0 * (half_height / ((near + far) / 2.0)).atan()).to_degrees(),
+                fov_y_deg: (2.0 * (half_height / (near / 2.0 + far / 2.0)).atan()).to_degrees(),
                 aspect,
                 near,
                 far,
