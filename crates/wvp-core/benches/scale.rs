@@ -39,7 +39,10 @@ fn big_scene_json(n: usize) -> String {
         let a = t * 400.0;
         let (x, y, z) = (1.5 * t * a.cos(), 1.5 * t * a.sin(), 1.0 - 3.0 * t);
         let sep = if i == 0 { "" } else { "," };
-        let _ = write!(vertices, "{sep}{{\"name\":\"v{i}\",\"position\":[{x},{y},{z}]}}");
+        let _ = write!(
+            vertices,
+            "{sep}{{\"name\":\"v{i}\",\"position\":[{x},{y},{z}]}}"
+        );
         if i > 0 {
             let _ = write!(
                 edges,
@@ -77,7 +80,9 @@ fn median(mut v: Vec<Duration>) -> Duration {
 /// Time this thread has spent on a CPU, where Linux reports it.
 fn cpu_time() -> Option<Duration> {
     let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    Some(Duration::from_nanos(s.split_whitespace().next()?.parse().ok()?))
+    Some(Duration::from_nanos(
+        s.split_whitespace().next()?.parse().ok()?,
+    ))
 }
 
 /// Wall-clock and CPU time of `f`.
@@ -92,15 +97,24 @@ fn timed<T>(f: impl FnOnce() -> T) -> (T, Duration, Option<Duration>) {
 fn seconds(wall: Vec<Duration>, cpu: Vec<Option<Duration>>) -> String {
     let wall = median(wall).as_secs_f64();
     match cpu.into_iter().collect::<Option<Vec<_>>>() {
-        Some(cpu) => format!("{wall:.3} s wall, {:.3} s on the CPU", median(cpu).as_secs_f64()),
+        Some(cpu) => format!(
+            "{wall:.3} s wall, {:.3} s on the CPU",
+            median(cpu).as_secs_f64()
+        ),
         None => format!("{wall:.3} s wall"),
     }
 }
 
 fn main() {
     // `cargo bench` passes --bench; a filter that does not name this bench means "not me".
-    let args: Vec<String> = std::env::args().skip(1).filter(|a| a != "--bench").collect();
-    if args.iter().any(|a| !a.starts_with('-') && !"scale".contains(a.as_str())) {
+    let args: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| a != "--bench")
+        .collect();
+    if args
+        .iter()
+        .any(|a| !a.starts_with('-') && !"scale".contains(a.as_str()))
+    {
         return;
     }
     let text = big_scene_json(VERTICES);
@@ -117,9 +131,13 @@ fn main() {
         let scene = scene.expect("the generated scene parses");
         let (t, tw, tc) = timed(|| trace_owned(scene));
         let t = t.expect("the generated scene traces");
-        for (k, (w, c)) in [(pw, pc), (tw, tc), (pw + tw, pc.zip(tc).map(|(a, b)| a + b))]
-            .into_iter()
-            .enumerate()
+        for (k, (w, c)) in [
+            (pw, pc),
+            (tw, tc),
+            (pw + tw, pc.zip(tc).map(|(a, b)| a + b)),
+        ]
+        .into_iter()
+        .enumerate()
         {
             runs[k].0.push(w);
             runs[k].1.push(c);
@@ -170,7 +188,9 @@ fn main() {
     let [core, glam] = samples.map(|(w, c)| {
         (
             per(median(w)),
-            c.into_iter().collect::<Option<Vec<_>>>().map(|c| per(median(c))),
+            c.into_iter()
+                .collect::<Option<Vec<_>>>()
+                .map(|c| per(median(c))),
         )
     });
     println!(

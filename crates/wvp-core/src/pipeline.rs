@@ -1543,7 +1543,11 @@ impl Trace {
         self.projector().project(vertices).map_err(|(i, step)| {
             // NaN or ∞ in the input shows as an overflow of p_W; name it for what it is.
             if let Some(e) = vertices.iter().enumerate().find_map(|(i, v)| {
-                let (k, c) = v.position.iter().enumerate().find(|(_, c)| !c.is_finite())?;
+                let (k, c) = v
+                    .position
+                    .iter()
+                    .enumerate()
+                    .find(|(_, c)| !c.is_finite())?;
                 Some(SceneError::invalid(
                     format!("vertices[{i}].position[{k}]"),
                     MathError::NonFinite {
