@@ -1072,6 +1072,9 @@ struct Projector {
     y_sign: f64,
 }
 
+/// |z| ≤ w · Z_SAFE guarantees a finite z/w, with a margin of 16 for rounding.
+const Z_SAFE: f64 = f64::MAX / 16.0;
+
 /// The largest |coordinate| for which no partial sum of M · (x, y, z, 1) can leave f64: each
 /// row's Σ|m|·limit + |translation| stays below a quarter of f64::MAX, which leaves room for the
 /// rounding of the sums and of this bound.
@@ -1109,47 +1112,68 @@ impl Projector {
         }
     }
 
-    /// Steps IV and V of a finite clip point, without a branch: the per-vertex cost of a big
-    /// model. The result is the pixel [`perspective_divide`] and [`pixel_from_ndc`] give, or
-    /// NaN where they give none.
+    /// Steps IV and V of a finite clip point: the per-vertex cost of a big model. The result is
+    /// the pixel [`perspective_divide`] and [`pixel_from_ndc`] give, or NaN where they give none.
     #[inline(always)]
     fn pixel(&self, clip: DVec4) -> ProjectedVertex {
-        let ndc = clip.truncate() / clip.w;
-        let p = step_v(ndc, self.hw, self.hh, self.y_sign);
-        // 0 · z_n is NaN exactly when z_n is not finite, and ±0 otherwise, which leaves x_s
-        // unchanged: the pixel vanishes with the normalized coordinates. x_s and y_s are not
-        // finite when x_n or y_n is not, or when the pixel itself overflows.
-        // Without w > 0 there is no divide: NaN is added. Adding +0 changes nothing, as no
-        // pixel coordinate is −0 (1 ± n is never −0). A select of two constants keeps the
-        // divides out of a branch.
-        let none = if clip.w > 0.0 { 0.0 } else { f64::NAN };
+        let w = clip.w;
+        let none = if w > 0.0 { 0.0 } else { f64::NAN };
+        let p = step_v(
+            DVec3::new(clip.x / w, clip.y / w, 0.0),
+            self.hw,
+            self.hh,
+            self.y_sign,
+        );
+        // NaN where there is no pixel; adding +0 changes nothing, as no pixel coordinate is −0
+        // (1 ± n is never −0). x_s and y_s are not finite when x_n or y_n is not, or when the
+        // pixel itself overflows.
         ProjectedVertex {
-            pixel: DVec2::new(p.x + 0.0 * ndc.z + none, p.y + none),
+            pixel: DVec2::new(p.x + none, p.y + none),
+        }
+    }
+
+    /// Whether z/w might not be finite. Step V needs x_n and y_n only, but z_n must exist:
+    /// |z| ≤ w · f64::MAX/16 makes |z/w| ≤ f64::MAX/16 with room for rounding, so only a vertex
+    /// all but on the camera's plane needs the divide.
+    #[inline(always)]
+    fn z_suspect(clip: DVec4) -> bool {
+        (clip.w > 0.0) & (clip.z.abs() > clip.w * Z_SAFE)
+    }
+
+    /// [`Projector::pixel`], with the exact z/w test.
+    fn pixel_exact(&self, clip: DVec4) -> ProjectedVertex {
+        if Self::z_suspect(clip) && !(clip.z / clip.w).is_finite() {
+            ProjectedVertex { pixel: DVec2::NAN }
+        } else {
+            self.pixel(clip)
         }
     }
 
     /// Projects every vertex. While every coordinate stays within [`coordinate_limit`] of all
     /// three matrices, no stage can overflow and the loop computes only p_C = M_WVP · p_L and
-    /// its pixel per vertex; the test is gathered without a branch. Otherwise (or for NaN
-    /// input) the vertices are projected again with p_W, p_V and p_C computed and checked, and
-    /// the first failure is returned.
+    /// its pixel per vertex, in straight-line code: the range check and the z/w doubt are
+    /// gathered, not branched on. A doubt about z/w sends the model through the loop again with
+    /// the exact test; a coordinate out of range (or NaN) through the exact path, which computes
+    /// and checks p_W, p_V and p_C and returns the first failure.
     fn project(&self, vertices: &[NamedVertex]) -> Result<Vec<ProjectedVertex>, (usize, Step)> {
         let limit = coordinate_limit(&self.world)
             .min(coordinate_limit(&self.view_from_object))
             .min(coordinate_limit(&self.wvp));
         let local = |v: &NamedVertex| DVec4::new(v.position[0], v.position[1], v.position[2], 1.0);
-        let mut within = true;
+        let (mut within, mut suspect) = (true, false);
         let fast: Vec<ProjectedVertex> = vertices
             .iter()
             .map(|v| {
                 let [x, y, z] = v.position;
                 // |x| + |y| + |z| ≤ limit bounds each coordinate: three additions and one
-                // comparison, which a NaN or an overflowing sum fails (the exact path decides).
+                // comparison, which a NaN or an overflowing sum fails.
                 within &= x.abs() + y.abs() + z.abs() <= limit;
-                self.pixel(self.wvp * local(v))
+                let clip = self.wvp * local(v);
+                suspect |= Self::z_suspect(clip);
+                self.pixel(clip)
             })
             .collect();
-        if within {
+        if within && !suspect {
             return Ok(fast);
         }
         vertices
@@ -1157,8 +1181,10 @@ impl Projector {
             .enumerate()
             .map(|(i, v)| {
                 let l = local(v);
-                self.check(l).map_err(|step| (i, step))?;
-                Ok(self.pixel(self.wvp * l))
+                if !within {
+                    self.check(l).map_err(|step| (i, step))?;
+                }
+                Ok(self.pixel_exact(self.wvp * l))
             })
             .collect()
     }
