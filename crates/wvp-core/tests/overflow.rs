@@ -128,6 +128,16 @@ fn a_vertex_all_but_on_the_camera_plane_has_no_ndc() {
     assert!(j["error"].as_str().unwrap().contains("overflows at w = "));
     // The other vertex is unaffected.
     assert!(t.vertex_at(1).unwrap().inside);
+
+    // On the axis x/w = y/w = 0 are finite, but z/w = z_C / 1e-310 is not: no NDC, so no
+    // pixel, although Step V reads only x_n and y_n.
+    let s = identity_scene(&[[0.0, 0.0, -1e-310], [0.0, 0.0, -2.0]]);
+    let t = trace(&s).unwrap();
+    let v = t.vertex_at(0).unwrap();
+    assert!((v.clip.x / v.clip.w).abs() <= 0.0 && !(v.clip.z / v.clip.w).is_finite());
+    assert!(matches!(v.ndc, Err(MathError::NdcOverflow { .. })));
+    assert!(v.pixel.is_none() && t.projected[0].pixel().is_none());
+    assert!(t.projected[1].pixel().is_some());
 }
 
 #[test]
