@@ -391,7 +391,7 @@ pub struct Trace {
     pub gpu: GpuStep,
     /// The per-vertex stages, in order.
     pub stages: Vec<Stage>,
-    /// Every vertex's pixel and flags, in model order; [`Trace::vertex_at`] gives all stages.
+    /// Every vertex's pixel, in model order; [`Trace::vertex_at`] gives all stages and flags.
     pub projected: Vec<ProjectedVertex>,
     /// Edges as indices into the model's vertices.
     pub edges: Vec<[usize; 2]>,
@@ -810,7 +810,6 @@ pub fn pixel_from_ndc(ndc: DVec3, width: u32, height: u32, y: PixelY) -> DVec2 {
 /// Each test is written as the negation of "inside", so a NaN coordinate, which passes no
 /// comparison, is outside every plane it takes part in and never inside.
 #[must_use]
-#[inline(always)]
 pub fn outside_planes(clip: DVec4, depth: DepthRange) -> Planes {
     let w = clip.w;
     let near_bound = match depth {
@@ -1474,8 +1473,9 @@ fn matrix_json(m: &MatrixInfo) -> Value {
 
 impl Trace {
     /// Every stage of vertex `index`, computed now from the trace's matrices: p_W = M_W · p_L,
-    /// p_V = (M_V · M_W) · p_L, p_C = M_WVP · p_L, then Steps IV and V; the flags are those
-    /// [`trace`] decided, with the same arithmetic. `None` past the end of the model.
+    /// p_V = (M_V · M_W) · p_L, p_C = M_WVP · p_L, then Steps IV and V and the flags, with the
+    /// arithmetic [`trace`] used, so the pixel is the one in `projected`. `None` past the end of
+    /// the model.
     #[must_use]
     pub fn vertex_at(&self, index: usize) -> Option<VertexTrace> {
         let v = self.scene.model.vertices.get(index)?;
