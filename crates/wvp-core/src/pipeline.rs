@@ -1134,7 +1134,6 @@ impl Projector {
     /// Whether z/w might not be finite. Step V needs x_n and y_n only, but z_n must exist:
     /// |z| ≤ w · f64::MAX/16 makes |z/w| ≤ f64::MAX/16 with room for rounding, so only a vertex
     /// all but on the camera's plane needs the divide.
-    #[inline(always)]
     fn z_suspect(clip: DVec4) -> bool {
         (clip.w > 0.0) & (clip.z.abs() > clip.w * Z_SAFE)
     }
@@ -1148,31 +1147,38 @@ impl Projector {
         }
     }
 
-    /// Projects every vertex. While every coordinate stays within [`coordinate_limit`] of all
-    /// three matrices, no stage can overflow and the loop computes only p_C = M_WVP · p_L and
-    /// its pixel per vertex, in straight-line code: the range check and the z/w doubt are
-    /// gathered, not branched on. A doubt about z/w sends the model through the loop again with
-    /// the exact test; a coordinate out of range (or NaN) through the exact path, which computes
-    /// and checks p_W, p_V and p_C and returns the first failure.
+    /// Projects every vertex.
+    ///
+    /// The loop computes x_C, y_C and w_C of M_WVP · p_L and the pixel, in straight-line code,
+    /// and gathers two numbers that settle afterwards whether that was enough: the sum of every
+    /// |coordinate|, which bounds each of them (NaN or ∞ for NaN or ∞ input, or for a sum beyond
+    /// f64), and the smallest w_C > 0. While the sum stays within [`coordinate_limit`] of all
+    /// three matrices, no p_W, p_V or p_C can overflow; and then z_C is bounded too, so z_C/w_C
+    /// is finite for every vertex when that bound over the smallest w_C is. Otherwise the model
+    /// goes through the exact path, which computes and checks p_W, p_V and p_C and z_C/w_C and
+    /// returns the first failure.
     fn project(&self, vertices: &[NamedVertex]) -> Result<Vec<ProjectedVertex>, (usize, Step)> {
         let limit = coordinate_limit(&self.world)
             .min(coordinate_limit(&self.view_from_object))
             .min(coordinate_limit(&self.wvp));
         let local = |v: &NamedVertex| DVec4::new(v.position[0], v.position[1], v.position[2], 1.0);
-        let (mut within, mut suspect) = (true, false);
+        let (mut total, mut w_min) = (0.0_f64, f64::INFINITY);
         let fast: Vec<ProjectedVertex> = vertices
             .iter()
             .map(|v| {
                 let [x, y, z] = v.position;
-                // |x| + |y| + |z| ≤ limit bounds each coordinate: three additions and one
-                // comparison, which a NaN or an overflowing sum fails.
-                within &= x.abs() + y.abs() + z.abs() <= limit;
+                total += x.abs() + y.abs() + z.abs();
                 let clip = self.wvp * local(v);
-                suspect |= Self::z_suspect(clip);
+                let w = if clip.w > 0.0 { clip.w } else { f64::INFINITY };
+                w_min = if w < w_min { w } else { w_min };
                 self.pixel(clip)
             })
             .collect();
-        if within && !suspect {
+        // |z_C| ≤ Σ|m_z|·total + |t_z| for every vertex.
+        let z_row = self.wvp.row(2);
+        let z_bound = (z_row.x.abs() + z_row.y.abs() + z_row.z.abs()) * total + z_row.w.abs();
+        let within = total <= limit;
+        if within && z_bound <= w_min * Z_SAFE {
             return Ok(fast);
         }
         vertices
