@@ -275,59 +275,29 @@ pub struct Stage {
     pub convention: String,
 }
 
-const BEHIND: u8 = 1;
-const HAS_NDC: u8 = 2;
-const HAS_PIXEL: u8 = 4;
-
-/// What [`trace`] keeps of each vertex, in 24 bytes: its pixel in the screen's convention
-/// (`scene.screen.pixel_y`) and its flags. Every other stage is computed on demand, for the
+/// What [`trace`] keeps of each vertex, in 16 bytes: its pixel in the screen's convention
+/// (`scene.screen.pixel_y`), which is what drawing a big model needs. Every other stage and the
+/// flags (inside, outside which planes, behind the camera) are computed on demand, for the
 /// vertices shown, by [`Trace::vertex_at`], from the same matrices and with the same
 /// arithmetic, so the numbers agree to the bit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ProjectedVertex {
-    /// Meaningful only with `HAS_PIXEL`.
+    /// Step V, or NaN where there is none (w ≤ 0, or an NDC or pixel coordinate beyond f64).
     pixel: DVec2,
-    outside: Planes,
-    flags: u8,
 }
 
 impl ProjectedVertex {
-    /// Step V in the screen's convention; `None` without normalized coordinates (w ≤ 0, or
-    /// w so small that x/w overflows) or where the pixel itself would be beyond f64.
+    /// Step V in the screen's convention; `None` without normalized coordinates (w ≤ 0, or w
+    /// so small that x/w, y/w or z/w overflows) or where the pixel itself would be beyond f64.
     #[must_use]
     pub fn pixel(&self) -> Option<DVec2> {
-        (self.flags & HAS_PIXEL != 0).then_some(self.pixel)
+        self.pixel.is_finite().then_some(self.pixel)
     }
 
     /// The closest integer pixel, where the pixel exists and its rounded value fits an `i64`.
     #[must_use]
     pub fn pixel_rounded(&self) -> Option<[i64; 2]> {
         self.pixel().and_then(round_pixel)
-    }
-
-    /// The planes of the view volume it is outside of.
-    #[must_use]
-    pub fn outside(&self) -> Planes {
-        self.outside
-    }
-
-    /// Behind the camera or on its plane: z_V ≥ 0 for a perspective (w_C = −z_V ≤ 0), z_V > 0
-    /// for a parallel projection.
-    #[must_use]
-    pub fn behind_camera(&self) -> bool {
-        self.flags & BEHIND != 0
-    }
-
-    /// Whether Step IV has a finite result (w_C > 0 and x/w, y/w, z/w finite).
-    #[must_use]
-    pub fn has_ndc(&self) -> bool {
-        self.flags & HAS_NDC != 0
-    }
-
-    /// Inside the view volume: normalized coordinates exist and all six plane tests pass.
-    #[must_use]
-    pub fn inside(&self) -> bool {
-        self.has_ndc() && self.outside.is_empty()
     }
 }
 
@@ -421,7 +391,7 @@ pub struct Trace {
     pub gpu: GpuStep,
     /// The per-vertex stages, in order.
     pub stages: Vec<Stage>,
-    /// Every vertex's pixel and flags, in model order; [`Trace::vertex_at`] gives all stages.
+    /// Every vertex's pixel, in model order; [`Trace::vertex_at`] gives all stages and flags.
     pub projected: Vec<ProjectedVertex>,
     /// Edges as indices into the model's vertices.
     pub edges: Vec<[usize; 2]>,
@@ -722,17 +692,16 @@ fn projection_matrix(
     Ok(MatrixInfo::new("clip_from_view", symbol, name, formula, m))
 }
 
-/// Checks the model and returns its edges as indices and the largest |coordinate|.
+/// Checks the model and returns its edges as indices.
 ///
 /// Linear in the model's size: names are looked up in a map, and a field path is formatted
 /// only for the vertex at fault.
-fn validate_model(scene: &Scene) -> Result<(Vec<[usize; 2]>, f64), SceneError> {
+fn validate_model(scene: &Scene) -> Result<Vec<[usize; 2]>, SceneError> {
     let vs = &scene.model.vertices;
     if vs.is_empty() {
         return Err(SceneError::NoVertices);
     }
     let mut index: HashMap<&str, usize> = HashMap::with_capacity(vs.len());
-    let mut max_abs = 0.0_f64;
     for (i, v) in vs.iter().enumerate() {
         if v.name.trim().is_empty() {
             return Err(SceneError::EmptyVertexName { index: i });
@@ -753,7 +722,6 @@ fn validate_model(scene: &Scene) -> Result<(Vec<[usize; 2]>, f64), SceneError> {
                     },
                 ));
             }
-            max_abs = max_abs.max(c.abs());
         }
     }
     let find = |edge: usize, name: &str| {
@@ -765,14 +733,13 @@ fn validate_model(scene: &Scene) -> Result<(Vec<[usize; 2]>, f64), SceneError> {
                 name: name.to_string(),
             })
     };
-    let edges = scene
+    scene
         .model
         .edges
         .iter()
         .enumerate()
         .map(|(i, [a, b])| Ok([find(i, a)?, find(i, b)?]))
-        .collect::<Result<_, SceneError>>()?;
-    Ok((edges, max_abs))
+        .collect()
 }
 
 /// Step IV: the perspective divide (x_C, y_C, z_C) / w_C.
@@ -811,13 +778,19 @@ fn half_screen(width: u32, height: u32) -> (f64, f64) {
     )
 }
 
-#[inline]
-fn step_v(ndc: DVec3, hw: f64, hh: f64, y: PixelY) -> DVec2 {
-    let ys = match y {
-        PixelY::Down => hh * (1.0 - ndc.y),
-        PixelY::Up => hh * (1.0 + ndc.y),
-    };
-    DVec2::new(hw * (1.0 + ndc.x), ys)
+#[inline(always)]
+fn step_v(ndc: DVec3, hw: f64, hh: f64, y_sign: f64) -> DVec2 {
+    // 1 + (−1 · y_n) is 1 − y_n to the bit; a sign instead of a branch keeps the per-vertex
+    // loop straight.
+    DVec2::new(hw * (1.0 + ndc.x), hh * (1.0 + y_sign * ndc.y))
+}
+
+/// −1 for y down (1 − y_n), +1 for y up (1 + y_n).
+fn y_sign(y: PixelY) -> f64 {
+    match y {
+        PixelY::Down => -1.0,
+        PixelY::Up => 1.0,
+    }
 }
 
 /// Step V: normalized x_n, y_n to pixel coordinates on an S_w × S_h screen.
@@ -829,7 +802,7 @@ fn step_v(ndc: DVec3, hw: f64, hh: f64, y: PixelY) -> DVec2 {
 #[must_use]
 pub fn pixel_from_ndc(ndc: DVec3, width: u32, height: u32, y: PixelY) -> DVec2 {
     let (hw, hh) = half_screen(width, height);
-    step_v(ndc, hw, hh, y)
+    step_v(ndc, hw, hh, y_sign(y))
 }
 
 /// The planes of the view volume a clip-space point lies outside of.
@@ -837,7 +810,6 @@ pub fn pixel_from_ndc(ndc: DVec3, width: u32, height: u32, y: PixelY) -> DVec2 {
 /// Each test is written as the negation of "inside", so a NaN coordinate, which passes no
 /// comparison, is outside every plane it takes part in and never inside.
 #[must_use]
-#[inline]
 pub fn outside_planes(clip: DVec4, depth: DepthRange) -> Planes {
     let w = clip.w;
     let near_bound = match depth {
@@ -999,6 +971,17 @@ struct Built {
     gpu: GpuStep,
 }
 
+impl Built {
+    fn projector(&self, scene: &Scene) -> Projector {
+        Projector::new(
+            self.world.matrix,
+            self.view_from_object,
+            self.wvp.matrix,
+            scene,
+        )
+    }
+}
+
 fn build(scene: &Scene, labels: bool) -> Result<Built, Failure> {
     let (orientation, world_factors) = world_matrices(scene, labels)?;
     let world_refs: Vec<&MatrixInfo> = world_factors.iter().collect();
@@ -1082,43 +1065,44 @@ struct Projector {
     world: DMat4,
     view_from_object: DMat4,
     wvp: DMat4,
-    depth: DepthRange,
     perspective: bool,
     hw: f64,
     hh: f64,
-    pixel_y: PixelY,
+    y_sign: f64,
 }
 
-/// No partial sum of M · (x, y, z, 1) can leave f64 when every |coordinate| ≤ `max_abs` and
-/// this holds: each row's Σ|m|·max_abs + |translation| stays below a quarter of f64::MAX, with
-/// room for the rounding of the sum.
-fn bounded(m: &DMat4, max_abs: f64) -> bool {
+/// |z| ≤ w · Z_SAFE guarantees a finite z/w, with a margin of 16 for rounding.
+const Z_SAFE: f64 = f64::MAX / 16.0;
+
+/// The largest |coordinate| for which no partial sum of M · (x, y, z, 1) can leave f64: each
+/// row's Σ|m|·limit + |translation| stays below a quarter of f64::MAX, which leaves room for the
+/// rounding of the sums and of this bound.
+fn coordinate_limit(m: &DMat4) -> f64 {
     let t = m.transpose();
-    [t.x_axis, t.y_axis, t.z_axis, t.w_axis].iter().all(|row| {
-        let b = (row.x.abs() + row.y.abs() + row.z.abs()) * max_abs + row.w.abs();
-        b <= f64::MAX / 4.0
-    })
+    [t.x_axis, t.y_axis, t.z_axis, t.w_axis]
+        .iter()
+        .map(|row| (f64::MAX / 4.0 - row.w.abs()) / (row.x.abs() + row.y.abs() + row.z.abs()))
+        .fold(f64::INFINITY, f64::min)
 }
 
 impl Projector {
-    fn new(built: &Built, scene: &Scene) -> Self {
+    fn new(world: DMat4, view_from_object: DMat4, wvp: DMat4, scene: &Scene) -> Self {
         let (hw, hh) = half_screen(scene.screen.width, scene.screen.height);
         Self {
-            world: built.world.matrix,
-            view_from_object: built.view_from_object,
-            wvp: built.wvp.matrix,
-            depth: scene.camera.depth,
+            world,
+            view_from_object,
+            wvp,
             perspective: matches!(scene.camera.projection, Projection::Perspective { .. }),
             hw,
             hh,
-            pixel_y: scene.screen.pixel_y,
+            y_sign: y_sign(scene.screen.pixel_y),
         }
     }
 
-    /// Behind the camera: for a perspective w_C = −z_V exactly (M_P's last row is (0, 0, −1, 0),
-    /// and M_WVP's last row is then −(M_V · M_W)'s third row to the bit), so w_C ≤ 0 decides
-    /// without computing p_V; a parallel projection has w_C = 1 and needs z_V > 0.
-    #[inline]
+    /// Behind the camera or on its plane, from p_L and p_C. For a perspective w_C = −z_V to the
+    /// bit (M_P's last row is (0, 0, −1, 0), so M_WVP's last row is −(M_V · M_W)'s third row,
+    /// and both dot products round alike), so w_C ≤ 0 is z_V ≥ 0; a parallel projection has
+    /// w_C = 1 and needs z_V > 0.
     fn behind(&self, local: DVec4, clip: DVec4) -> bool {
         if self.perspective {
             clip.w <= 0.0
@@ -1127,70 +1111,85 @@ impl Projector {
         }
     }
 
-    /// Steps IV and V and the flags of a finite clip point.
-    #[inline]
-    fn finish(&self, local: DVec4, clip: DVec4) -> ProjectedVertex {
-        let mut outside = outside_planes(clip, self.depth);
-        let mut flags = 0;
-        if self.behind(local, clip) {
-            flags |= BEHIND;
-            // z_V ≥ 0 > −n is beyond the near plane. The clip-space test says so too, except
-            // where a parallel projection's z_C rounds onto the plane (far = 1e300 with near = 1
-            // gives z_C = −1 for every z_V up to about 1e284).
-            outside = outside.with(Plane::Near);
-        }
-        let mut pixel = DVec2::ZERO;
-        if clip.w > 0.0 {
-            let ndc = clip.truncate() / clip.w;
-            let p = step_v(ndc, self.hw, self.hh, self.pixel_y);
-            // One test for the common case; a sum that is not finite (it can also overflow
-            // when every term is finite) sends the vertex to the exact tests.
-            if (ndc.x + ndc.y + ndc.z + p.x + p.y).is_finite() {
-                flags |= HAS_NDC | HAS_PIXEL;
-                pixel = p;
-            } else if ndc.is_finite() {
-                flags |= HAS_NDC;
-                if p.is_finite() {
-                    flags |= HAS_PIXEL;
-                    pixel = p;
-                }
-            }
-        }
+    /// Steps IV and V of a finite clip point: the per-vertex cost of a big model. The result is
+    /// the pixel [`perspective_divide`] and [`pixel_from_ndc`] give, or NaN where they give none.
+    #[inline(always)]
+    fn pixel(&self, clip: DVec4) -> ProjectedVertex {
+        let w = clip.w;
+        let none = if w > 0.0 { 0.0 } else { f64::NAN };
+        let p = step_v(
+            DVec3::new(clip.x / w, clip.y / w, 0.0),
+            self.hw,
+            self.hh,
+            self.y_sign,
+        );
+        // NaN where there is no pixel; adding +0 changes nothing, as no pixel coordinate is −0
+        // (1 ± n is never −0). x_s and y_s are not finite when x_n or y_n is not, or when the
+        // pixel itself overflows.
         ProjectedVertex {
-            pixel,
-            outside,
-            flags,
+            pixel: DVec2::new(p.x + none, p.y + none),
         }
     }
 
-    /// Projects every vertex. When the bound shows that no stage can overflow, the loop
-    /// computes only p_C = M_WVP · p_L per vertex (plus z_V for a parallel projection);
-    /// otherwise it also computes and checks p_W and p_V.
-    fn project(
-        &self,
-        vertices: &[NamedVertex],
-        max_abs: f64,
-    ) -> Result<Vec<ProjectedVertex>, (usize, Step)> {
+    /// Whether z/w might not be finite. Step V needs x_n and y_n only, but z_n must exist:
+    /// |z| ≤ w · f64::MAX/16 makes |z/w| ≤ f64::MAX/16 with room for rounding, so only a vertex
+    /// all but on the camera's plane needs the divide.
+    fn z_suspect(clip: DVec4) -> bool {
+        (clip.w > 0.0) & (clip.z.abs() > clip.w * Z_SAFE)
+    }
+
+    /// [`Projector::pixel`], with the exact z/w test.
+    fn pixel_exact(&self, clip: DVec4) -> ProjectedVertex {
+        if Self::z_suspect(clip) && !(clip.z / clip.w).is_finite() {
+            ProjectedVertex { pixel: DVec2::NAN }
+        } else {
+            self.pixel(clip)
+        }
+    }
+
+    /// Projects every vertex.
+    ///
+    /// The loop computes x_C, y_C and w_C of M_WVP · p_L and the pixel, in straight-line code,
+    /// and gathers two numbers that settle afterwards whether that was enough: the sum of every
+    /// |coordinate|, which bounds each of them (NaN or ∞ for NaN or ∞ input, or for a sum beyond
+    /// f64), and the smallest w_C > 0. While the sum stays within [`coordinate_limit`] of all
+    /// three matrices, no p_W, p_V or p_C can overflow; and then z_C is bounded too, so z_C/w_C
+    /// is finite for every vertex when that bound over the smallest w_C is. Otherwise the model
+    /// goes through the exact path, which computes and checks p_W, p_V and p_C and z_C/w_C and
+    /// returns the first failure.
+    fn project(&self, vertices: &[NamedVertex]) -> Result<Vec<ProjectedVertex>, (usize, Step)> {
+        let limit = coordinate_limit(&self.world)
+            .min(coordinate_limit(&self.view_from_object))
+            .min(coordinate_limit(&self.wvp));
         let local = |v: &NamedVertex| DVec4::new(v.position[0], v.position[1], v.position[2], 1.0);
-        if bounded(&self.world, max_abs)
-            && bounded(&self.view_from_object, max_abs)
-            && bounded(&self.wvp, max_abs)
-        {
-            return Ok(vertices
-                .iter()
-                .map(|v| {
-                    let l = local(v);
-                    self.finish(l, self.wvp * l)
-                })
-                .collect());
+        let (mut total, mut w_min) = (0.0_f64, f64::INFINITY);
+        let fast: Vec<ProjectedVertex> = vertices
+            .iter()
+            .map(|v| {
+                let [x, y, z] = v.position;
+                total += x.abs() + y.abs() + z.abs();
+                let clip = self.wvp * local(v);
+                let w = if clip.w > 0.0 { clip.w } else { f64::INFINITY };
+                w_min = if w < w_min { w } else { w_min };
+                self.pixel(clip)
+            })
+            .collect();
+        // |z_C| ≤ Σ|m_z|·total + |t_z| for every vertex.
+        let z_row = self.wvp.row(2);
+        let z_bound = (z_row.x.abs() + z_row.y.abs() + z_row.z.abs()) * total + z_row.w.abs();
+        let within = total <= limit;
+        if within && z_bound <= w_min * Z_SAFE {
+            return Ok(fast);
         }
         vertices
             .iter()
             .enumerate()
             .map(|(i, v)| {
                 let l = local(v);
-                self.check(l).map_err(|step| (i, step))?;
-                Ok(self.finish(l, self.wvp * l))
+                if !within {
+                    self.check(l).map_err(|step| (i, step))?;
+                }
+                Ok(self.pixel_exact(self.wvp * l))
             })
             .collect()
     }
@@ -1295,7 +1294,7 @@ fn first_overflow(scene: &Scene, vertex: bool) -> Result<Option<Step>, ()> {
             };
             let p = v.position;
             let local = DVec4::new(p[0], p[1], p[2], 1.0);
-            Ok(Projector::new(&built, scene).check(local).err())
+            Ok(built.projector(scene).check(local).err())
         }
     }
 }
@@ -1398,15 +1397,25 @@ fn overflow_error(scene: &Scene, step: Step, vertex: Option<(&NamedVertex, Strin
 /// plane) and its flags say why. Every number an `Ok` trace holds, or computes on demand in
 /// [`Trace::vertex_at`], is finite; a stage without a finite value is `None` or an `Err`.
 ///
-/// Linear in the model's size; per vertex it stores 24 bytes ([`ProjectedVertex`]).
+/// Linear in the model's size; per vertex it stores 16 bytes ([`ProjectedVertex`]).
 ///
 /// # Errors
 /// A [`SceneError`] naming the field when the scene is degenerate: a bad projection, look-at
 /// with up parallel to the view direction, a zero quaternion, NaN or infinite numbers, a screen
 /// smaller than 2 × 2, unknown edge vertices; [`SceneError::Overflow`] naming the step and the
 /// inputs when a matrix or a vertex's p_W, p_V or p_C is beyond f64 although every input is
-/// finite (ship.position[2] = 1e308 with aspect = 1e-7 overflows M_WVP).
+/// finite (`ship.position[2] = 1e308` with `aspect = 1e-7` overflows M_WVP).
 pub fn trace(scene: &Scene) -> Result<Trace, SceneError> {
+    trace_owned(scene.clone())
+}
+
+/// [`trace`], keeping `scene` in the trace instead of a copy of it: for a big model, whose names
+/// and edges are millions of strings, the copy costs more than the projection.
+///
+/// # Errors
+/// As [`trace`].
+pub fn trace_owned(scene_owned: Scene) -> Result<Trace, SceneError> {
+    let scene = &scene_owned;
     let screen = scene.screen;
     if screen.width < 2 || screen.height < 2 {
         return Err(SceneError::invalid(
@@ -1417,14 +1426,15 @@ pub fn trace(scene: &Scene) -> Result<Trace, SceneError> {
             },
         ));
     }
-    let (edges, max_abs) = validate_model(scene)?;
+    let edges = validate_model(scene)?;
     let built = match build(scene, true) {
         Ok(b) => b,
         Err(Failure::Scene(e)) => return Err(e),
         Err(Failure::Overflow(step)) => return Err(overflow_error(scene, step, None)),
     };
-    let projected = Projector::new(&built, scene)
-        .project(&scene.model.vertices, max_abs)
+    let projected = built
+        .projector(scene)
+        .project(&scene.model.vertices)
         .map_err(|(i, step)| {
             let vertex = scene.model.vertices.get(i);
             overflow_error(
@@ -1433,8 +1443,10 @@ pub fn trace(scene: &Scene) -> Result<Trace, SceneError> {
                 vertex.map(|v| (v, format!("model.vertices[{i}]"))),
             )
         })?;
+    let stages = stages(scene);
+    let depth = scene.camera.depth;
     Ok(Trace {
-        scene: scene.clone(),
+        scene: scene_owned,
         orientation: built.orientation,
         matrices: Matrices {
             world_factors: built.world_factors,
@@ -1446,11 +1458,11 @@ pub fn trace(scene: &Scene) -> Result<Trace, SceneError> {
             clip_from_object: built.wvp,
         },
         gpu: built.gpu,
-        stages: stages(scene),
+        stages,
         projected,
         edges,
         screen,
-        depth: scene.camera.depth,
+        depth,
         view_from_object: built.view_from_object,
     })
 }
@@ -1467,12 +1479,12 @@ fn matrix_json(m: &MatrixInfo) -> Value {
 
 impl Trace {
     /// Every stage of vertex `index`, computed now from the trace's matrices: p_W = M_W · p_L,
-    /// p_V = (M_V · M_W) · p_L, p_C = M_WVP · p_L, then Steps IV and V; the flags are those
-    /// [`trace`] decided, with the same arithmetic. `None` past the end of the model.
+    /// p_V = (M_V · M_W) · p_L, p_C = M_WVP · p_L, then Steps IV and V and the flags, with the
+    /// arithmetic [`trace`] used, so the pixel is the one in `projected`. `None` past the end of
+    /// the model.
     #[must_use]
     pub fn vertex_at(&self, index: usize) -> Option<VertexTrace> {
         let v = self.scene.model.vertices.get(index)?;
-        let pv = self.projected.get(index)?;
         let object = DVec3::from_array(v.position);
         let local = object.extend(1.0);
         let clip = self.matrices.clip_from_object.matrix * local;
@@ -1483,6 +1495,14 @@ impl Trace {
                 .map(|n| pixel_from_ndc(*n, self.screen.width, self.screen.height, y))
                 .filter(|p| p.is_finite())
         };
+        let behind_camera = self.projector().behind(local, clip);
+        let mut outside = outside_planes(clip, self.depth);
+        if behind_camera {
+            // z_V ≥ 0 > −n is beyond the near plane. The clip-space test says so too, except
+            // where a parallel projection's z_C rounds onto the plane (far = 1e300 with
+            // near = 1 gives z_C = −1 for every z_V up to about 1e284).
+            outside = outside.with(Plane::Near);
+        }
         Some(VertexTrace {
             index,
             name: v.name.clone(),
@@ -1493,11 +1513,21 @@ impl Trace {
             clip,
             pixel: pixel(PixelY::Down),
             pixel_y_up: pixel(PixelY::Up),
-            inside: pv.inside(),
-            outside: pv.outside(),
-            behind_camera: pv.behind_camera(),
+            // Inside the six planes with w > 0: then x/w, y/w ∈ [−1, 1] and z/w ∈ [near_z, 1].
+            inside: outside.is_empty() && clip.w > 0.0,
+            outside,
+            behind_camera,
             ndc,
         })
+    }
+
+    fn projector(&self) -> Projector {
+        Projector::new(
+            self.matrices.world_from_object.matrix,
+            self.view_from_object,
+            self.matrices.clip_from_object.matrix,
+            &self.scene,
+        )
     }
 
     /// Every vertex's full trace, in model order, built now (for the few vertices a table
@@ -1542,33 +1572,24 @@ impl Trace {
         &self,
         vertices: &[NamedVertex],
     ) -> Result<Vec<ProjectedVertex>, SceneError> {
-        let mut max_abs = 0.0_f64;
-        for (i, v) in vertices.iter().enumerate() {
-            for (k, c) in v.position.iter().enumerate() {
-                if !c.is_finite() {
-                    return Err(SceneError::invalid(
-                        format!("vertices[{i}].position[{k}]"),
-                        MathError::NonFinite {
-                            what: "coordinate",
-                            value: *c,
-                        },
-                    ));
-                }
-                max_abs = max_abs.max(c.abs());
+        self.projector().project(vertices).map_err(|(i, step)| {
+            // NaN or ∞ in the input shows as an overflow of p_W; name it for what it is.
+            if let Some(e) = vertices.iter().enumerate().find_map(|(i, v)| {
+                let (k, c) = v
+                    .position
+                    .iter()
+                    .enumerate()
+                    .find(|(_, c)| !c.is_finite())?;
+                Some(SceneError::invalid(
+                    format!("vertices[{i}].position[{k}]"),
+                    MathError::NonFinite {
+                        what: "coordinate",
+                        value: *c,
+                    },
+                ))
+            }) {
+                return e;
             }
-        }
-        let (hw, hh) = half_screen(self.screen.width, self.screen.height);
-        let projector = Projector {
-            world: self.matrices.world_from_object.matrix,
-            view_from_object: self.view_from_object,
-            wvp: self.matrices.clip_from_object.matrix,
-            depth: self.depth,
-            perspective: matches!(self.scene.camera.projection, Projection::Perspective { .. }),
-            hw,
-            hh,
-            pixel_y: self.screen.pixel_y,
-        };
-        projector.project(vertices, max_abs).map_err(|(i, step)| {
             overflow_error(
                 &self.scene,
                 step,

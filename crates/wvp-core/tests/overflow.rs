@@ -121,13 +121,23 @@ fn a_vertex_all_but_on_the_camera_plane_has_no_ndc() {
     assert!(v.pixel.is_none() && v.pixel_y_up.is_none());
     assert!(v.pixel_rounded(PixelY::Down).is_none());
     assert!(!v.inside && !v.behind_camera);
-    assert!(!t.projected[0].has_ndc() && t.projected[0].pixel().is_none());
+    assert!(t.projected[0].pixel().is_none());
     let json = t.to_json_value();
     let j = &json["vertices"][0];
     assert!(j["ndc"].is_null() && j["pixel"].is_null() && j["pixel_rounded"].is_null());
     assert!(j["error"].as_str().unwrap().contains("overflows at w = "));
     // The other vertex is unaffected.
     assert!(t.vertex_at(1).unwrap().inside);
+
+    // On the axis x/w = y/w = 0 are finite, but z/w = z_C / 1e-310 is not: no NDC, so no
+    // pixel, although Step V reads only x_n and y_n.
+    let s = identity_scene(&[[0.0, 0.0, -1e-310], [0.0, 0.0, -2.0]]);
+    let t = trace(&s).unwrap();
+    let v = t.vertex_at(0).unwrap();
+    assert!((v.clip.x / v.clip.w).abs() <= 0.0 && !(v.clip.z / v.clip.w).is_finite());
+    assert!(matches!(v.ndc, Err(MathError::NdcOverflow { .. })));
+    assert!(v.pixel.is_none() && t.projected[0].pixel().is_none());
+    assert!(t.projected[1].pixel().is_some());
 }
 
 #[test]
@@ -144,7 +154,7 @@ fn pixels_exist_only_where_finite_and_round_only_where_they_fit() {
     assert!(beyond.ndc.as_ref().unwrap().is_finite());
     assert!(beyond.pixel.is_none());
     assert!(matches!(beyond.error(), Some(MathError::Overflow { .. })));
-    assert!(t.projected[1].has_ndc() && t.projected[1].pixel().is_none());
+    assert!(t.projected[1].pixel().is_none());
     let centre = t.vertex_at(2).unwrap();
     assert_eq!(centre.pixel_rounded(PixelY::Down), Some([480, 270]));
 }
