@@ -1,10 +1,19 @@
 #!/usr/bin/env bash
 # Builds the web page into dist/: dist/index.html, dist/web/, dist/pkg/wvp_web{.js,_bg.wasm}.
 # Needs what `scripts/setup.sh --web` installs; wasm-bindgen runs as a library (crates/xtask).
+# With --single-file it also writes dist/wvp-explorer.html (scripts/single-file.sh).
 set -euo pipefail
 # shellcheck source=lib.sh
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 cd "$REPO_ROOT"
+
+single_file=false
+for arg in "$@"; do
+    case "$arg" in
+        --single-file) single_file=true ;;
+        *) die "unknown argument '$arg' (usage: scripts/build-web.sh [--single-file])" ;;
+    esac
+done
 
 # The bindgen tool (crates/xtask) is a host build in the dev profile, so it locks target/debug
 # while the wasm build locks target/release and target/wasm32-*/release: the two cargo runs go
@@ -22,7 +31,7 @@ wait "$xtask_build" || die "building crates/xtask failed"
 version="$(check_bindgen_version)"
 
 log "Generating the JavaScript bindings (wasm-bindgen $version, as a library)"
-rm -rf "$DIST_DIR/pkg" "$DIST_DIR/web" "$DIST_DIR/index.html"
+rm -rf "$DIST_DIR/pkg" "$DIST_DIR/web" "$DIST_DIR/index.html" "$DIST_DIR/wvp-explorer.html"
 mkdir -p "$DIST_DIR"
 "$CARGO_TARGET_DIR/debug/xtask" bindgen "$CARGO_TARGET_DIR/$WASM_TARGET/release/wvp_web.wasm" \
     "$DIST_DIR/pkg"
@@ -41,3 +50,6 @@ printf '%-22s %12s %12s\n' "" "raw bytes" "gzip bytes" \
     "pkg/wvp_web.js" "$js_raw" "$js_gz" \
     "total" "$((wasm_raw + js_raw))" "$((wasm_gz + js_gz))"
 log "Built $DIST_DIR ($(mb $((wasm_gz + js_gz))) gzip)"
+if [[ "$single_file" == true ]]; then
+    bash "$REPO_ROOT/scripts/single-file.sh"
+fi

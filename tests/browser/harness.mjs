@@ -30,11 +30,15 @@ const MIME_TYPES = {
   '.ico': 'image/x-icon',
 };
 
+/** The policy the page must work under (README, "Embedding"): no inline script or style. */
+export const STRICT_CSP =
+  "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
+
 /**
- * Serves `root` on a free port of 127.0.0.1.
- * @returns {Promise<{ url: string, requests: string[], close: () => Promise<void> }>}
+ * Serves `root` on a free port of 127.0.0.1, with `headers` added to every answer.
+ * @returns {Promise<{ url: string, origin: string, requests: string[], close: () => Promise<void> }>}
  */
-export async function serve(root = DIST_DIR) {
+export async function serve(root = DIST_DIR, { headers = {} } = {}) {
   const requests = [];
   const server = createServer(async (req, res) => {
     requests.push(req.url);
@@ -52,6 +56,7 @@ export async function serve(root = DIST_DIR) {
       res.writeHead(200, {
         'Content-Type': MIME_TYPES[extname(file)] ?? 'application/octet-stream',
         'Cache-Control': 'no-store',
+        ...headers,
       });
       res.end(body);
     } catch {
@@ -65,6 +70,7 @@ export async function serve(root = DIST_DIR) {
   const { port } = server.address();
   return {
     url: `http://127.0.0.1:${port}/`,
+    origin: `http://127.0.0.1:${port}`,
     requests,
     close: () => new Promise((ok) => server.close(() => ok())),
   };

@@ -78,6 +78,9 @@ pub struct Hooks {
     pub scene_changed: Option<TextCallback>,
     /// Called once, after the first frame has been rendered.
     pub first_frame: Option<Box<dyn FnOnce()>>,
+    /// Called at the end of every frame with the number of frames so far: the page shows it as
+    /// `window.wvp.frameCount`, so that a test can wait for the frame that follows its input.
+    pub frame_done: Option<Box<dyn FnMut(u64)>>,
     /// Things the app asks the page to do; without it, those menu items are not shown.
     pub request: Option<Box<dyn FnMut(PageRequest)>>,
     /// Written after every frame, for the page's event handlers.
@@ -415,6 +418,16 @@ impl eframe::App for ExplorerApp {
         if (zoom - self.state.display.scale).abs() > 1e-4 && self.frames > 0 {
             self.state.display.scale = zoom;
         }
+        // The page can take the keyboard back (Tab past the last control, Esc, a click on the
+        // host page): forget the focused control then, so that coming back with Tab or Shift+Tab
+        // starts at the first or the last control rather than where the user left. Web only: a
+        // native window losing focus to another window should keep its place.
+        #[cfg(target_arch = "wasm32")]
+        if !ctx.input(|i| i.focused)
+            && let Some(id) = ctx.memory(|m| m.focused())
+        {
+            ctx.memory_mut(|m| m.surrender_focus(id));
+        }
         if ctx.input(|i| i.key_pressed(egui::Key::Escape)) && ctx.memory(|m| m.focused().is_none())
         {
             self.request(PageRequest::ReleaseFocus);
@@ -466,6 +479,9 @@ impl eframe::App for ExplorerApp {
             *page.borrow_mut() = page::end_frame(&ctx);
         }
         self.frames += 1;
+        if let Some(cb) = self.hooks.frame_done.as_mut() {
+            cb(self.frames);
+        }
         if self.frames == 1
             && let Some(cb) = self.hooks.first_frame.take()
         {
