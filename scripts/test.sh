@@ -108,5 +108,5 @@ step "clippy native" cargo clippy --workspace --all-targets -- -D warnings
 step "clippy wasm" clippy_wasm
 step "dependency direction" dependency_direction
 step "cargo test" native_tests
-step "build web" bash scripts/build-web.sh
+step "build web" bash scripts/build-web.sh --single-file
 step "browser test" browser_test

@@ -1,12 +1,18 @@
 // Loads the built page (dist/) in headless Chromium and checks what the explorer shows and
-// exposes on `window.wvp`. Build first: scripts/build-web.sh. Run: npm test (in this folder).
+// exposes on `window.wvp`. Build first: scripts/build-web.sh --single-file. Run: npm test (in
+// this folder).
 
 import assert from 'node:assert/strict';
-import { copyFile, mkdir } from 'node:fs/promises';
+import { copyFile, mkdir, mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, describe, it } from 'node:test';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 
-import { DIST_DIR, launch, serve, waitForFirstFrame } from './harness.mjs';
+import { DIST_DIR, STRICT_CSP, launch, serve, waitForFirstFrame } from './harness.mjs';
+
+/** Host pages for the embedding tests, served from another port: another origin. */
+const FIXTURES = fileURLToPath(new URL('./fixtures', import.meta.url));
 
 /** Where the README can embed the screenshot from. */
 const DOCS_SCREENSHOT = join(DIST_DIR, '..', 'docs', 'screenshot.png');
@@ -45,6 +51,74 @@ function inkOf(page, png) {
   }, png.toString('base64'));
 }
 
+/** Collects what would make a page look broken to its user: errors, failed requests. */
+function watch(page, problems) {
+  page.on('console', (msg) => {
+    if (msg.type() === 'error') {
+      problems.push(`console.error: ${msg.text()}`);
+    }
+  });
+  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
+  page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()}`));
+  page.on('response', (res) => {
+    if (res.status() >= 400) {
+      problems.push(`HTTP ${res.status()}: ${res.url()}`);
+    }
+  });
+  return page;
+}
+
+/**
+ * Waits until the explorer in `target` (a page or a frame) has painted what its last input asked
+ * for: `window.wvp.frameCount` has not moved for a while. egui paints only on demand, so an idle
+ * explorer stops counting.
+ */
+async function settle(target, quietMs = 300, timeoutMs = 15_000) {
+  const end = Date.now() + timeoutMs;
+  let last = await target.evaluate(() => window.wvp.frameCount);
+  for (;;) {
+    await new Promise((ok) => setTimeout(ok, quietMs));
+    const now = await target.evaluate(() => window.wvp.frameCount);
+    if (now === last || Date.now() > end) {
+      return now;
+    }
+    last = now;
+  }
+}
+
+/**
+ * Clicks at (x, y) of the page as a person does: the pointer rests on the spot first, so egui has
+ * laid out and hovered what is there (a menu that has just opened, say) before the press.
+ */
+async function clickAt(page, [x, y]) {
+  await page.mouse.move(x, y);
+  await settle(page);
+  await page.mouse.click(x, y);
+  await settle(page);
+}
+
+/**
+ * Where the toolbar's controls are at 1280 × 800 and 100 % (measured on a screenshot of the
+ * page; egui draws on a canvas, so there is nothing to select by name). Update them when the
+ * toolbar changes; the tests that use them fail loudly when a click lands elsewhere.
+ */
+const AT_1280 = {
+  file: [626, 14],
+  textView: [778, 14],
+  loadScene: [660, 43],
+  saveScene: [676, 68],
+  exportCsv: [676, 93],
+  savePng: [700, 118],
+};
+
+/** Opens the File menu and clicks `item`, expecting `event` ('download', 'filechooser'). */
+async function fromFileMenu(page, item, event) {
+  await clickAt(page, AT_1280.file);
+  const happened = page.waitForEvent(event, { timeout: 15_000 });
+  await clickAt(page, AT_1280[item]);
+  return happened;
+}
+
 function assertClose(actual, expected, tolerance, what) {
   assert.ok(Array.isArray(actual), `${what} should be an array, got ${JSON.stringify(actual)}`);
   assert.equal(actual.length, expected.length, `${what} length`);
@@ -63,6 +137,7 @@ describe('explorer in headless Chromium', () => {
   let firstFrameMs;
   let trace;
   const problems = [];
+  const requested = [];
 
   // A failure here fails every test below (instead of cancelling them, which the closing
   // "# fail" line would not count).
@@ -104,6 +179,7 @@ describe('explorer in headless Chromium', () => {
         problems.push(`HTTP ${res.status()}: ${res.url()}`);
       }
     });
+    page.on('request', (req) => requested.push(req.url()));
 
     await page.goto(server.url, { waitUntil: 'load' });
     firstFrameMs = await waitForFirstFrame(page);
@@ -179,6 +255,13 @@ describe('explorer in headless Chromium', () => {
   it('logs no errors', () => {
     ready();
     assert.deepEqual(problems, []);
+  });
+
+  it('asks nothing of another origin', () => {
+    ready();
+    const elsewhere = requested.filter((url) => !url.startsWith(server.origin));
+    assert.deepEqual(elsewhere, [], 'requests that left the page\'s origin');
+    assert.ok(requested.some((url) => url.endsWith('/pkg/wvp_web_bg.wasm')), 'the wasm was not requested');
   });
 });
 
@@ -271,7 +354,8 @@ describe('page without what the explorer needs', () => {
       await frame.waitForFunction(() => performance.getEntriesByName('wvp-started').length > 0, null, {
         polling: 100,
       });
-      // Starting must not scroll the host page to the frame (eframe focuses without scrolling).
+      // Starting must not scroll the host page to the frame (nor take its focus: see the
+      // course-page tests below).
       assert.equal(await page.evaluate(() => window.scrollY), 0, 'the host page scrolled');
       // Chromium does not render frames out of view; the reader scrolls down to the explorer.
       await page.locator('iframe').scrollIntoViewIfNeeded();
@@ -281,5 +365,665 @@ describe('page without what the explorer needs', () => {
     } finally {
       await page.close();
     }
+  });
+});
+
+/**
+ * A browser for one group of tests: `setup` runs in `before`, and a failure there fails every
+ * test of the group with its message (instead of cancelling them).
+ */
+function group(options, setup) {
+  const g = { problems: [], browser: null, servers: [], error: null };
+  g.ready = () => {
+    if (g.error) {
+      throw g.error;
+    }
+  };
+  g.page = async () => watch(await g.browser.context.newPage(), g.problems);
+  before(async () => {
+    try {
+      g.browser = await launch(options);
+      await setup?.(g);
+    } catch (err) {
+      g.error = err;
+    }
+  });
+  after(async () => {
+    await g.browser?.close();
+    for (const s of g.servers) {
+      await s.close();
+    }
+  });
+  return g;
+}
+
+/** Waits for `predicate` (a function evaluated in `target`) to hold; interval polling. */
+function until(target, predicate, arg, timeout = 15_000) {
+  return target.waitForFunction(predicate, arg, { polling: 50, timeout });
+}
+
+const STARSHIP_POSITION = [3, -1, -5];
+
+describe('a good guest on a course page', () => {
+  const g = group({ width: 1000, height: 900 }, async (g) => {
+    const app = await serve();
+    const host = await serve(FIXTURES);
+    g.servers.push(app, host);
+    g.host = await g.page();
+    await g.host.goto(`${host.url}host.html?src=${encodeURIComponent(`${app.url}index.html`)}`);
+    g.frame = await (await g.host.waitForSelector('iframe#explorer')).contentFrame();
+    await waitForFirstFrame(g.frame);
+    await settle(g.frame);
+  });
+
+  const hostFocus = () =>
+    g.host.evaluate(() => document.activeElement?.id || document.activeElement?.tagName);
+  const frameFocus = () => g.frame.evaluate(() => document.activeElement?.tagName);
+  const press = async (key) => {
+    await g.host.keyboard.press(key);
+    await settle(g.frame);
+  };
+  const scrollTop = async () => {
+    await g.host.evaluate(() => window.scrollTo(0, 0));
+    await until(g.host, () => window.scrollY === 0);
+  };
+
+  it('keeps the keyboard on the host page while it loads', async () => {
+    g.ready();
+    assert.equal(await hostFocus(), 'BODY', 'the explorer took the focus as it started');
+    assert.notEqual(await frameFocus(), 'CANVAS');
+    await g.host.keyboard.press('PageDown');
+    await until(g.host, () => window.scrollY > 0);
+    await scrollTop();
+  });
+
+  it('lets Tab leave past the last control and Shift+Tab past the first', async () => {
+    g.ready();
+    // Forwards: into the canvas, onto the first control, and back out before the explorer.
+    await g.host.focus('#before');
+    await press('Tab');
+    assert.equal(await hostFocus(), 'explorer', 'Tab from the link before should enter the explorer');
+    assert.equal(await frameFocus(), 'CANVAS');
+    await press('Tab'); // the first control
+    await press('Tab'); // the second: in the middle, Tab stays inside
+    assert.equal(await hostFocus(), 'explorer', 'Tab left from a control in the middle');
+    await press('Shift+Tab'); // the first again
+    await press('Shift+Tab');
+    assert.equal(await hostFocus(), 'before', 'Shift+Tab from the first control should leave');
+
+    // Backwards: into the canvas from after it, onto the last control, and out after it.
+    await g.host.focus('#after');
+    await press('Shift+Tab');
+    assert.equal(await hostFocus(), 'explorer', 'Shift+Tab from the link after should enter');
+    await press('Shift+Tab'); // the last control
+    await press('Tab');
+    assert.equal(await hostFocus(), 'after', 'Tab from the last control should leave');
+    await scrollTop();
+  });
+
+  it('gives the keyboard back on Esc', async () => {
+    g.ready();
+    await g.host.focus('#before');
+    await press('Tab');
+    await press('Tab'); // a control has the focus
+    assert.equal(await hostFocus(), 'explorer');
+    await press('Escape');
+    assert.notEqual(await frameFocus(), 'CANVAS', 'the canvas kept the focus');
+    assert.equal(await hostFocus(), 'BODY', 'the host page did not get the keyboard back');
+    await scrollTop();
+    await g.host.keyboard.press('PageDown');
+    await until(g.host, () => window.scrollY > 0);
+    await scrollTop();
+  });
+
+  it('scrolls the host page with the wheel, except over an area that scrolls itself', async () => {
+    g.ready();
+    await scrollTop();
+    const box = await g.host.locator('iframe#explorer').boundingBox();
+    // The tab bar does not scroll: the course page does.
+    await g.host.mouse.move(box.x + 40, box.y + 12);
+    await settle(g.frame);
+    await g.host.mouse.wheel(0, 200);
+    await until(g.host, () => window.scrollY > 0);
+    await scrollTop();
+
+    // The explorer's own column scrolls: the host page stays.
+    const box2 = await g.host.locator('iframe#explorer').boundingBox();
+    await g.host.mouse.move(box2.x + 150, box2.y + 200);
+    await settle(g.frame);
+    const before = await g.host.locator('iframe#explorer').screenshot();
+    await g.host.mouse.wheel(0, 200);
+    await settle(g.frame);
+    assert.equal(await g.host.evaluate(() => window.scrollY), 0, 'the host page scrolled');
+    const afterShot = await g.host.locator('iframe#explorer').screenshot();
+    assert.ok(!before.equals(afterShot), 'the explorer did not scroll');
+  });
+
+  it('logs no errors', () => {
+    g.ready();
+    assert.deepEqual(g.problems, []);
+  });
+});
+
+describe('a link to any state', () => {
+  const g = group({}, async (g) => {
+    g.app = await serve();
+    g.servers.push(g.app);
+  });
+
+  async function open(address) {
+    const page = await g.page();
+    await page.goto(g.app.url + address);
+    await waitForFirstFrame(page);
+    return page;
+  }
+
+  it('restores the state of a link', async () => {
+    g.ready();
+    const page = await open('#ship.rotation.euler.yaw_deg=90&tab=euler&decimals=3');
+    const scene = await page.evaluate(() => window.wvp.getScene());
+    assert.equal(scene.ship.rotation.euler.yaw_deg, 90);
+    const trace = JSON.parse(await page.evaluate(() => window.wvp.trace()));
+    assert.equal(trace.scene.ship.rotation.euler.yaw_deg, 90, 'the trace is of the linked scene');
+    const a = trace.vertices.find((v) => v.name === 'A');
+    assert.ok(Math.abs(a.pixel[0] - EXPECTED_A.pixel[0]) > 1, 'vertex A did not move');
+    const state = await page.evaluate(() => window.wvp.state());
+    for (const pair of ['ship.rotation.euler.yaw_deg=90', 'tab=euler', 'decimals=3']) {
+      assert.ok(state.split('&').includes(pair), `state() = ${state} lacks ${pair}`);
+    }
+    assert.equal(await page.evaluate(() => window.wvp.notice()), null, 'a valid link has no notice');
+    await page.close();
+  });
+
+  it('reads the embed parameters of the query', async () => {
+    g.ready();
+    const page = await open('?panel=quaternions&ui=compact,readonly&theme=dark&scale=1.5');
+    const state = (await page.evaluate(() => window.wvp.state())).split('&');
+    for (const pair of ['tab=quaternions', 'theme=dark', 'scale=1.5', 'compact=true', 'readonly=true']) {
+      assert.ok(state.includes(pair), `state() = ${state.join('&')} lacks ${pair}`);
+    }
+    await page.close();
+  });
+
+  it('keeps the address up to date as the user edits, and a reload restores it', async () => {
+    g.ready();
+    const page = await open('');
+    const entries = await page.evaluate(() => history.length);
+    const atOnce = await page.evaluate(() => {
+      const scene = window.wvp.getScene();
+      scene.ship.position = [1, 2, 3];
+      window.wvp.setScene(scene);
+      return location.hash;
+    });
+    // Debounced: not at once, but soon.
+    assert.equal(atOnce, '');
+    await until(page, () => location.hash === '#ship.position=1,2,3');
+    await page.reload();
+    await waitForFirstFrame(page);
+    assert.deepEqual(await page.evaluate(() => window.wvp.getScene().ship.position), [1, 2, 3]);
+    assert.equal(await page.evaluate(() => history.length), entries, 'replaceState, not pushState');
+    await page.close();
+  });
+
+  it('follows a fragment the user edits, and going back', async () => {
+    g.ready();
+    const page = await open('#ship.position=1,2,3');
+    await page.evaluate(() => {
+      location.hash = '#ship.position=7,8,9';
+    });
+    await until(page, () => window.wvp.getScene().ship.position.join() === '7,8,9');
+    await page.goBack();
+    await until(page, () => window.wvp.getScene().ship.position.join() === '1,2,3');
+    await page.close();
+  });
+
+  it('opens a malformed or unknown link with the defaults and says what it ignored', async () => {
+    g.ready();
+    const page = await open('#ship.rotation.euler.yaw_deg=abc&bogus=1&%%%&ship.position=1,2');
+    const scene = await page.evaluate(() => window.wvp.getScene());
+    assert.equal(scene.ship.rotation.euler.yaw_deg, 120, 'not the starship yaw');
+    assert.deepEqual(scene.ship.position, STARSHIP_POSITION);
+    const notice = await page.evaluate(() => window.wvp.notice());
+    assert.ok(notice?.problem, `no problem notice: ${JSON.stringify(notice)}`);
+    for (const part of ['yaw_deg=abc', 'bogus', '%%%', 'ship.position=1,2']) {
+      assert.ok(notice.text.includes(part), `the notice does not name ${part}: ${notice.text}`);
+    }
+    // Never a blank canvas.
+    await settle(page);
+    const { share } = await inkOf(page, await page.screenshot());
+    assert.ok(share > MIN_INK_SHARE, `only ${(share * 100).toFixed(2)} % of the pixels are drawn`);
+    // The address keeps what was typed until the user changes something.
+    await page.waitForTimeout(600);
+    assert.match(await page.evaluate(() => location.hash), /bogus=1/);
+    await page.close();
+  });
+
+  it('logs no errors', () => {
+    g.ready();
+    assert.deepEqual(g.problems, []);
+  });
+});
+
+describe('window.wvp', () => {
+  const g = group({}, async (g) => {
+    g.app = await serve();
+    g.servers.push(g.app);
+    g.p = await g.page();
+    await g.p.goto(g.app.url);
+    await waitForFirstFrame(g.p);
+  });
+
+  it('applies a scene from setScene at once, as an object or as JSON text', async () => {
+    g.ready();
+    const result = await g.p.evaluate(() => {
+      const scene = window.wvp.getScene();
+      scene.ship.position = [0, 0, -6];
+      const asObject = window.wvp.setScene(scene);
+      const traced = JSON.parse(window.wvp.trace()).scene.ship.position;
+      scene.ship.position = [1, 0, -6];
+      const asText = window.wvp.setScene(JSON.stringify(scene));
+      return { asObject, traced, asText, now: window.wvp.getScene().ship.position };
+    });
+    assert.deepEqual(result.asObject, { ok: true });
+    assert.deepEqual(result.traced, [0, 0, -6], 'trace() is not of the new scene at once');
+    assert.deepEqual(result.asText, { ok: true });
+    assert.deepEqual(result.now, [1, 0, -6]);
+  });
+
+  it('refuses a scene it cannot trace, naming the field, and keeps the one it has', async () => {
+    g.ready();
+    const result = await g.p.evaluate(() => {
+      const before = window.wvp.getScene();
+      const scene = window.wvp.getScene();
+      scene.camera.projection.perspective.near = 0;
+      const near = window.wvp.setScene(scene);
+      const malformed = window.wvp.setScene('{"ship": 1}');
+      const nothing = window.wvp.setScene(undefined);
+      return { near, malformed, nothing, same: JSON.stringify(window.wvp.getScene()) === JSON.stringify(before) };
+    });
+    assert.equal(result.near.ok, false);
+    assert.equal(result.near.field, 'camera.projection.perspective.near');
+    assert.match(result.near.error, /near must be greater than 0/);
+    assert.equal(result.malformed.ok, false);
+    assert.match(result.malformed.error, /malformed scene file: invalid type/);
+    assert.equal(result.malformed.field, null);
+    assert.equal(result.nothing.ok, false);
+    assert.ok(result.same, 'a refused scene changed the scene');
+  });
+
+  it("calls on('change') with the scene after each change, until unsubscribed", async () => {
+    g.ready();
+    await g.p.evaluate(() => {
+      window.seen = [];
+      window.off = window.wvp.on('change', (scene) => window.seen.push(scene.ship.position));
+      const scene = window.wvp.getScene();
+      scene.ship.position = [2, 2, -6];
+      window.wvp.setScene(scene);
+    });
+    await until(g.p, () => window.seen.length === 1);
+    assert.deepEqual(await g.p.evaluate(() => window.seen), [[2, 2, -6]]);
+    await g.p.evaluate(() => {
+      window.off();
+      const scene = window.wvp.getScene();
+      scene.ship.position = [3, 3, -6];
+      window.wvp.setScene(scene);
+    });
+    await settle(g.p);
+    assert.equal(await g.p.evaluate(() => window.seen.length), 1, 'called after unsubscribing');
+    await assert.rejects(
+      g.p.evaluate(() => window.wvp.on('changed', () => {})),
+      /the only event is 'change'/,
+    );
+  });
+
+  it('gives with state() a link that opens the same state', async () => {
+    g.ready();
+    const state = await g.p.evaluate(() => {
+      const scene = window.wvp.getScene();
+      scene.ship.rotation = { quaternion: { a: 0.5, b: 0.5, c: 0.5, d: 0.5 } };
+      scene.camera.projection.perspective.fov_y_deg = 60;
+      window.wvp.setScene(scene);
+      return window.wvp.state();
+    });
+    assert.match(state, /quaternion/);
+    const copy = await g.page();
+    await copy.goto(`${g.app.url}#${state}`);
+    await waitForFirstFrame(copy);
+    assert.equal(await copy.evaluate(() => window.wvp.state()), state);
+    assert.deepEqual(
+      await copy.evaluate(() => window.wvp.getScene()),
+      await g.p.evaluate(() => window.wvp.getScene()),
+    );
+    assert.equal(await copy.evaluate(() => window.wvp.notice()), null);
+    await copy.close();
+  });
+
+  it('logs no errors', () => {
+    g.ready();
+    // The callback registered above threw nothing; a throwing one is reported as an error.
+    assert.deepEqual(g.problems, []);
+  });
+});
+
+describe('postMessage from a course page on another origin', () => {
+  const g = group({ width: 1000, height: 900 }, async (g) => {
+    const app = await serve();
+    const host = await serve(FIXTURES);
+    g.servers.push(app, host);
+    g.host = await g.page();
+    await g.host.goto(`${host.url}host.html?src=${encodeURIComponent(`${app.url}index.html`)}`);
+    await until(g.host, () => window.messages.some((m) => m.type === 'wvp:ready'));
+  });
+
+  const call = (method, ...args) =>
+    g.host.evaluate(([m, a]) => window.callExplorer(m, ...a), [method, args]);
+
+  it('answers calls with their results', async () => {
+    g.ready();
+    const scene = await call('getScene');
+    assert.deepEqual(scene.ship.position, STARSHIP_POSITION);
+    const trace = await call('trace');
+    assertClose(trace.vertices.find((v) => v.name === 'A').pixel, EXPECTED_A.pixel, 0.01, 'A.pixel');
+    scene.ship.position = [0, 1, -6];
+    assert.deepEqual(await call('setScene', scene), { ok: true });
+    assert.equal(await call('state'), 'ship.position=0,1,-6');
+    scene.camera.projection.perspective.near = 0;
+    const refused = await call('setScene', scene);
+    assert.equal(refused.ok, false);
+    assert.equal(refused.field, 'camera.projection.perspective.near');
+    await assert.rejects(call('reload'), /unknown method/);
+  });
+
+  it('posts change events to a subscriber', async () => {
+    g.ready();
+    assert.equal(await call('subscribe', 'change'), true);
+    const scene = await call('getScene');
+    scene.ship.position = [0, 2, -6];
+    await call('setScene', scene);
+    await until(g.host, () =>
+      window.messages.some((m) => m.type === 'wvp:change' && m.scene.ship.position.join() === '0,2,-6'),
+    );
+    assert.equal(await call('unsubscribe'), true);
+    const count = await g.host.evaluate(() => window.messages.filter((m) => m.type === 'wvp:change').length);
+    scene.ship.position = [0, 3, -6];
+    await call('setScene', scene);
+    await g.host.waitForTimeout(1000);
+    assert.equal(
+      await g.host.evaluate(() => window.messages.filter((m) => m.type === 'wvp:change').length),
+      count,
+      'a change event after unsubscribing',
+    );
+  });
+
+  it('logs no errors', () => {
+    g.ready();
+    assert.deepEqual(g.problems, []);
+  });
+});
+
+describe('files in and out', () => {
+  const g = group({}, async (g) => {
+    g.app = await serve();
+    g.servers.push(g.app);
+    g.dir = await mkdtemp(join(tmpdir(), 'wvp-files-'));
+    g.p = await g.page();
+    await g.p.goto(`${g.app.url}?theme=light`);
+    await waitForFirstFrame(g.p);
+    await settle(g.p);
+  });
+  after(async () => {
+    if (g.dir) {
+      await rm(g.dir, { recursive: true, force: true });
+    }
+  });
+
+  async function download(item) {
+    const d = await fromFileMenu(g.p, item, 'download');
+    const path = join(g.dir, d.suggestedFilename());
+    await d.saveAs(path);
+    return { name: d.suggestedFilename(), bytes: await readFile(path) };
+  }
+
+  it('saves the scene as JSON', async () => {
+    g.ready();
+    const { name, bytes } = await download('saveScene');
+    assert.equal(name, 'scene.json');
+    assert.deepEqual(JSON.parse(bytes.toString('utf8')), await g.p.evaluate(() => window.wvp.getScene()));
+  });
+
+  it('exports the trace as CSV', async () => {
+    g.ready();
+    const { name, bytes } = await download('exportCsv');
+    assert.equal(name, 'trace.csv');
+    const lines = bytes.toString('utf8').trim().split(/\r?\n/);
+    assert.equal(lines[0], 'kind,name,stage_or_row,x,y,z,w');
+    const pixel = lines.find((l) => l.startsWith('vertex,A,pixel,'));
+    assert.ok(pixel, 'no pixel row of A');
+    assertClose(pixel.split(',').slice(3, 5).map(Number), EXPECTED_A.pixel, 0.01, 'A pixel in the CSV');
+  });
+
+  it('saves the camera image as PNG', async () => {
+    g.ready();
+    const { name, bytes } = await download('savePng');
+    assert.equal(name, 'camera-image.png');
+    assert.deepEqual([...bytes.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a], 'PNG signature');
+    assert.equal(bytes.subarray(12, 16).toString('latin1'), 'IHDR');
+    const [width, height] = [bytes.readUInt32BE(16), bytes.readUInt32BE(20)];
+    // The screen plot's part of the page, in its 960 × 540 aspect (give or take its frame).
+    assert.ok(width > 200 && height > 100, `a ${width} × ${height} image`);
+    assert.ok(Math.abs(width / height - 960 / 540) < 0.15, `a ${width} × ${height} image is not 16:9`);
+  });
+
+  it('loads a scene file from the file picker', async () => {
+    g.ready();
+    const scene = await g.p.evaluate(() => window.wvp.getScene());
+    scene.ship.position = [9, 8, -7];
+    const file = join(g.dir, 'picked.json');
+    await writeFile(file, JSON.stringify(scene));
+    const chooser = await fromFileMenu(g.p, 'loadScene', 'filechooser');
+    await chooser.setFiles(file);
+    await until(g.p, () => window.wvp.getScene().ship.position.join() === '9,8,-7');
+    const notice = await g.p.evaluate(() => window.wvp.notice());
+    assert.deepEqual(notice, { text: 'Loaded the scene picked.json', problem: false });
+  });
+
+  /** Drops a file named `name` holding `text` on the canvas. */
+  const drop = (name, text) =>
+    g.p.evaluate(([n, t]) => {
+      const data = new DataTransfer();
+      data.items.add(new File([t], n, { type: 'application/json' }));
+      const canvas = document.getElementById('wvp-canvas');
+      canvas.dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
+    }, [name, text]);
+
+  it('loads a scene file dropped on the page, and names what is wrong with a bad one', async () => {
+    g.ready();
+    const before = await g.p.evaluate(() => window.wvp.getScene());
+    await drop('broken.json', '{"ship": {"position": [1, 1, 1]}}');
+    await until(g.p, () => window.wvp.notice()?.text.startsWith('broken.json'));
+    const notice = await g.p.evaluate(() => window.wvp.notice());
+    assert.ok(notice.problem);
+    assert.match(notice.text, /broken\.json is not a scene file: .*missing field/);
+    assert.deepEqual(await g.p.evaluate(() => window.wvp.getScene()), before, 'a bad file changed the scene');
+
+    const scene = structuredClone(before);
+    scene.ship.position = [5, 5, -5];
+    await drop('dropped.json', JSON.stringify(scene));
+    await until(g.p, () => window.wvp.getScene().ship.position.join() === '5,5,-5');
+    assert.deepEqual(await g.p.evaluate(() => window.wvp.notice()), {
+      text: 'Loaded the scene dropped.json',
+      problem: false,
+    });
+  });
+
+  it('logs no errors', () => {
+    g.ready();
+    assert.deepEqual(g.problems, []);
+  });
+});
+
+describe('text view', () => {
+  const g = group({}, async (g) => {
+    g.app = await serve();
+    g.servers.push(g.app);
+    g.p = await g.page();
+    await g.p.goto(`${g.app.url}?theme=light`);
+    await waitForFirstFrame(g.p);
+    await settle(g.p);
+    await clickAt(g.p, AT_1280.textView);
+    await until(g.p, () => document.getElementById('wvp-text-view')?.hidden === false);
+  });
+
+  it('shows the stage table as an HTML table, with the app\'s rounding', async () => {
+    g.ready();
+    const table = await g.p.evaluate(() => {
+      const t = document.querySelector('#wvp-text-view table.stages');
+      const heads = [...t.querySelectorAll('thead th')].map((th) => th.textContent);
+      const column = heads.indexOf('A');
+      const rowsOf = (stage) => {
+        const body = [...t.tBodies].find((b) => b.querySelector('.stage-name')?.textContent.endsWith(stage));
+        return [...body.rows].map((r) => r.cells[r.cells.length - heads.length + column].textContent);
+      };
+      return { heads, pixel: rowsOf('Pixel coordinates (y down)'), closest: rowsOf('Closest pixel (y down)') };
+    });
+    assert.deepEqual(table.heads, ['Stage', 'Coordinate', 'A', 'B', 'C', 'D']);
+    assert.deepEqual(table.pixel, ['343.16', '274.55']);
+    assert.deepEqual(table.closest, ['343', '275']);
+  });
+
+  it('shows every matrix', async () => {
+    g.ready();
+    const matrices = await g.p.evaluate(() =>
+      [...document.querySelectorAll('#wvp-text-view section.matrix')].map((m) => ({
+        title: m.querySelector('h3').textContent,
+        cells: [...m.querySelectorAll('td')].map((td) => td.textContent),
+      })),
+    );
+    const trace = JSON.parse(await g.p.evaluate(() => window.wvp.trace()));
+    assert.equal(matrices.length, Object.keys(trace.matrices).length);
+    const wvp = matrices.find((m) => m.title.startsWith('M_WVP '));
+    assert.ok(wvp, `no M_WVP among ${matrices.map((m) => m.title)}`);
+    const expected = trace.matrices.clip_from_object.rows.flat().map((x) => {
+      const s = x.toFixed(2);
+      return (/^-0\.00$/.test(s) ? s.slice(1) : s).replace('-', '−');
+    });
+    assert.deepEqual(wvp.cells, expected);
+  });
+
+  it('is text a person can find, select and print', async () => {
+    g.ready();
+    const view = await g.p.evaluate(() => {
+      const v = document.getElementById('wvp-text-view');
+      return {
+        focused: document.activeElement?.id,
+        selectable: getComputedStyle(v).userSelect,
+        appInert: document.getElementById('wvp-app').inert,
+        label: document.getElementById(v.getAttribute('aria-labelledby'))?.textContent,
+      };
+    });
+    assert.equal(view.focused, 'wvp-text-view-title', 'the focus is not on the text view');
+    assert.notEqual(view.selectable, 'none');
+    assert.ok(view.appInert, 'the canvas stays reachable behind the text view');
+    assert.equal(view.label, 'Text view');
+    await g.p.emulateMedia({ media: 'print' });
+    const printed = await g.p.evaluate(() => ({
+      canvas: getComputedStyle(document.getElementById('wvp-app')).display,
+      view: getComputedStyle(document.getElementById('wvp-text-view')).position,
+    }));
+    await g.p.emulateMedia({ media: 'screen' });
+    assert.deepEqual(printed, { canvas: 'none', view: 'static' }, 'the printout is not the tables');
+    await g.p.screenshot({ path: join(DIST_DIR, 'text-view.png'), fullPage: true });
+  });
+
+  it('closes with Esc and gives the focus back to the explorer', async () => {
+    g.ready();
+    await g.p.keyboard.press('Escape');
+    await until(g.p, () => document.getElementById('wvp-text-view').hidden);
+    assert.equal(await g.p.evaluate(() => document.activeElement?.id), 'wvp-canvas');
+    assert.equal(await g.p.evaluate(() => document.getElementById('wvp-app').inert), false);
+  });
+
+  it('logs no errors', () => {
+    g.ready();
+    assert.deepEqual(g.problems, []);
+  });
+});
+
+describe('one file for an LMS, and a strict CSP', () => {
+  const g = group({}, async (g) => {
+    g.app = await serve(DIST_DIR, { headers: { 'Content-Security-Policy': STRICT_CSP } });
+    g.servers.push(g.app);
+    // Screenshots are decoded on a page of its own: the policy forbids the data: image.
+    g.decoder = await g.browser.context.newPage();
+  });
+
+  it('runs from a single file opened from disk, asking for nothing', async () => {
+    g.ready();
+    const page = await g.page();
+    const requested = [];
+    page.on('request', (r) => requested.push(r.url()));
+    const file = pathToFileURL(join(DIST_DIR, 'wvp-explorer.html')).href;
+    await page.goto(`${file}#ship.position=1,2,3`);
+    assert.ok((await waitForFirstFrame(page)) > 0);
+    assert.deepEqual(await page.evaluate(() => window.wvp.getScene().ship.position), [1, 2, 3]);
+    const trace = JSON.parse(await page.evaluate(() => window.wvp.trace()));
+    assert.ok(trace.vertices.length === 4);
+    const fetched = requested.filter(
+      (url) => url !== file && !url.startsWith('blob:') && !url.startsWith('data:'),
+    );
+    assert.deepEqual(fetched, [], 'the single file fetched something');
+    const { share } = await inkOf(page, await page.screenshot());
+    assert.ok(share > MIN_INK_SHARE, 'blank canvas');
+    await page.close();
+  });
+
+  it('runs under the strict policy, with no violation', async () => {
+    g.ready();
+    const page = await g.page();
+    await page.addInitScript(() => {
+      window.violations = [];
+      document.addEventListener('securitypolicyviolation', (e) =>
+        window.violations.push(`${e.violatedDirective}: ${e.blockedURI}`),
+      );
+    });
+    const response = await page.goto(g.app.url);
+    assert.equal(response.headers()['content-security-policy'], STRICT_CSP);
+    assert.ok((await waitForFirstFrame(page)) > 0);
+    await settle(page);
+    assert.deepEqual(await page.evaluate(() => window.violations), []);
+    const trace = JSON.parse(await page.evaluate(() => window.wvp.trace()));
+    assertClose(trace.vertices.find((v) => v.name === 'A').pixel, EXPECTED_A.pixel, 0.01, 'A.pixel');
+    await page.close();
+  });
+
+  it('shows the example course page with its three explorers', async () => {
+    g.ready();
+    const page = await g.page();
+    await page.goto(`${g.app.url}web/course.html`);
+    const frames = page.locator('iframe.embed');
+    assert.equal(await frames.count(), 3);
+    const states = [];
+    for (let i = 0; i < 3; i++) {
+      // Chromium renders no frame out of view: scroll to each, as a reader does.
+      await frames.nth(i).scrollIntoViewIfNeeded();
+      const frame = await (await frames.nth(i).elementHandle()).contentFrame();
+      assert.ok((await waitForFirstFrame(frame)) > 0);
+      await settle(frame);
+      const shot = await frames.nth(i).screenshot();
+      const { share } = await inkOf(g.decoder, shot);
+      assert.ok(share > MIN_INK_SHARE, `explorer ${i + 1} is blank`);
+      states.push((await frame.evaluate(() => window.wvp.state())).split('&'));
+    }
+    assert.deepEqual(states[0], ['']);
+    assert.ok(states[1].includes('tab=quaternions'), states[1].join('&'));
+    for (const pair of ['compact=true', 'readonly=true', 'ship.rotation.euler.yaw_deg=90']) {
+      assert.ok(states[2].includes(pair), `${states[2].join('&')} lacks ${pair}`);
+    }
+    await page.close();
+  });
+
+  it('logs no errors', () => {
+    g.ready();
+    assert.deepEqual(g.problems, []);
   });
 });

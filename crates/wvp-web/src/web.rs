@@ -254,7 +254,12 @@ impl Shared {
     /// Shows `text` as a problem in the app's notice line.
     fn problem(&self, text: String) {
         log::warn!("{text}");
-        self.with_app(|a| a.set_notice(Some(Notice { text, problem: true })));
+        self.with_app(|a| {
+            a.set_notice(Some(Notice {
+                text,
+                problem: true,
+            }))
+        });
     }
 
     fn hooks(self: &Rc<Self>, base_url: String) -> Hooks {
@@ -476,7 +481,13 @@ impl Shared {
             Ok(()) => set(&answer, "ok", &JsValue::TRUE),
             Err((error, field)) => set(&answer, "ok", &JsValue::FALSE)
                 .and_then(|()| set(&answer, "error", &error.into()))
-                .and_then(|()| set(&answer, "field", &field.map_or(JsValue::NULL, JsValue::from))),
+                .and_then(|()| {
+                    set(
+                        &answer,
+                        "field",
+                        &field.map_or(JsValue::NULL, JsValue::from),
+                    )
+                }),
         };
         if let Err(e) = filled {
             log::warn!("setScene: {}", files::describe(&e));

@@ -111,7 +111,9 @@ pub async fn download_png(
     let w = u32::try_from(width).map_err(|_| too_big())?;
     let h = u32::try_from(height).map_err(|_| too_big())?;
     if width.checked_mul(height).and_then(|n| n.checked_mul(4)) != Some(rgba.len()) || w == 0 {
-        return Err(JsValue::from_str("the image's size does not match its pixels"));
+        return Err(JsValue::from_str(
+            "the image's size does not match its pixels",
+        ));
     }
     let doc = document(window)?;
     let canvas: web_sys::HtmlCanvasElement = doc.create_element("canvas")?.dyn_into()?;
@@ -122,11 +124,8 @@ pub async fn download_png(
         .ok_or_else(|| JsValue::from_str("no 2D canvas context"))?
         .dyn_into()?;
     // ImageData views the wasm memory; putImageData copies it before anything can grow it.
-    let image = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
-        wasm_bindgen::Clamped(rgba),
-        w,
-        h,
-    )?;
+    let image =
+        web_sys::ImageData::new_with_u8_clamped_array_and_sh(wasm_bindgen::Clamped(rgba), w, h)?;
     ctx.put_image_data(&image, 0.0, 0.0)?;
     let encoded = js_sys::Promise::new(&mut |resolve, reject| {
         let done = Closure::once_into_js(move |blob: JsValue| {

@@ -58,8 +58,8 @@ impl TextView {
         doc: &web_sys::Document,
         on_close: impl Fn() + 'static,
     ) -> Result<Self, JsValue> {
-        let section: web_sys::HtmlElement = dom::el(doc, "section", Some("text-view"), None)?
-            .dyn_into()?;
+        let section: web_sys::HtmlElement =
+            dom::el(doc, "section", Some("text-view"), None)?.dyn_into()?;
         section.set_id("wvp-text-view");
         section.set_hidden(true);
         section.set_attribute("aria-labelledby", "wvp-text-view-title")?;
@@ -151,7 +151,12 @@ impl TextView {
             return Ok(());
         }
         if trace.get("vertices").is_none() {
-            add(c, "p", Some("text-view-error"), Some("There is no trace yet"))?;
+            add(
+                c,
+                "p",
+                Some("text-view-error"),
+                Some("There is no trace yet"),
+            )?;
             return Ok(());
         }
         let plural = if decimals == 1 { "" } else { "s" };
@@ -171,7 +176,6 @@ impl TextView {
     }
 }
 
-
 impl Drop for TextView {
     fn drop(&mut self) {
         self.section.remove();
@@ -185,7 +189,9 @@ fn str_of<'a>(v: &'a Value, key: &str) -> &'a str {
 /// A number as the app shows it: floats rounded, integers (closest pixels) as they are.
 fn cell_text(v: Option<&Value>, decimals: usize) -> String {
     match v {
-        Some(Value::Number(n)) if n.is_f64() => n.as_f64().map_or("—".into(), |x| num(x, decimals)),
+        Some(Value::Number(n)) if n.is_f64() => {
+            n.as_f64().map_or("—".into(), |x| num(x, decimals))
+        }
         Some(Value::Number(n)) => n.to_string(),
         _ => "—".into(),
     }
@@ -231,7 +237,11 @@ fn stage_table(c: &web_sys::Element, trace: &Value, decimals: usize) -> Result<(
         if n == 0 {
             continue;
         }
-        let class = if key == selected { Some("selected") } else { None };
+        let class = if key == selected {
+            Some("selected")
+        } else {
+            None
+        };
         let body = add(&table, "tbody", class, None)?;
         for (i, comp) in COMPONENTS.iter().take(n).enumerate() {
             let row = add(&body, "tr", None, None)?;
@@ -246,7 +256,12 @@ fn stage_table(c: &web_sys::Element, trace: &Value, decimals: usize) -> Result<(
                     Some(&format!("{} · {}", str_of(st, "step"), str_of(st, "name"))),
                 )?;
                 add(&th, "span", Some("formula"), Some(str_of(st, "formula")))?;
-                add(&th, "span", Some("convention"), Some(str_of(st, "convention")))?;
+                add(
+                    &th,
+                    "span",
+                    Some("convention"),
+                    Some(str_of(st, "convention")),
+                )?;
             }
             add(&row, "th", Some("component"), Some(comp))?.set_attribute("scope", "row")?;
             for v in vertices {
