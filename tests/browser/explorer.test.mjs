@@ -73,8 +73,15 @@ function watch(page, problems) {
  * for: `window.wvp.frameCount` has not moved for a while. egui paints only on demand, so an idle
  * explorer stops counting.
  */
-async function settle(target, quietMs = 300, timeoutMs = 15_000) {
+async function settle(target, { since, quietMs = 300, timeoutMs = 15_000 } = {}) {
   const end = Date.now() + timeoutMs;
+  if (since !== undefined) {
+    // First the frame that answers the action (an idle explorer may take a while to paint it on
+    // a loaded machine); an action that needs none (a move onto the same spot) waits 3 s.
+    await target
+      .waitForFunction((n) => window.wvp.frameCount > n, since, { polling: 20, timeout: 3000 })
+      .catch(() => {});
+  }
   let last = await target.evaluate(() => window.wvp.frameCount);
   for (;;) {
     await new Promise((ok) => setTimeout(ok, quietMs));
@@ -86,15 +93,20 @@ async function settle(target, quietMs = 300, timeoutMs = 15_000) {
   }
 }
 
+/** Runs `action` (an input) and waits until the explorer in `target` has painted its answer. */
+async function act(target, action) {
+  const since = await target.evaluate(() => window.wvp.frameCount);
+  await action();
+  await settle(target, { since });
+}
+
 /**
  * Clicks at (x, y) of the page as a person does: the pointer rests on the spot first, so egui has
  * laid out and hovered what is there (a menu that has just opened, say) before the press.
  */
 async function clickAt(page, [x, y]) {
-  await page.mouse.move(x, y);
-  await settle(page);
-  await page.mouse.click(x, y);
-  await settle(page);
+  await act(page, () => page.mouse.move(x, y));
+  await act(page, () => page.mouse.click(x, y));
 }
 
 /**
@@ -419,13 +431,24 @@ describe('a good guest on a course page', () => {
   const hostFocus = () =>
     g.host.evaluate(() => document.activeElement?.id || document.activeElement?.tagName);
   const frameFocus = () => g.frame.evaluate(() => document.activeElement?.tagName);
-  const press = async (key) => {
-    await g.host.keyboard.press(key);
-    await settle(g.frame);
-  };
+  const press = (key) => act(g.frame, () => g.host.keyboard.press(key));
   const scrollTop = async () => {
     await g.host.evaluate(() => window.scrollTo(0, 0));
     await until(g.host, () => window.scrollY === 0);
+  };
+  // Keyboard and wheel scrolling are animated: wait until the host page has come to rest below
+  // its top, so that a later scrollTo is not undone by the end of the animation.
+  const scrolledDown = async () => {
+    await until(g.host, () => window.scrollY > 0);
+    let last = -1;
+    for (;;) {
+      const y = await g.host.evaluate(() => window.scrollY);
+      if (y === last) {
+        return;
+      }
+      last = y;
+      await g.host.waitForTimeout(200);
+    }
   };
 
   it('keeps the keyboard on the host page while it loads', async () => {
@@ -433,7 +456,7 @@ describe('a good guest on a course page', () => {
     assert.equal(await hostFocus(), 'BODY', 'the explorer took the focus as it started');
     assert.notEqual(await frameFocus(), 'CANVAS');
     await g.host.keyboard.press('PageDown');
-    await until(g.host, () => window.scrollY > 0);
+    await scrolledDown();
     await scrollTop();
   });
 
@@ -472,7 +495,7 @@ describe('a good guest on a course page', () => {
     assert.equal(await hostFocus(), 'BODY', 'the host page did not get the keyboard back');
     await scrollTop();
     await g.host.keyboard.press('PageDown');
-    await until(g.host, () => window.scrollY > 0);
+    await scrolledDown();
     await scrollTop();
   });
 
@@ -481,19 +504,16 @@ describe('a good guest on a course page', () => {
     await scrollTop();
     const box = await g.host.locator('iframe#explorer').boundingBox();
     // The tab bar does not scroll: the course page does.
-    await g.host.mouse.move(box.x + 40, box.y + 12);
-    await settle(g.frame);
+    await act(g.frame, () => g.host.mouse.move(box.x + 40, box.y + 12));
     await g.host.mouse.wheel(0, 200);
-    await until(g.host, () => window.scrollY > 0);
+    await scrolledDown();
     await scrollTop();
 
     // The explorer's own column scrolls: the host page stays.
     const box2 = await g.host.locator('iframe#explorer').boundingBox();
-    await g.host.mouse.move(box2.x + 150, box2.y + 200);
-    await settle(g.frame);
+    await act(g.frame, () => g.host.mouse.move(box2.x + 150, box2.y + 200));
     const before = await g.host.locator('iframe#explorer').screenshot();
-    await g.host.mouse.wheel(0, 200);
-    await settle(g.frame);
+    await act(g.frame, () => g.host.mouse.wheel(0, 200));
     assert.equal(await g.host.evaluate(() => window.scrollY), 0, 'the host page scrolled');
     const afterShot = await g.host.locator('iframe#explorer').screenshot();
     assert.ok(!before.equals(afterShot), 'the explorer did not scroll');
@@ -662,13 +682,14 @@ describe('window.wvp', () => {
     });
     await until(g.p, () => window.seen.length === 1);
     assert.deepEqual(await g.p.evaluate(() => window.seen), [[2, 2, -6]]);
-    await g.p.evaluate(() => {
-      window.off();
-      const scene = window.wvp.getScene();
-      scene.ship.position = [3, 3, -6];
-      window.wvp.setScene(scene);
-    });
-    await settle(g.p);
+    await act(g.p, () =>
+      g.p.evaluate(() => {
+        window.off();
+        const scene = window.wvp.getScene();
+        scene.ship.position = [3, 3, -6];
+        window.wvp.setScene(scene);
+      }),
+    );
     assert.equal(await g.p.evaluate(() => window.seen.length), 1, 'called after unsubscribing');
     await assert.rejects(
       g.p.evaluate(() => window.wvp.on('changed', () => {})),
@@ -880,13 +901,14 @@ describe('text view', () => {
       const t = document.querySelector('#wvp-text-view table.stages');
       const heads = [...t.querySelectorAll('thead th')].map((th) => th.textContent);
       const column = heads.indexOf('A');
+      // A stage is a row group: its heading row, then one row per coordinate.
       const rowsOf = (stage) => {
         const body = [...t.tBodies].find((b) => b.querySelector('.stage-name')?.textContent.endsWith(stage));
-        return [...body.rows].map((r) => r.cells[r.cells.length - heads.length + column].textContent);
+        return [...body.rows].filter((r) => !r.querySelector('th.stage')).map((r) => r.cells[column].textContent);
       };
       return { heads, pixel: rowsOf('Pixel coordinates (y down)'), closest: rowsOf('Closest pixel (y down)') };
     });
-    assert.deepEqual(table.heads, ['Stage', 'Coordinate', 'A', 'B', 'C', 'D']);
+    assert.deepEqual(table.heads, ['Coordinate', 'A', 'B', 'C', 'D']);
     assert.deepEqual(table.pixel, ['343.16', '274.55']);
     assert.deepEqual(table.closest, ['343', '275']);
   });

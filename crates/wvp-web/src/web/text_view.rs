@@ -220,12 +220,33 @@ fn stage_table(c: &web_sys::Element, trace: &Value, decimals: usize) -> Result<(
     )?;
     let head = add(&table, "thead", None, None)?;
     let row = add(&head, "tr", None, None)?;
-    for label in ["Stage", "Coordinate"] {
-        add(&row, "th", None, Some(label))?.set_attribute("scope", "col")?;
-    }
+    add(&row, "th", None, Some("Coordinate"))?.set_attribute("scope", "col")?;
     for v in vertices {
         add(&row, "th", None, Some(str_of(v, "name")))?.set_attribute("scope", "col")?;
     }
+    // Each stage is a group of rows under a heading row of its own (the table pattern for row
+    // groups): the numbers keep the whole width, down to a phone's.
+    let columns = (vertices.len() + 1).to_string();
+    let group = |class: Option<&str>, name: &str, notes: &[&str]| {
+        let body = add(&table, "tbody", class, None)?;
+        let row = add(&body, "tr", Some("stage-row"), None)?;
+        let th = add(&row, "th", Some("stage"), None)?;
+        th.set_attribute("scope", "rowgroup")?;
+        th.set_attribute("colspan", &columns)?;
+        add(&th, "span", Some("stage-name"), Some(name))?;
+        for (note, class) in notes.iter().zip(["formula", "convention"]) {
+            add(&th, "span", Some(class), Some(note))?;
+        }
+        Ok::<_, JsValue>(body)
+    };
+    let values = |body: &web_sys::Element, comp: &str, cells: Vec<String>| {
+        let row = add(body, "tr", None, None)?;
+        add(&row, "th", Some("component"), Some(comp))?.set_attribute("scope", "row")?;
+        for text in cells {
+            add(&row, "td", None, Some(&text))?;
+        }
+        Ok::<_, JsValue>(())
+    };
 
     for st in stages {
         let key = str_of(st, "key");
@@ -237,72 +258,41 @@ fn stage_table(c: &web_sys::Element, trace: &Value, decimals: usize) -> Result<(
         if n == 0 {
             continue;
         }
-        let class = if key == selected {
-            Some("selected")
-        } else {
-            None
-        };
-        let body = add(&table, "tbody", class, None)?;
+        let class = (key == selected).then_some("selected");
+        let name = format!("{} · {}", str_of(st, "step"), str_of(st, "name"));
+        let body = group(
+            class,
+            &name,
+            &[str_of(st, "formula"), str_of(st, "convention")],
+        )?;
         for (i, comp) in COMPONENTS.iter().take(n).enumerate() {
-            let row = add(&body, "tr", None, None)?;
-            if i == 0 {
-                let th = add(&row, "th", Some("stage"), None)?;
-                th.set_attribute("scope", "rowgroup")?;
-                th.set_attribute("rowspan", &n.to_string())?;
-                add(
-                    &th,
-                    "span",
-                    Some("stage-name"),
-                    Some(&format!("{} · {}", str_of(st, "step"), str_of(st, "name"))),
-                )?;
-                add(&th, "span", Some("formula"), Some(str_of(st, "formula")))?;
-                add(
-                    &th,
-                    "span",
-                    Some("convention"),
-                    Some(str_of(st, "convention")),
-                )?;
-            }
-            add(&row, "th", Some("component"), Some(comp))?.set_attribute("scope", "row")?;
-            for v in vertices {
-                let x = v.get(key).and_then(|s| s.get(i));
-                add(&row, "td", None, Some(&cell_text(x, decimals)))?;
-            }
+            let cells = vertices
+                .iter()
+                .map(|v| cell_text(v.get(key).and_then(|s| s.get(i)), decimals))
+                .collect();
+            values(&body, comp, cells)?;
         }
     }
 
     // The slide's last table: the closest integer pixel, in the scene's convention.
-    let rounded = if pixel_y_up {
-        "pixel_y_up_rounded"
+    let (rounded, convention) = if pixel_y_up {
+        ("pixel_y_up_rounded", "y up")
     } else {
-        "pixel_rounded"
+        ("pixel_rounded", "y down")
     };
-    let body = add(&table, "tbody", Some("selected"), None)?;
+    let name = format!("Step V · Closest pixel ({convention})");
+    let body = group(Some("selected"), &name, &[])?;
     for (i, comp) in ["x", "y"].iter().enumerate() {
-        let row = add(&body, "tr", None, None)?;
-        if i == 0 {
-            let th = add(&row, "th", Some("stage"), None)?;
-            th.set_attribute("scope", "rowgroup")?;
-            th.set_attribute("rowspan", "2")?;
-            let convention = if pixel_y_up { "y up" } else { "y down" };
-            add(
-                &th,
-                "span",
-                Some("stage-name"),
-                Some(&format!("Step V · Closest pixel ({convention})")),
-            )?;
-        }
-        add(&row, "th", Some("component"), Some(comp))?.set_attribute("scope", "row")?;
-        for v in vertices {
-            let x = v.get(rounded).and_then(|s| s.get(i));
-            add(&row, "td", None, Some(&cell_text(x, decimals)))?;
-        }
+        let cells = vertices
+            .iter()
+            .map(|v| cell_text(v.get(rounded).and_then(|s| s.get(i)), decimals))
+            .collect();
+        values(&body, comp, cells)?;
     }
 
     let body = add(&table, "tbody", None, None)?;
     let row = add(&body, "tr", None, None)?;
-    add(&row, "th", Some("stage"), Some("Flags"))?.set_attribute("scope", "row")?;
-    add(&row, "th", None, None)?;
+    add(&row, "th", Some("component"), Some("Flags"))?.set_attribute("scope", "row")?;
     for v in vertices {
         add(&row, "td", Some("flags"), Some(&flags(v)))?;
     }
