@@ -421,6 +421,7 @@ describe('a good guest on a course page', () => {
     const app = await serve();
     const host = await serve(FIXTURES);
     g.servers.push(app, host);
+    g.app = app;
     g.host = await g.page();
     await g.host.goto(`${host.url}host.html?src=${encodeURIComponent(`${app.url}index.html`)}`);
     g.frame = await (await g.host.waitForSelector('iframe#explorer')).contentFrame();
@@ -454,10 +455,24 @@ describe('a good guest on a course page', () => {
   it('keeps the keyboard on the host page while it loads', async () => {
     g.ready();
     assert.equal(await hostFocus(), 'BODY', 'the explorer took the focus as it started');
-    assert.notEqual(await frameFocus(), 'CANVAS');
+    assert.equal(await frameFocus(), 'BODY');
     await g.host.keyboard.press('PageDown');
     await scrolledDown();
     await scrollTop();
+
+    // A host on the explorer's own origin (the example course page): there the browser lets a
+    // frame take the focus without a click, so only the explorer's restraint keeps it.
+    const course = await g.page();
+    await course.goto(`${g.app.url}web/course.html`);
+    const frame = await (await course.waitForSelector('iframe.embed')).contentFrame();
+    await waitForFirstFrame(frame);
+    await settle(frame);
+    assert.equal(
+      await course.evaluate(() => document.activeElement?.tagName),
+      'BODY',
+      'an explorer on the course page took the focus as it started',
+    );
+    await course.close();
   });
 
   it('lets Tab leave past the last control and Shift+Tab past the first', async () => {
@@ -731,6 +746,7 @@ describe('postMessage from a course page on another origin', () => {
     const app = await serve();
     const host = await serve(FIXTURES);
     g.servers.push(app, host);
+    g.app = app;
     g.host = await g.page();
     await g.host.goto(`${host.url}host.html?src=${encodeURIComponent(`${app.url}index.html`)}`);
     await until(g.host, () => window.messages.some((m) => m.type === 'wvp:ready'));
