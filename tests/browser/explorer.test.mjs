@@ -116,6 +116,7 @@ async function clickAt(page, [x, y]) {
  */
 const AT_1280 = {
   file: [626, 14],
+  copyLink: [693, 14],
   textView: [778, 14],
   loadScene: [660, 43],
   saveScene: [676, 68],
@@ -597,6 +598,20 @@ describe('a link to any state', () => {
     await waitForFirstFrame(page);
     assert.deepEqual(await page.evaluate(() => window.wvp.getScene().ship.position), [1, 2, 3]);
     assert.equal(await page.evaluate(() => history.length), entries, 'replaceState, not pushState');
+    await page.close();
+  });
+
+  it('copies a link to the current view', async () => {
+    g.ready();
+    await g.browser.context.grantPermissions(['clipboard-read', 'clipboard-write'], {
+      origin: g.app.origin,
+    });
+    const page = await open('?theme=light#ship.position=1,2,3');
+    await settle(page);
+    await clickAt(page, AT_1280.copyLink);
+    const copied = await page.evaluate(() => navigator.clipboard.readText());
+    const state = await page.evaluate(() => window.wvp.state());
+    assert.equal(copied, `${g.app.url}?theme=light#${state}`);
     await page.close();
   });
 
