@@ -4,7 +4,12 @@
 # figures; a figure over budget is reported, not failed.
 #
 #   scripts/measure.sh          sizes, first frame, test command twice on the current cache
-#   scripts/measure.sh --cold   also a cold test run: empty fresh CARGO_TARGET_DIR in /tmp (long)
+#   scripts/measure.sh --cold   instead the README's two commands from empty target directories
+#                               (a fresh CARGO_TARGET_DIR in /tmp each, deleted afterwards): time
+#                               to a served page, the whole test command, then a warm re-run (long)
+#
+# Every timing is printed with the load average before and after it: on a shared machine other
+# builds inflate wall times, so compare figures taken at a similar load.
 set -euo pipefail
 # shellcheck source=lib.sh
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
@@ -18,6 +23,8 @@ case "${1:-}" in
 esac
 
 SIZE_BUDGET=2600000 # bytes, gzip, wasm + JS
+COLD_SERVE_BUDGET_S=210
+COLD_TEST_BUDGET_S=600
 FIRST_FRAME_BUDGET_MS=1000
 LOADS=5
 
@@ -34,26 +41,79 @@ time_test_command() {
     printf '%s\n' "$((SECONDS - start))"
 }
 
+# The 1-minute load average, e.g. "1.52".
+load1() { cut -d' ' -f1 /proc/loadavg; }
+
+# "S s (within|OVER the B s budget)"
+against() {
+    local verdict
+    verdict=$( (($1 <= $2)) && echo "within" || echo "OVER")
+    printf '%s s (%s the %s s budget)' "$1" "$verdict" "$2"
+}
+
+# A free TCP port on 127.0.0.1.
+free_port() {
+    python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'
+}
+
+# Runs scripts/serve.sh on an empty target directory; prints the seconds from its start until the
+# server answers HTTP for index.html, then stops the server.
+time_cold_serve() {
+    local log_file="$1" target port url pid start
+    target="$(mktemp -d /tmp/wvp-cold-serve.XXXXXX)"
+    port="$(free_port)"
+    url="http://127.0.0.1:$port/index.html"
+    start=$SECONDS
+    CARGO_TARGET_DIR="$target" PORT="$port" bash scripts/serve.sh >"$log_file" 2>&1 </dev/null &
+    pid=$!
+    until python3 -c 'import sys, urllib.request; urllib.request.urlopen(sys.argv[1], timeout=5)' \
+        "$url" 2>/dev/null; do
+        if ! kill -0 "$pid" 2>/dev/null; then
+            tail -n 40 "$log_file" >&2
+            rm -rf "$target"
+            die "scripts/serve.sh stopped before serving; full log in $log_file"
+        fi
+        sleep 1
+    done
+    printf '%s\n' "$((SECONDS - start))"
+    # serve.sh has exec'd into the server, so this is the server.
+    kill "$pid" 2>/dev/null || true
+    wait "$pid" 2>/dev/null || true
+    rm -rf "$target"
+}
+
 logs="$(mktemp -d /tmp/wvp-measure.XXXXXX)"
 
 # --- Test command --------------------------------------------------------------------------------
 
 if $cold; then
+    log "Serve command, cold (empty CARGO_TARGET_DIR in /tmp; load $(load1))"
+    load_before="$(load1)"
+    serve_s="$(time_cold_serve "$logs/serve-cold.log")"
+    record "serve command, cold, to a served page" \
+        "$(against "$serve_s" "$COLD_SERVE_BUDGET_S"); load $load_before -> $(load1)"
+
     cold_target="$(mktemp -d /tmp/wvp-cold-target.XXXXXX)"
-    log "Test command, cold (CARGO_TARGET_DIR=$cold_target; takes long)"
+    log "Test command, cold (CARGO_TARGET_DIR=$cold_target; takes long; load $(load1))"
+    load_before="$(load1)"
     cold_s="$(CARGO_TARGET_DIR="$cold_target" time_test_command "$logs/test-cold.log")"
+    record "test command, cold" \
+        "$(against "$cold_s" "$COLD_TEST_BUDGET_S"); load $load_before -> $(load1)"
     log "Test command, warm (re-run on the same target dir)"
+    load_before="$(load1)"
     warm_s="$(CARGO_TARGET_DIR="$cold_target" time_test_command "$logs/test-warm.log")"
     rm -rf "$cold_target"
-    record "test command, cold" "${cold_s} s"
-    record "test command, warm (re-run)" "${warm_s} s"
+    record "test command, warm (re-run)" "${warm_s} s; load $load_before -> $(load1)"
 else
     log "Test command, on the cache as it is (CARGO_TARGET_DIR=$CARGO_TARGET_DIR)"
+    load_before="$(load1)"
     first_s="$(time_test_command "$logs/test-first.log")"
+    record "test command, first run" \
+        "${first_s} s (cache as found; --cold for an empty one); load $load_before -> $(load1)"
     log "Test command, warm (re-run)"
+    load_before="$(load1)"
     warm_s="$(time_test_command "$logs/test-warm.log")"
-    record "test command, first run" "${first_s} s (cache as found; --cold for an empty one)"
-    record "test command, warm (re-run)" "${warm_s} s"
+    record "test command, warm (re-run)" "${warm_s} s; load $load_before -> $(load1)"
 fi
 # Each step's time, from the summary that test.sh prints at the end.
 steps_of() { sed -n '/^step  *seconds$/,/^total/p' "$1"; }

@@ -12,6 +12,13 @@ cd "$REPO_ROOT"
 # The crates that build for the browser; wvp-app without its native window.
 WASM_CRATES=(-p wvp-core -p wvp-render -p wvp-app -p wvp-web)
 
+# The xtask apart, as in native_tests: the same package selections give the same features, so
+# the host crates (proc macros, build scripts) that clippy builds serve the tests too.
+clippy_native() {
+    cargo clippy --workspace --exclude xtask --all-targets -- -D warnings
+    cargo clippy -p xtask --all-targets -- -D warnings
+}
+
 clippy_wasm() {
     cargo clippy --target "$WASM_TARGET" "${WASM_CRATES[@]}" --no-default-features -- -D warnings
 }
@@ -59,7 +66,10 @@ native_tests() {
     [[ -f "$icd" ]] || die "no lavapipe Vulkan driver (lvp_icd.*.json): run scripts/setup.sh"
     export WGPU_BACKEND=vulkan VK_DRIVER_FILES="$icd" VK_ICD_FILENAMES="$icd"
     printf 'wgpu backend %s, Vulkan driver %s\n' "$WGPU_BACKEND" "$icd"
-    cargo test --workspace
+    cargo test --workspace --exclude xtask
+    # Alone, so that its dependencies get the features `cargo build -p xtask` gives them and
+    # scripts/build-web.sh reuses them (with the workspace, log, syn, bitflags, ... get more).
+    cargo test -p xtask
 }
 
 browser_test() {
@@ -104,7 +114,7 @@ step() {
 
 step "setup" bash scripts/setup.sh
 step "fmt" cargo fmt --all -- --check
-step "clippy native" cargo clippy --workspace --all-targets -- -D warnings
+step "clippy native" clippy_native
 step "clippy wasm" clippy_wasm
 step "dependency direction" dependency_direction
 step "cargo test" native_tests

@@ -41,7 +41,15 @@ fn main() -> ExitCode {
 /// wasm-bindgen schema (the message names both versions).
 fn bindgen(input: PathBuf, out_dir: PathBuf) -> Result<(), String> {
     let mut bindgen = wasm_bindgen_cli_support::Bindgen::new();
-    bindgen.input_path(input).typescript(false);
+    // The CLI's defaults where the library's differ: without the default module path the page's
+    // `init()` has no URL to fetch the .wasm from; the CLI also ignores WASM_BINDGEN_EXTERNREF
+    // (reference types are detected from the module's target features either way).
+    #[allow(deprecated)]
+    bindgen
+        .input_path(input)
+        .typescript(false)
+        .omit_default_module_path(false)
+        .reference_types(false);
     bindgen
         .web(true)
         .and_then(|b| b.generate(out_dir))
