@@ -8,10 +8,11 @@ cd "$REPO_ROOT"
 
 # The bindgen tool (crates/xtask) is a host build in the dev profile, so it locks target/debug
 # while the wasm build locks target/release and target/wasm32-*/release: the two cargo runs go
-# side by side, and the xtask fills the core that the wasm build's single-threaded LTO leaves idle.
-# In scripts/test.sh, `cargo test` has built the xtask's dependencies already.
+# side by side. Niced, the xtask takes mostly the CPU that the wasm build leaves idle (its
+# single-threaded LTO at the end), so it does not delay the page. In scripts/test.sh,
+# `cargo test -p xtask` has built its dependencies already.
 log "Building the bindgen tool (crates/xtask, host) beside the wasm build"
-cargo build -p xtask &
+nice -n 10 cargo build -p xtask &
 xtask_build=$!
 log "Building wvp-web (release, $WASM_TARGET)"
 if ! cargo build --release -p wvp-web --target "$WASM_TARGET"; then
