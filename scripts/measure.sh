@@ -8,8 +8,9 @@
 #                               (a fresh CARGO_TARGET_DIR in /tmp each, deleted afterwards): time
 #                               to a served page, the whole test command, then a warm re-run (long)
 #
-# Every timing is printed with the load average before and after it: on a shared machine other
-# builds inflate wall times, so compare figures taken at a similar load.
+# Every timing is printed with the mean and peak 1-minute load average during it: on a shared
+# machine other builds inflate wall times, so compare figures taken at a similar load. A build of
+# ours alone keeps the load at about 2 on 2 cores.
 set -euo pipefail
 # shellcheck source=lib.sh
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
@@ -41,8 +42,23 @@ time_test_command() {
     printf '%s\n' "$((SECONDS - start))"
 }
 
-# The 1-minute load average, e.g. "1.52".
-load1() { cut -d' ' -f1 /proc/loadavg; }
+# The 1-minute load average, sampled every 10 s from load_watch_start until load_watch_stop,
+# which prints "load mean M, peak P".
+load_watch_start() {
+    : >"$logs/load.txt"
+    (while true; do
+        cut -d' ' -f1 /proc/loadavg >>"$logs/load.txt"
+        sleep 10
+    done) &
+    load_watch=$!
+}
+load_watch_stop() {
+    kill "$load_watch" 2>/dev/null || true
+    wait "$load_watch" 2>/dev/null || true
+    cut -d' ' -f1 /proc/loadavg >>"$logs/load.txt"
+    awk '{ s += $1; if ($1 > m) m = $1 } END { printf "load mean %.1f, peak %.1f", s / NR, m }' \
+        "$logs/load.txt"
+}
 
 # "S s (within|OVER the B s budget)"
 against() {
@@ -87,33 +103,32 @@ logs="$(mktemp -d /tmp/wvp-measure.XXXXXX)"
 # --- Test command --------------------------------------------------------------------------------
 
 if $cold; then
-    log "Serve command, cold (empty CARGO_TARGET_DIR in /tmp; load $(load1))"
-    load_before="$(load1)"
+    log "Serve command, cold (empty CARGO_TARGET_DIR in /tmp)"
+    load_watch_start
     serve_s="$(time_cold_serve "$logs/serve-cold.log")"
     record "serve command, cold, to a served page" \
-        "$(against "$serve_s" "$COLD_SERVE_BUDGET_S"); load $load_before -> $(load1)"
+        "$(against "$serve_s" "$COLD_SERVE_BUDGET_S"); $(load_watch_stop)"
 
     cold_target="$(mktemp -d /tmp/wvp-cold-target.XXXXXX)"
-    log "Test command, cold (CARGO_TARGET_DIR=$cold_target; takes long; load $(load1))"
-    load_before="$(load1)"
+    log "Test command, cold (CARGO_TARGET_DIR=$cold_target; takes long)"
+    load_watch_start
     cold_s="$(CARGO_TARGET_DIR="$cold_target" time_test_command "$logs/test-cold.log")"
-    record "test command, cold" \
-        "$(against "$cold_s" "$COLD_TEST_BUDGET_S"); load $load_before -> $(load1)"
+    record "test command, cold" "$(against "$cold_s" "$COLD_TEST_BUDGET_S"); $(load_watch_stop)"
     log "Test command, warm (re-run on the same target dir)"
-    load_before="$(load1)"
+    load_watch_start
     warm_s="$(CARGO_TARGET_DIR="$cold_target" time_test_command "$logs/test-warm.log")"
     rm -rf "$cold_target"
-    record "test command, warm (re-run)" "${warm_s} s; load $load_before -> $(load1)"
+    record "test command, warm (re-run)" "${warm_s} s; $(load_watch_stop)"
 else
     log "Test command, on the cache as it is (CARGO_TARGET_DIR=$CARGO_TARGET_DIR)"
-    load_before="$(load1)"
+    load_watch_start
     first_s="$(time_test_command "$logs/test-first.log")"
     record "test command, first run" \
-        "${first_s} s (cache as found; --cold for an empty one); load $load_before -> $(load1)"
+        "${first_s} s (cache as found; --cold for an empty one); $(load_watch_stop)"
     log "Test command, warm (re-run)"
-    load_before="$(load1)"
+    load_watch_start
     warm_s="$(time_test_command "$logs/test-warm.log")"
-    record "test command, warm (re-run)" "${warm_s} s; load $load_before -> $(load1)"
+    record "test command, warm (re-run)" "${warm_s} s; $(load_watch_stop)"
 fi
 # Each step's time, from the summary that test.sh prints at the end.
 steps_of() { sed -n '/^step  *seconds$/,/^total/p' "$1"; }
