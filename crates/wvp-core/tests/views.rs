@@ -9,7 +9,7 @@ use glam::{DMat3, DMat4, DQuat, DVec2, DVec3, DVec4};
 use wvp_core::pipeline::Plane;
 use wvp_core::projection::DepthRange;
 use wvp_core::scene::{Projection, Rotation, View};
-use wvp_core::views::arcs::{Interpolation, axis_angle, matrix_lerp, slerp};
+use wvp_core::views::arcs::{Interpolation, axis_angle, matrix_lerp, slerp, spanned_box};
 use wvp_core::views::camera_image::{camera_image, image_from_step_v};
 use wvp_core::views::gimbal::{RING_RADII, gimbal};
 use wvp_core::views::morph::{Journey, PipelineSpace, clip_polygon, clip_segment};
@@ -19,7 +19,7 @@ use wvp_core::views::orbit::{OrbitCamera, PITCH_LIMIT};
 use wvp_core::views::screen::{pick, pixel_ray, project_to_pixels, segment_to_pixels};
 use wvp_core::views::{
     Axis, Body, Bounds, EulerOrder, Figure, FrustumEdges, Kind, Primitive, RingLevel, Role,
-    VertexFlag, ViewError, arrow, nice_step,
+    VertexFlag, ViewError, arrow, nice_step, world_axes,
 };
 use wvp_core::{EulerAngles, Quaternion, Scene, Trace, glm, trace};
 
@@ -1105,6 +1105,48 @@ fn gimbal_rejects_bad_input() {
     assert_eq!(g.turned(RingLevel::Inner, f64::NAN), e);
 }
 
+#[test]
+fn the_gimbal_holds_the_model_turned_by_its_rotation() {
+    let model = Scene::starship().model;
+    let vertices: Vec<DVec3> = model
+        .vertices
+        .iter()
+        .map(|v| DVec3::from_array(v.position))
+        .collect();
+    let edges = [[0, 1], [0, 2], [0, 3], [1, 2], [2, 3], [3, 1], [0, 9]];
+    let e = EulerAngles::from_degrees(120.0, 45.0, 30.0);
+    let centre = DVec3::new(0.5, 0.0, -1.0);
+    for order in EulerOrder::ALL {
+        let g = gimbal(order, e, centre, 2.0, 16, 1e-6).unwrap();
+        let body = g.body(&vertices, &edges, 0.8);
+        assert_eq!(body.role, Role::BodyEdge(Body::Gimbal(order)));
+        // Six edges; the one naming a missing vertex is skipped.
+        assert_eq!(body.points.len(), 12);
+        // The nose A = (0, 0, −2) is the farthest vertex (2): scaled to 0.8 and turned by the
+        // order's matrix, which glam builds independently from its factors.
+        let r = match order {
+            EulerOrder::Course => {
+                DMat3::from_rotation_y(e.yaw)
+                    * DMat3::from_rotation_x(e.pitch)
+                    * DMat3::from_rotation_z(e.roll)
+            }
+            EulerOrder::GlmVec3 => {
+                DMat3::from_rotation_z(e.roll)
+                    * DMat3::from_rotation_y(e.yaw)
+                    * DMat3::from_rotation_x(e.pitch)
+            }
+        };
+        assert!(close3(
+            body.points[0],
+            centre + r * DVec3::new(0.0, 0.0, -0.8),
+            1e-12
+        ));
+        for p in &body.points {
+            assert!((*p - centre).length() <= 0.8 + 1e-12);
+        }
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // World versus local motion
 
@@ -1380,7 +1422,78 @@ fn the_interpolation_figure_draws_frames_and_paths() {
         .find(Role::BodyAxis(Body::MatrixLerp, Axis::X), Kind::Lines)
         .unwrap();
     assert!(close3(lerp_x.points[1], DVec3::new(1.0, 1.0, 0.0), 1e-12));
+    // The ends are named at the tips of their x axes: (2, 0, 0) and Rz(90°)·(2, 0, 0).
+    let label = |text: &str| f.labels.iter().find(|l| l.text == text).unwrap().at;
+    assert!(close3(label("t = 0"), DVec3::new(2.0, 0.0, 0.0), 1e-12));
+    assert!(close3(label("t = 1"), DVec3::new(0.0, 2.0, 0.0), 1e-12));
     assert!(interp.figure(f64::INFINITY, 1.0, 4).is_err());
+}
+
+#[test]
+fn the_box_a_frame_spans_has_the_determinant_as_its_volume() {
+    // A cube for a rotation: every corner at ±half along each column.
+    let r = DMat3::from_rotation_z(deg(30.0));
+    let cols = [r.x_axis, r.y_axis, r.z_axis];
+    let centre = DVec3::new(1.0, 2.0, 3.0);
+    let b = spanned_box(Role::Grid, centre, cols, 0.5);
+    assert_eq!(b.points.len(), 24);
+    for p in &b.points {
+        let local = r.transpose() * (*p - centre);
+        assert!(local.abs().abs_diff_eq(DVec3::splat(0.5), 1e-12), "{local}");
+    }
+    // Every edge is parallel to one column and 2·half long.
+    for [a, c] in b.segments() {
+        let d = c - a;
+        assert!((d.length() - 1.0).abs() < 1e-12);
+        assert!(cols.iter().any(|col| d.cross(*col).length() < 1e-12));
+    }
+    // Halfway between the identity and a quarter turn about z: det 1/2, so the box from corner
+    // (−,−,−) spans edges 2·half·cᵢ whose triple product is (2·half)³ · 1/2.
+    let quarter = Quaternion::from_axis_angle(DVec3::Z, deg(90.0)).unwrap();
+    let blend = Interpolation::new(Quaternion::IDENTITY, quarter)
+        .unwrap()
+        .at(0.5)
+        .unwrap();
+    let [slerp_box, lerp_box] = blend.boxes(0.75);
+    assert_eq!(slerp_box.role, Role::BodyEdge(Body::Slerp));
+    assert_eq!(lerp_box.role, Role::BodyEdge(Body::MatrixLerp));
+    let edges_from_first = |p: &Primitive| -> [DVec3; 3] {
+        // The first corner's three edges come first.
+        [
+            p.points[1] - p.points[0],
+            p.points[3] - p.points[2],
+            p.points[5] - p.points[4],
+        ]
+    };
+    for (prim, det) in [(&lerp_box, 0.5), (&slerp_box, 1.0)] {
+        let [a, b, c] = edges_from_first(prim);
+        assert!(close3(prim.points[0], prim.points[2], 0.0));
+        let volume = a.dot(b.cross(c));
+        assert!((volume - 1.5f64.powi(3) * det).abs() < 1e-12, "{volume}");
+    }
+    // The lerped x column is (1/2, 1/2, 0): the box's first edge is 1.5 times it.
+    assert!(close3(
+        lerp_box.points[1] - lerp_box.points[0],
+        DVec3::new(0.75, 0.75, 0.0),
+        1e-12
+    ));
+}
+
+#[test]
+fn world_axes_run_from_the_origin_given_and_are_named() {
+    let origin = DVec3::new(-1.0, 0.5, 2.0);
+    let f = world_axes(origin, 1.5);
+    for axis in Axis::ALL {
+        let line = f.find(Role::WorldAxis(axis), Kind::Lines).unwrap();
+        assert_eq!(line.points, vec![origin, origin + axis.unit() * 1.5]);
+        let label = f
+            .labels
+            .iter()
+            .find(|l| l.role == Role::WorldAxis(axis))
+            .unwrap();
+        assert_eq!(label.text, axis.name());
+        assert_eq!(label.at, origin + axis.unit() * 1.5);
+    }
 }
 
 #[test]

@@ -161,6 +161,54 @@ pub struct Blend {
     pub lerp_skew: f64,
 }
 
+impl Blend {
+    /// The boxes that the two interpolated frames span about the origin, `half` from the centre
+    /// to each face along each column ([`spanned_box`]): [`Role::BodyEdge`] of [`Body::Slerp`]
+    /// (a cube, volume (2·half)³) and of [`Body::MatrixLerp`] (volume (2·half)³ · det).
+    #[must_use]
+    pub fn boxes(&self, half: f64) -> [Primitive; 2] {
+        let columns = |m: DMat3| [m.x_axis, m.y_axis, m.z_axis];
+        [
+            spanned_box(
+                Role::BodyEdge(Body::Slerp),
+                DVec3::ZERO,
+                columns(self.slerp_matrix),
+                half,
+            ),
+            spanned_box(
+                Role::BodyEdge(Body::MatrixLerp),
+                DVec3::ZERO,
+                columns(self.lerp_matrix),
+                half,
+            ),
+        ]
+    }
+}
+
+/// The twelve edges (a line list) of the box centre + Σ sᵢ · half · cᵢ, sᵢ ∈ [−1, 1], that the
+/// three `columns` span: a cube for a rotation's columns, a flattened, sheared box for a matrix
+/// that is not one. Its volume is (2 · half)³ · |det[c₀ c₁ c₂]|, so it shows the determinant.
+#[must_use]
+pub fn spanned_box(role: Role, centre: DVec3, columns: [DVec3; 3], half: f64) -> Primitive {
+    let corner = |bits: usize| {
+        (0..3).fold(centre, |p, i| {
+            let sign = if bits & (1 << i) == 0 { -1.0 } else { 1.0 };
+            p + columns[i] * (sign * half)
+        })
+    };
+    let mut points = Vec::with_capacity(24);
+    // Each edge joins two corners that differ in one sign.
+    for bits in 0..8 {
+        for i in 0..3 {
+            if bits & (1 << i) == 0 {
+                points.push(corner(bits));
+                points.push(corner(bits | (1 << i)));
+            }
+        }
+    }
+    Primitive::lines(role, points)
+}
+
 /// Slerp against matrix lerp between two orientations.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Interpolation {
@@ -214,7 +262,7 @@ impl Interpolation {
     /// frame ([`Body::Slerp`]) and the lerped matrix's columns ([`Body::MatrixLerp`]) as
     /// [`Role::BodyAxis`], `length` long, from the origin; and the paths of every axis tip for
     /// t ∈ [0, 1] in `segments` steps ([`Role::AxisPath`]): arcs for slerp, straight lines for
-    /// the lerp.
+    /// the lerp. The x axes of the start and end frames are labelled "t = 0" and "t = 1".
     ///
     /// # Errors
     /// As [`Self::at`].
@@ -235,6 +283,12 @@ impl Interpolation {
                 cols,
                 length,
             ));
+        }
+        for (body, cols, text) in [
+            (Body::From, frames[0].1, "t = 0"),
+            (Body::To, frames[1].1, "t = 1"),
+        ] {
+            figure.label(Role::BodyAxis(body, Axis::X), text, cols[0] * length);
         }
         let segments = segments.max(1);
         let samples: Vec<Blend> = (0..=segments)

@@ -19,7 +19,7 @@
 //! GLM's `quat(vec3(pitch, yaw, roll))` is Rz(roll) · Ry(yaw) · Rx(pitch) ([`EulerOrder::GlmVec3`]):
 //! its rings turn about z, y, x, it locks at yaw = ±90°, and there roll ∓ pitch survives.
 
-use glam::{DMat3, DVec3};
+use glam::{DMat3, DMat4, DVec3};
 
 use super::{
     Axis, Body, EulerOrder, Figure, Primitive, RingLevel, Role, ViewError, circle, finite,
@@ -324,6 +324,23 @@ impl Gimbal {
         to: DVec3,
     ) -> Result<EulerAngles, ViewError> {
         Ok(self.turned(level, self.drag_angle(level, from, to)?))
+    }
+
+    /// The model held by the inner ring ([`Role::BodyEdge`] of [`Body::Gimbal`]): its vertices
+    /// scaled so that the farthest lies `size` from its origin, turned by [`Self::rotation`] and
+    /// placed at the centre. Edges naming a missing vertex are skipped.
+    #[must_use]
+    pub fn body(&self, vertices: &[DVec3], edges: &[[usize; 2]], size: f64) -> Primitive {
+        let scale = super::model_scale(vertices, size);
+        let world_from_object = DMat4::from_translation(self.centre)
+            * DMat4::from_mat3(self.rotation)
+            * DMat4::from_scale(DVec3::splat(scale));
+        super::model_edges(
+            Role::BodyEdge(Body::Gimbal(self.order)),
+            vertices,
+            edges,
+            world_from_object,
+        )
     }
 
     /// The figure: each ring ([`Role::Ring`], its `locked` set on the outer and inner rings when

@@ -604,6 +604,31 @@ pub fn frame_axes(
         .collect()
 }
 
+/// The world's axes from `origin`, `length` long, each a line ([`Role::WorldAxis`]) labelled
+/// "x", "y" or "z" at its tip: the reference a body's own axes are read against.
+#[must_use]
+pub fn world_axes(origin: DVec3, length: f64) -> Figure {
+    let mut figure = Figure::default();
+    for axis in Axis::ALL {
+        let tip = origin + axis.unit() * length;
+        figure.push(Primitive::lines(Role::WorldAxis(axis), vec![origin, tip]));
+        figure.label(Role::WorldAxis(axis), axis.name(), tip);
+    }
+    figure
+}
+
+/// The factor that brings the farthest finite vertex of a model to `size` from its origin
+/// (1 for a model without extent).
+#[must_use]
+pub(crate) fn model_scale(vertices: &[DVec3], size: f64) -> f64 {
+    let extent = vertices
+        .iter()
+        .map(|v| v.length())
+        .filter(|l| l.is_finite())
+        .fold(0.0_f64, f64::max);
+    if extent > 0.0 { size / extent } else { 1.0 }
+}
+
 /// Segments of the cone that makes an arrow's head.
 const ARROW_SIDES: usize = 12;
 
