@@ -1,19 +1,27 @@
-//! CPU time of one frame of each tab, natively, without a GPU: the egui pass (the app's UI)
-//! plus tessellation, on a 1920 × 1080 window, the size that shows the most at once.
+//! CPU time of one frame of each tab, natively, without a GPU: the egui pass (the app's UI,
+//! including building every 3D view's draw list from the core's figure) plus tessellation, on a
+//! 1920 × 1080 window, the size that shows the most at once.
 //!
 //! `cargo bench -p wvp-app --bench frame` prints, per tab, the median and the 90th percentile
 //! of 200 frames in two states: idle (nothing changes between frames) and editing (the ship's
-//! yaw changes every frame, so the trace and every table follow). A measurement, not a test:
-//! the budget (2 ms median for the densest tab) is printed beside the figures.
+//! yaw changes every frame, so the trace and every table follow); then the frames of the
+//! Euler angles and Quaternions tabs while one of their 3D views animates (what the animation
+//! changes each frame is set directly, so every frame moves). A measurement, not a test: the
+//! budgets (2 ms median for the densest tab, 4 ms for a frame with a 3D view animating) are
+//! printed beside the figures.
 
 use std::time::{Duration, Instant};
 
 use wvp_app::{ExplorerApp, Hooks, StartOptions};
+use wvp_core::EulerAngles;
+use wvp_core::glam::DVec3;
 use wvp_core::scene::Rotation;
+use wvp_core::views::motion::MotionPair;
 
 const FRAMES: usize = 200;
 const WARM_UP: usize = 20;
 const BUDGET_MS: f64 = 2.0;
+const ANIMATING_BUDGET_MS: f64 = 4.0;
 
 fn raw_input(time: f64) -> egui::RawInput {
     egui::RawInput {
@@ -31,7 +39,8 @@ fn percentile(sorted: &[Duration], p: f64) -> f64 {
     sorted[i].as_secs_f64() * 1e3
 }
 
-fn measure(fragment: &str, edit: bool) -> (f64, f64) {
+/// Median and 90th percentile of a frame, with `change` applied before frame `i`.
+fn measure(fragment: &str, mut change: impl FnMut(&mut ExplorerApp, usize)) -> (f64, f64) {
     let ctx = egui::Context::default();
     let start = StartOptions {
         query: String::new(),
@@ -40,11 +49,7 @@ fn measure(fragment: &str, edit: bool) -> (f64, f64) {
     let mut app = ExplorerApp::with_context(&ctx, Hooks::default(), &start);
     let mut times = Vec::with_capacity(FRAMES);
     for i in 0..WARM_UP + FRAMES {
-        if edit {
-            if let Rotation::Euler { yaw_deg, .. } = &mut app.state.scene.ship.rotation {
-                *yaw_deg = 120.0 + (i % 90) as f64;
-            }
-        }
+        change(&mut app, i);
         let t0 = Instant::now();
         let out = ctx.run_ui(raw_input(i as f64 / 60.0), |ui| app.show(ui));
         let prims = ctx.tessellate(out.shapes, out.pixels_per_point);
@@ -56,6 +61,12 @@ fn measure(fragment: &str, edit: bool) -> (f64, f64) {
     }
     times.sort();
     (percentile(&times, 0.5), percentile(&times, 0.9))
+}
+
+fn edit_yaw(app: &mut ExplorerApp, i: usize) {
+    if let Rotation::Euler { yaw_deg, .. } = &mut app.state.scene.ship.rotation {
+        *yaw_deg = 120.0 + (i % 90) as f64;
+    }
 }
 
 fn main() {
@@ -71,11 +82,75 @@ fn main() {
         ("Euler angles", "tab=euler"),
         ("Seed notes", "tab=notes"),
     ] {
-        let (idle, idle90) = measure(fragment, false);
-        let (edit, edit90) = measure(fragment, true);
+        let (idle, idle90) = measure(fragment, |_, _| {});
+        let (edit, edit90) = measure(fragment, edit_yaw);
         worst = worst.max(idle).max(edit);
         println!("{name:<22} {idle:>7.2} / {idle90:>5.2} ms {edit:>7.2} / {edit90:>5.2} ms");
     }
     let verdict = if worst <= BUDGET_MS { "within" } else { "OVER" };
     println!("densest tab median {worst:.2} ms: {verdict} the {BUDGET_MS} ms budget");
+
+    println!();
+    println!("{:<44} {:>16}", "a 3D view animating", "med / p90");
+    let mut worst_animating: f64 = 0.0;
+    let mut report = |name: &str, (med, p90): (f64, f64)| {
+        worst_animating = worst_animating.max(med);
+        println!("{name:<44} {med:>7.2} / {p90:>5.2} ms");
+    };
+    // "Animate pitch to 90°": both ring sets, the ship in them, and the two stepped copies
+    // (which start again from the moving angles) change every frame.
+    report(
+        "Euler angles: pitch on its way to the lock",
+        measure("tab=euler", |app, i| {
+            app.state.euler.angles_deg[1] = 45.0 + (i % 45) as f64;
+        }),
+    );
+    // "Play": one step of Δq on each copy every frame.
+    let mut pair = MotionPair::new(
+        EulerAngles::from_degrees(120.0, 45.0, 30.0).to_quaternion(),
+        DVec3::Y,
+        6f64.to_radians(),
+    )
+    .ok();
+    report(
+        "Euler angles: world and local steps playing",
+        measure("tab=euler", move |app, _| {
+            if let Some(pair) = pair.as_mut()
+                && pair.step().is_ok()
+            {
+                let s = &mut app.state.euler;
+                (s.world, s.local, s.steps) = (pair.world, pair.local, pair.steps);
+            }
+        }),
+    );
+    // A drag orbiting the ring views: both redraw from a new camera.
+    report(
+        "Euler angles: orbiting the ring views",
+        measure("tab=euler", |app, _| {
+            app.state.views.gimbal.yaw_deg = (app.state.views.gimbal.yaw_deg + 1.0) % 360.0;
+        }),
+    );
+    // "Play" of slerp versus matrix lerp: t moves every frame.
+    report(
+        "Quaternions: slerp and matrix lerp playing",
+        measure("tab=quaternions", |app, i| {
+            app.state.views.slerp_t = (i % 100) as f64 / 100.0;
+        }),
+    );
+    // The axis-angle picture following an edit of its angle.
+    report(
+        "Quaternions: axis-angle picture, angle edited",
+        measure("tab=quaternions", |app, i| {
+            app.state.quaternions.angle_deg = (i % 360) as f64;
+        }),
+    );
+    let verdict = if worst_animating <= ANIMATING_BUDGET_MS {
+        "within"
+    } else {
+        "OVER"
+    };
+    println!(
+        "slowest animating median {worst_animating:.2} ms: {verdict} the {ANIMATING_BUDGET_MS} ms \
+         budget"
+    );
 }

@@ -450,14 +450,29 @@ impl ExplorerApp {
                 ),
                 Tab::Quaternions => panels::quaternions::ui(
                     ui,
-                    &mut self.state.quaternions,
-                    display,
-                    &self.notes,
-                    editable,
+                    &mut panels::quaternions::Cx {
+                        state: &mut self.state.quaternions,
+                        display,
+                        notes: &self.notes,
+                        editable,
+                        views: &mut self.state.views,
+                        ui_state: &mut self.ui_state,
+                        gpu: self.gpu.as_mut(),
+                    },
                 ),
-                Tab::Euler => {
-                    panels::euler::ui(ui, &mut self.state.euler, display, &self.notes, editable);
-                }
+                Tab::Euler => panels::euler::ui(
+                    ui,
+                    &mut panels::euler::Cx {
+                        state: &mut self.state.euler,
+                        display,
+                        notes: &self.notes,
+                        editable,
+                        views: &mut self.state.views,
+                        ui_state: &mut self.ui_state,
+                        gpu: self.gpu.as_mut(),
+                        computed: &self.computed,
+                    },
+                ),
                 Tab::Notes => panels::notes::ui(ui, &self.notes),
             }
         });

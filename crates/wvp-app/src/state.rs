@@ -41,6 +41,18 @@ pub struct Views {
     /// Whether the camera image shows the part of the screen around the ship (else the whole
     /// screen).
     pub zoom_to_ship: bool,
+    /// The gimbal rings (both ring sets look from here, so they compare directly).
+    pub gimbal: OrbitView,
+    /// Whether GLM's ring set is shown beside the course's.
+    pub glm_rings: bool,
+    /// The two copies stepped in world and in local space.
+    pub motion: OrbitView,
+    /// The axis-angle picture of q · v · q*.
+    pub axis_angle: OrbitView,
+    /// Slerp and matrix lerp (both views look from here).
+    pub slerp: OrbitView,
+    /// The interpolation parameter t ∈ [0, 1] of slerp and matrix lerp.
+    pub slerp_t: f64,
 }
 
 impl Default for Views {
@@ -49,6 +61,12 @@ impl Default for Views {
             observer: OrbitView::default(),
             stop: 1.0,
             zoom_to_ship: true,
+            gimbal: crate::panels::gimbal::DEFAULT_VIEW,
+            glm_rings: true,
+            motion: crate::panels::motion::DEFAULT_VIEW,
+            axis_angle: crate::panels::axis_angle::DEFAULT_VIEW,
+            slerp: crate::panels::slerp::DEFAULT_VIEW,
+            slerp_t: 0.5,
         }
     }
 }

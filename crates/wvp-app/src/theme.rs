@@ -319,6 +319,7 @@ pub fn text_pairs(p: &Palette) -> Vec<(&'static str, Color32, Color32)> {
         p.plot_text,
         p.vertex,
         p.edge,
+        p.note,
         p.ok,
         p.warn,
         p.error,

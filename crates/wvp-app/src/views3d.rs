@@ -70,6 +70,26 @@ impl OrbitView {
         cam
     }
 
+    /// The core's orbit camera for this view, framing the sphere of `radius` about `centre`:
+    /// for a subject that turns inside a known sphere (rings, stepped copies, interpolated
+    /// frames), so that the camera stays still while the subject moves.
+    #[must_use]
+    pub fn camera_around(
+        &self,
+        centre: wvp_core::glam::DVec3,
+        radius: f64,
+        aspect: f64,
+    ) -> OrbitCamera {
+        let base = OrbitCamera {
+            yaw: self.yaw_deg.to_radians(),
+            pitch: self.pitch_deg.to_radians(),
+            ..OrbitCamera::default()
+        };
+        let mut cam = base.fitted_sphere(centre, radius, aspect);
+        cam.zoom(self.zoom);
+        cam
+    }
+
     /// Applies a drag of `delta` points, a zoom factor and the arrow/plus/minus keys.
     fn interact(&mut self, ui: &Ui, response: &Response, defaults: Self) -> bool {
         let before = *self;
@@ -199,7 +219,7 @@ impl Gpu {
         let current = slot
             .drawn
             .as_ref()
-            .is_some_and(|(l, c)| l == list && *c == clear);
+            .is_some_and(|(l, c)| l == list && c.map(f32::to_bits) == clear.map(f32::to_bits));
         if !current {
             slot.renderer
                 .render(device, &state.queue, list, &slot.target, clear);
@@ -278,12 +298,18 @@ pub fn style(p: &Palette, prim: &Primitive, ppp: f32) -> Option<Style> {
             1.5,
         ),
         Role::RingMark { order, level } => (axis_colour(p, ring_axis(order, level)), 10.0),
+        // The box an interpolated frame spans: thinner than its axes, which stand out of it.
+        Role::BodyEdge(b @ (Body::Slerp | Body::MatrixLerp)) => (body_colour(p, b), 1.5),
         Role::BodyEdge(b) => (body_colour(p, b), 2.5),
+        // The ends of an interpolation: the frame at t stands out against them.
+        Role::BodyAxis(Body::From | Body::To, a) => (with_alpha(axis_colour(p, a), 0.45), 1.5),
         Role::BodyAxis(_, a) => (axis_colour(p, a), 2.5),
-        Role::AxisPath(_, a) => (with_alpha(axis_colour(p, a), 0.5), 1.0),
+        Role::AxisPath(_, a) => (with_alpha(axis_colour(p, a), 0.6), 1.5),
         Role::RotationAxis(b) => (body_colour(p, b), 3.0),
-        Role::QuaternionAxis => (p.accent, 3.0),
-        Role::RotationArc => (p.note, 2.5),
+        // Not the accent: it is the blue of the z axis in both themes, and the picture shows
+        // the world's axes too. The arc is the path of v's tip, in the colour of its image.
+        Role::QuaternionAxis => (p.note, 3.0),
+        Role::RotationArc => (p.vertex, 2.5),
         Role::Vector => (p.text, 3.0),
         Role::RotatedVector => (p.vertex, 3.0),
         Role::ArcSpoke => (with_alpha(p.plot_frame, 0.7), 1.0),
@@ -310,6 +336,9 @@ fn label_colour(p: &Palette, role: Role) -> Color32 {
             VertexFlag::BehindCamera => p.error,
         },
         Role::RingMark { order, level } => axis_colour(p, ring_axis(order, level)),
+        Role::RotationAxis(b) => body_colour(p, b),
+        Role::QuaternionAxis => p.note,
+        Role::RotatedVector => p.vertex,
         _ => p.plot_text,
     }
 }

@@ -2,7 +2,7 @@
 //! `gpu.clip_from_object`, and over that picture go the Step V pixel grid, the pixels the
 //! tables computed and their coordinates, so the agreement of GPU and tables shows.
 
-use egui::{Align2, Color32, FontId, Pos2, RichText, Stroke, Ui};
+use egui::{Align2, FontId, Pos2, RichText, Stroke, Ui};
 use wvp_core::glam::DVec2;
 use wvp_core::pipeline::{Trace, VertexTrace};
 use wvp_core::scene::PixelY;
@@ -181,7 +181,7 @@ pub fn ui(
             }
         ))
         .small()
-        .color(Color32::from(p.weak)),
+        .color(p.weak),
     );
     Some(rect)
 }

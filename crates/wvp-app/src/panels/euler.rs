@@ -1,17 +1,20 @@
-//! "Euler angles": the course's Ry·Rx·Rz, its quaternion, GLM's constructor, extraction with
-//! both solutions and gimbal lock, and world- versus local-space increments.
+//! "Euler angles": the course's Ry·Rx·Rz as gimbal rings beside GLM's order, its quaternion,
+//! GLM's constructor, extraction with both solutions and gimbal lock, and world- versus
+//! local-space increments on two copies of the ship.
 
 use egui::{RichText, Ui};
 use serde::{Deserialize, Serialize};
 use wvp_core::euler::{EulerExtraction, ZyxExtraction, extract_course_order, extract_slide_zyx};
 use wvp_core::glam::DVec3;
-use wvp_core::incremental::{self, Space};
 use wvp_core::notes::{SeedNote, Topic};
 use wvp_core::{EulerAngles, Quaternion, glm};
 
+use super::UiState;
+use crate::Computed;
 use crate::format::{num, quaternion};
-use crate::state::Display;
+use crate::state::{Display, Views};
 use crate::theme;
+use crate::views3d::Gpu;
 use crate::widgets::{self, grid, number};
 
 /// The panel's inputs.
@@ -20,9 +23,13 @@ use crate::widgets::{self, grid, number};
 pub struct State {
     /// Yaw, pitch, roll in degrees.
     pub angles_deg: [f64; 3],
-    /// The orientation that the increments act on.
-    pub orientation: Quaternion,
-    /// The angles [`Self::orientation`] started from: when the angles change, it starts again.
+    /// The copy stepped in world space, q ← Δq · q.
+    pub world: Quaternion,
+    /// The copy stepped in local space, q ← q · Δq.
+    pub local: Quaternion,
+    /// Steps taken since both copies left the start.
+    pub steps: u32,
+    /// The angles both copies started from: when the angles change, they start again.
     pub started_from: [f64; 3],
     /// Δq's axis: 0 = x, 1 = y, 2 = z.
     pub delta_axis: usize,
@@ -35,15 +42,47 @@ pub struct State {
 
 impl Default for State {
     fn default() -> Self {
+        let start = EulerAngles::from_degrees(120.0, 45.0, 30.0).to_quaternion();
         Self {
             angles_deg: [120.0, 45.0, 30.0],
-            orientation: EulerAngles::from_degrees(120.0, 45.0, 30.0).to_quaternion(),
+            world: start,
+            local: start,
+            steps: 0,
             started_from: [120.0, 45.0, 30.0],
             delta_axis: 1,
             delta_deg: 6.0,
             problem: None,
         }
     }
+}
+
+/// The ship's model as the views draw it: object-space vertices and edges between them.
+#[derive(Debug, Clone, Copy)]
+pub struct Ship<'a> {
+    /// p_M of each vertex.
+    pub vertices: &'a [DVec3],
+    /// Pairs of indices into `vertices`.
+    pub edges: &'a [[usize; 2]],
+}
+
+/// What the panel reads and edits.
+pub struct Cx<'a> {
+    /// The panel's inputs.
+    pub state: &'a mut State,
+    /// How things are shown.
+    pub display: Display,
+    /// The seed notes, shown beside what they concern.
+    pub notes: &'a [SeedNote],
+    /// Whether the inputs can be edited (not in a read-only embed).
+    pub editable: bool,
+    /// The 3D views' state (orbits, ring sets).
+    pub views: &'a mut Views,
+    /// What the panels remember between frames.
+    pub ui_state: &'a mut UiState,
+    /// The GPU side of the 3D views, when eframe runs on wgpu.
+    pub gpu: Option<&'a mut Gpu>,
+    /// The scene's trace: the ship the views hold is its model.
+    pub computed: &'a Computed,
 }
 
 fn degs(a: EulerAngles, p: usize) -> String {
@@ -63,8 +102,17 @@ fn m3(m: wvp_core::glam::DMat3) -> Vec<Vec<f64>> {
 }
 
 /// Shows the panel.
-pub fn ui(ui: &mut Ui, s: &mut State, display: Display, notes: &[SeedNote], editable: bool) {
-    let p = display.decimals.max(2);
+pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
+    let p = cx.display.decimals.max(2);
+    let editable = cx.editable;
+    let vertices: Vec<DVec3> = cx.computed.vertices.iter().map(|v| v.object).collect();
+    let ship = cx.computed.trace.as_ref().ok().map(|t| Ship {
+        vertices: &vertices,
+        edges: &t.edges,
+    });
+    let s = &mut *cx.state;
+    let t = &mut cx.ui_state.gimbal;
+    super::gimbal::animate(ui, &mut s.angles_deg, t);
     crate::page::scroll_vertical(ui, "euler", |ui| {
         ui.add(
             egui::Label::new(
@@ -75,11 +123,15 @@ pub fn ui(ui: &mut Ui, s: &mut State, display: Display, notes: &[SeedNote], edit
         let [y, x, z] = &mut s.angles_deg;
         ui.add_enabled_ui(editable, |ui| {
             ui.horizontal_wrapped(|ui| {
-                number(ui, "Yaw", y, 1.0, "°");
-                number(ui, "Pitch", x, 1.0, "°");
-                number(ui, "Roll", z, 1.0, "°");
-                if ui.button("Gimbal lock: pitch 90°").clicked() {
-                    *x = 90.0;
+                let typed = number(ui, "Yaw", y, 1.0, "°").changed()
+                    | number(ui, "Pitch", x, 1.0, "°").changed()
+                    | number(ui, "Roll", z, 1.0, "°").changed();
+                if typed {
+                    t.target = None;
+                }
+                super::gimbal::lock_button(ui, "Animate pitch to 90°", 1, t);
+                if cx.views.glm_rings {
+                    super::gimbal::lock_button(ui, "Animate yaw to 90° (GLM's lock)", 0, t);
                 }
             });
         });
@@ -88,80 +140,25 @@ pub fn ui(ui: &mut Ui, s: &mut State, display: Display, notes: &[SeedNote], edit
             widgets::error(ui, &err.to_string());
             return;
         }
-        let q = e.to_quaternion();
-        ui.horizontal_wrapped(|ui| {
-            ui.vertical(|ui| {
-                ui.label(RichText::new("R").strong());
-                grid(ui, "euler_r", &m3(e.to_mat3()), p, &[]);
-            });
-            ui.add_space(16.0);
-            egui::Grid::new("euler_q").striped(true).show(ui, |ui| {
-                ui.label("q = qy · qx · qz");
-                ui.label(
-                    RichText::new(quaternion(q, p + 2))
-                        .monospace()
-                        .color(theme::of(ui).ok),
-                );
-                ui.end_row();
-                ui.label("slide's expanded formula");
-                let printed = e.to_quaternion_as_printed();
-                ui.label(
-                    RichText::new(format!(
-                        "{} (norm {})",
-                        quaternion(printed, p + 2),
-                        num(printed.norm(), p + 2)
-                    ))
-                    .monospace()
-                    .color(theme::of(ui).warn),
-                );
-                ui.end_row();
-                ui.label("glm::quat(vec3(pitch, yaw, roll))");
-                let g = glm::quat_from_euler_vec3(e.pitch, e.yaw, e.roll);
-                ui.label(
-                    RichText::new(format!("{} = qz · qy · qx", quaternion(g, p + 2))).monospace(),
-                );
-                ui.end_row();
-            });
-        });
-        for topic in [Topic::Euler, Topic::Glm] {
-            for n in notes.iter().filter(|n| n.topic == topic) {
-                widgets::note(ui, n);
-            }
-        }
-
+        widgets::caption(
+            ui,
+            "Each ring turns about an axis of the ring around it and carries the rings inside. \
+             Drag a ring to turn it; drag beside the rings to turn the view",
+        );
+        super::gimbal::ui(
+            ui,
+            &mut s.angles_deg,
+            cx.views,
+            t,
+            cx.gpu.as_deref_mut(),
+            ship,
+            p,
+            editable,
+        );
+        // A ring drag or the lock animation may have moved the angles this frame.
+        let e = EulerAngles::from_degrees(s.angles_deg[0], s.angles_deg[1], s.angles_deg[2]);
         ui.separator();
-        ui.heading("Angles back from the matrix");
-        match extract_course_order(e.to_mat3()) {
-            Ok(EulerExtraction::Regular { first, second }) => {
-                ui.label(format!("Course order, solution 1: {}", degs(first, p)));
-                ui.label(format!("Course order, solution 2: {}", degs(second, p)));
-            }
-            Ok(EulerExtraction::GimbalLock { angles, combined }) => {
-                ui.colored_label(theme::of(ui).warn, format!(
-                    "Gimbal lock: pitch = ±90°, only yaw {} roll = {}° is determined. With roll set to 0: {}",
-                    if angles.pitch > 0.0 { "−" } else { "+" },
-                    num(combined.to_degrees(), p),
-                    degs(angles, p)
-                ));
-            }
-            Err(err) => widgets::error(ui, &err.to_string()),
-        }
-        match extract_slide_zyx(e.to_mat3()) {
-            Ok(r) => {
-                let (a, lock) = match r {
-                    ZyxExtraction::Regular { first, .. } => (first, false),
-                    ZyxExtraction::GimbalLock { angles } => (angles, true),
-                };
-                ui.label(format!(
-                    "Slide's algorithm (for Rz(φ)·Ry(θ)·Rx(ψ)){}: ψ = {}°, θ = {}°, φ = {}°",
-                    if lock { ", lock branch" } else { "" },
-                    num(a.psi.to_degrees(), p),
-                    num(a.theta.to_degrees(), p),
-                    num(a.phi.to_degrees(), p)
-                ));
-            }
-            Err(err) => widgets::error(ui, &err.to_string()),
-        }
+        numbers(ui, e, p, cx.notes);
 
         ui.separator();
         ui.add(
@@ -172,68 +169,110 @@ pub fn ui(ui: &mut Ui, s: &mut State, display: Display, notes: &[SeedNote], edit
         );
         ui.add(
             egui::Label::new(
-                "The orientation below starts from the angles above and then moves by Δq only",
+                "Two copies of the ship start from the angles above; each step turns the left one \
+                 by Δq about a fixed world axis and the right one about its own axis",
             )
             .wrap(),
         );
         // A change of the input, bit for bit (not a numerical comparison).
         if s.started_from.map(f64::to_bits) != s.angles_deg.map(f64::to_bits) {
-            // New angles above: the orientation starts again from them.
+            // New angles above: both copies start again from them.
             s.started_from = s.angles_deg;
-            s.orientation = e.to_quaternion();
+            s.world = e.to_quaternion();
+            s.local = s.world;
+            s.steps = 0;
             s.problem = None;
         }
-        ui.add_enabled_ui(editable, |ui| {
-            ui.horizontal_wrapped(|ui| {
-                ui.label("Δq axis");
-                ui.radio_value(&mut s.delta_axis, 0, "x");
-                ui.radio_value(&mut s.delta_axis, 1, "y");
-                ui.radio_value(&mut s.delta_axis, 2, "z");
-                number(ui, "Δ angle", &mut s.delta_deg, 0.5, "°");
-            });
-        });
-        let axis = [DVec3::X, DVec3::Y, DVec3::Z][s.delta_axis.min(2)];
-        match incremental::delta(axis, s.delta_deg.to_radians()) {
-            Err(err) => widgets::error(ui, &err.to_string()),
-            Ok(dq) => {
-                ui.label(RichText::new(format!("Δq = {}", quaternion(dq, 4))).monospace());
-                ui.add_enabled_ui(editable, |ui| {
-                    ui.horizontal_wrapped(|ui| {
-                        for (label, space) in [
-                            ("Apply in world space", Space::World),
-                            ("Apply in local space", Space::Local),
-                        ] {
-                            if ui.button(label).clicked() {
-                                match incremental::apply(s.orientation, dq, space) {
-                                    Ok(q) => {
-                                        s.orientation = q;
-                                        s.problem = None;
-                                    }
-                                    Err(err) => s.problem = Some(err.to_string()),
-                                }
-                            }
-                        }
-                        if ui.button("Start again from the angles above").clicked() {
-                            s.orientation = e.to_quaternion();
-                            s.problem = None;
-                        }
-                    })
-                });
-                let q = s.orientation;
-                ui.label(RichText::new(format!("q = {}", quaternion(q, p + 2))).monospace());
-                if let Ok(x) = extract_course_order(q.to_mat3()) {
-                    ui.label(format!("as Euler angles: {}", degs(x.primary(), p)));
-                }
-                let preview = |space| {
-                    incremental::apply(q, dq, space)
-                        .map_or_else(|e| e.to_string(), |r| quaternion(r, p + 2))
-                };
-                ui.label(format!("next world step: {}", preview(Space::World)));
-                ui.label(format!("next local step: {}", preview(Space::Local)));
-            }
-        }
-        if let Some(pr) = &s.problem {
-            widgets::error(ui, pr);
-        }
+        super::motion::ui(
+            ui,
+            s,
+            e,
+            cx.views,
+            &mut cx.ui_state.motion,
+            cx.gpu.as_deref_mut(),
+            ship,
+            p,
+            editable,
+        );
     });
+}
+
+/// R, q and GLM's quaternion; the angles back from the matrix.
+fn numbers(ui: &mut Ui, e: EulerAngles, p: usize, notes: &[SeedNote]) {
+    let q = e.to_quaternion();
+    ui.horizontal_wrapped(|ui| {
+        ui.vertical(|ui| {
+            ui.label(RichText::new("R").strong());
+            grid(ui, "euler_r", &m3(e.to_mat3()), p, &[]);
+        });
+        ui.add_space(16.0);
+        egui::Grid::new("euler_q").striped(true).show(ui, |ui| {
+            ui.label("q = qy · qx · qz");
+            ui.label(
+                RichText::new(quaternion(q, p + 2))
+                    .monospace()
+                    .color(theme::of(ui).ok),
+            );
+            ui.end_row();
+            ui.label("slide's expanded formula");
+            let printed = e.to_quaternion_as_printed();
+            ui.label(
+                RichText::new(format!(
+                    "{} (norm {})",
+                    quaternion(printed, p + 2),
+                    num(printed.norm(), p + 2)
+                ))
+                .monospace()
+                .color(theme::of(ui).warn),
+            );
+            ui.end_row();
+            ui.label("glm::quat(vec3(pitch, yaw, roll))");
+            let g = glm::quat_from_euler_vec3(e.pitch, e.yaw, e.roll);
+            ui.label(RichText::new(format!("{} = qz · qy · qx", quaternion(g, p + 2))).monospace());
+            ui.end_row();
+        });
+    });
+    for topic in [Topic::Euler, Topic::Glm] {
+        for n in notes.iter().filter(|n| n.topic == topic) {
+            widgets::note(ui, n);
+        }
+    }
+
+    ui.separator();
+    ui.heading("Angles back from the matrix");
+    match extract_course_order(e.to_mat3()) {
+        Ok(EulerExtraction::Regular { first, second }) => {
+            ui.label(format!("Course order, solution 1: {}", degs(first, p)));
+            ui.label(format!("Course order, solution 2: {}", degs(second, p)));
+        }
+        Ok(EulerExtraction::GimbalLock { angles, combined }) => {
+            ui.colored_label(
+                theme::of(ui).warn,
+                format!(
+                    "Gimbal lock: pitch = ±90°, only yaw {} roll = {}° is determined. With roll \
+                     set to 0: {}",
+                    if angles.pitch > 0.0 { "−" } else { "+" },
+                    num(combined.to_degrees(), p),
+                    degs(angles, p)
+                ),
+            );
+        }
+        Err(err) => widgets::error(ui, &err.to_string()),
+    }
+    match extract_slide_zyx(e.to_mat3()) {
+        Ok(r) => {
+            let (a, lock) = match r {
+                ZyxExtraction::Regular { first, .. } => (first, false),
+                ZyxExtraction::GimbalLock { angles } => (angles, true),
+            };
+            ui.label(format!(
+                "Slide's algorithm (for Rz(φ)·Ry(θ)·Rx(ψ)){}: ψ = {}°, θ = {}°, φ = {}°",
+                if lock { ", lock branch" } else { "" },
+                num(a.psi.to_degrees(), p),
+                num(a.theta.to_degrees(), p),
+                num(a.phi.to_degrees(), p)
+            ));
+        }
+        Err(err) => widgets::error(ui, &err.to_string()),
+    }
 }

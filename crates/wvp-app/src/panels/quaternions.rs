@@ -1,5 +1,5 @@
-//! "Quaternions": the algebra, axis-angle rotations, the sandwich product q·v·q* beside R(q)·v,
-//! and R(q) next to the slide's printed matrix.
+//! "Quaternions": the algebra, axis-angle rotations drawn in 3D, the sandwich product q·v·q*
+//! beside R(q)·v, R(q) next to the slide's printed matrix, and slerp against matrix lerp.
 
 use egui::{RichText, Ui};
 use serde::{Deserialize, Serialize};
@@ -9,9 +9,11 @@ use wvp_core::notes::{SeedNote, Topic};
 use wvp_core::quaternion::Basis;
 use wvp_core::steps;
 
+use super::UiState;
 use crate::format::{num, quaternion, tuple};
-use crate::state::Display;
+use crate::state::{Display, Views};
 use crate::theme;
+use crate::views3d::Gpu;
 use crate::widgets::{self, caption, grid, number, vec3};
 
 /// The panel's inputs.
@@ -32,6 +34,10 @@ pub struct State {
     pub angle_deg: f64,
     /// The vector the rotation is applied to.
     pub vector: [f64; 3],
+    /// The start of the interpolation, as course Euler angles (yaw, pitch, roll), degrees.
+    pub slerp_from_deg: [f64; 3],
+    /// Its end, likewise.
+    pub slerp_to_deg: [f64; 3],
 }
 
 impl Default for State {
@@ -44,6 +50,9 @@ impl Default for State {
             axis: [30f64.to_radians().cos(), 30f64.to_radians().sin(), 0.0],
             angle_deg: 90.0,
             vector: [1.0, 0.0, 0.0],
+            // 151° apart: halfway, the lerped matrix keeps only cos²(75.5°) ≈ 6 % of the volume.
+            slerp_from_deg: [0.0, 0.0, 0.0],
+            slerp_to_deg: [150.0, 30.0, 0.0],
         }
     }
 }
@@ -92,9 +101,28 @@ fn heading(ui: &mut Ui, text: &str) {
     ui.add(egui::Label::new(RichText::new(text).heading()).wrap());
 }
 
+/// What the panel reads and edits.
+pub struct Cx<'a> {
+    /// The panel's inputs.
+    pub state: &'a mut State,
+    /// How things are shown.
+    pub display: Display,
+    /// The seed notes, shown beside what they concern.
+    pub notes: &'a [SeedNote],
+    /// Whether the inputs can be edited (not in a read-only embed).
+    pub editable: bool,
+    /// The 3D views' state (orbits, t).
+    pub views: &'a mut Views,
+    /// What the panels remember between frames.
+    pub ui_state: &'a mut UiState,
+    /// The GPU side of the 3D views, when eframe runs on wgpu.
+    pub gpu: Option<&'a mut Gpu>,
+}
+
 /// Shows the panel.
-pub fn ui(ui: &mut Ui, s: &mut State, display: Display, notes: &[SeedNote], editable: bool) {
-    let p = display.decimals.max(3);
+pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
+    let p = cx.display.decimals.max(3);
+    let (s, notes, editable) = (&mut *cx.state, cx.notes, cx.editable);
     crate::page::scroll_vertical(ui, "quaternions", |ui| {
         heading(ui, "Quaternion algebra");
         ui.label("q = a + ib + jc + kd, with i² = j² = k² = ijk = −1");
@@ -171,7 +199,35 @@ pub fn ui(ui: &mut Ui, s: &mut State, display: Display, notes: &[SeedNote], edit
         });
         match steps::axis_angle(DVec3::from_array(s.axis), s.angle_deg.to_radians()) {
             Err(e) => widgets::error(ui, &e.to_string()),
-            Ok(aa) => axis_angle(ui, &aa, DVec3::from_array(s.vector), p),
+            Ok(aa) => {
+                let v = DVec3::from_array(s.vector);
+                let avail = ui.available_width();
+                let mut view = |ui: &mut Ui, width: f32| {
+                    super::axis_angle::ui(
+                        ui,
+                        aa.q,
+                        v,
+                        cx.views,
+                        cx.gpu.as_deref_mut(),
+                        width,
+                        editable,
+                    );
+                };
+                // The picture beside the numbers when both fit, else above them.
+                if avail >= 1000.0 {
+                    ui.horizontal_top(|ui| {
+                        let width = (avail * 0.45).min(620.0);
+                        ui.vertical(|ui| {
+                            ui.set_width(width);
+                            view(ui, width);
+                        });
+                        ui.vertical(|ui| axis_angle(ui, &aa, v, p));
+                    });
+                } else {
+                    view(ui, avail);
+                    axis_angle(ui, &aa, v, p);
+                }
+            }
         }
         notes_for(ui, notes, Topic::QuaternionMatrix);
         let (q1n, q2n) = (s.q1.try_normalize(), s.q2.try_normalize());
@@ -186,6 +242,26 @@ pub fn ui(ui: &mut Ui, s: &mut State, display: Display, notes: &[SeedNote], edit
                 .wrap(),
             );
         }
+
+        ui.separator();
+        heading(ui, "Slerp versus matrix lerp");
+        ui.add(
+            egui::Label::new(
+                "Between two orientations, slerp turns at a steady rate and stays a rotation; \
+                 averaging the two matrices entry by entry does not",
+            )
+            .wrap(),
+        );
+        super::slerp::ui(
+            ui,
+            &mut s.slerp_from_deg,
+            &mut s.slerp_to_deg,
+            cx.views,
+            &mut cx.ui_state.slerp,
+            cx.gpu.as_deref_mut(),
+            p,
+            editable,
+        );
     });
 }
 

@@ -1,0 +1,97 @@
+//! The axis-angle picture of a rotation: the axis n as an arrow, the vector v, its image
+//! q · v · q* and the arc v's tip sweeps on the way, with the world's axes to read them against.
+
+use egui::{Id, Ui};
+use wvp_core::Quaternion;
+use wvp_core::glam::DVec3;
+use wvp_core::views::arcs::axis_angle;
+use wvp_core::views::world_axes;
+
+use crate::state::Views;
+use crate::theme;
+use crate::views3d::{self, Gpu, OrbitView, Scene3d};
+use crate::widgets;
+
+/// Where the view looks from at first (and after "Reset view").
+pub const DEFAULT_VIEW: OrbitView = OrbitView::from(35.0, 25.0);
+/// The accessible name of the view.
+pub const VIEW_NAME: &str = "Axis-angle picture of q · v · q*";
+/// Points on the arc.
+const SEGMENTS: usize = 64;
+
+/// The view of `q` turning `v`, `width` points wide at most.
+pub fn ui(
+    ui: &mut Ui,
+    q: Quaternion,
+    v: DVec3,
+    views: &mut Views,
+    gpu: Option<&mut Gpu>,
+    width: f32,
+    editable: bool,
+) {
+    let pal = theme::of(ui);
+    let picture = match axis_angle(q, v, SEGMENTS) {
+        Ok(p) => p,
+        Err(e) => {
+            widgets::error(ui, &format!("The picture cannot be drawn: {e}"));
+            return;
+        }
+    };
+    // Long enough to stand out beyond v and its image.
+    let reach = v.length().max(1.0);
+    let mut figure = picture.figure(1.3 * reach);
+    figure.extend(world_axes(DVec3::ZERO, 0.9 * reach));
+    let width = width.clamp(160.0, 700.0);
+    let size = egui::vec2(width, (width * 0.8).clamp(200.0, 520.0));
+    let aspect = f64::from(size.x / size.y);
+    let points: Vec<DVec3> = figure
+        .primitives
+        .iter()
+        .flat_map(|p| p.points.iter().copied())
+        .collect();
+    let cam = views.axis_angle.camera(&points, aspect);
+    match cam.clip_from_world(aspect) {
+        Ok(clip) => {
+            let shown = views3d::show(
+                ui,
+                gpu,
+                Id::unique("axis-angle view"),
+                size,
+                &Scene3d {
+                    figure: &figure,
+                    clip_from_world: clip,
+                },
+                editable.then_some((&mut views.axis_angle, DEFAULT_VIEW)),
+            );
+            shown
+                .response
+                .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, VIEW_NAME));
+        }
+        Err(e) => widgets::error(ui, &format!("The view's camera is degenerate: {e}")),
+    }
+    ui.add_enabled_ui(editable, |ui| {
+        ui.horizontal_wrapped(|ui| {
+            if ui
+                .button("Reset view")
+                .on_hover_text(
+                    "Or press 0 with the view focused; drag or arrow keys turn it, wheel, pinch \
+                     or +/− zoom",
+                )
+                .clicked()
+            {
+                views.axis_angle = DEFAULT_VIEW;
+            }
+            widgets::tag(ui, "axis n", pal.note);
+            widgets::tag(ui, "v", pal.text);
+            widgets::tag(ui, "q·v·q* and the arc to it", pal.vertex);
+        });
+    });
+    let angle = crate::format::num(picture.angle.to_degrees(), 1);
+    widgets::caption(
+        ui,
+        &format!(
+            "v turns by θ = {angle}° about n, on the circle around n through v; the part of v \
+             along n stays"
+        ),
+    );
+}

@@ -1,0 +1,299 @@
+//! Slerp versus the component-wise lerp of two rotation matrices, side by side and animated:
+//! the slerped frame stays a rotation (a cube of unit axes), the lerped one shrinks and shears
+//! (its box flattens, its volume is the determinant).
+
+use egui::{Id, RichText, Ui};
+use wvp_core::glam::DVec3;
+use wvp_core::views::arcs::{Blend, Interpolation};
+use wvp_core::views::{Body, Figure, Role};
+use wvp_core::{EulerAngles, Quaternion};
+
+use crate::format::{num, quaternion};
+use crate::state::Views;
+use crate::theme;
+use crate::views3d::{self, Gpu, OrbitView, Scene3d};
+use crate::widgets;
+
+/// Where both views look from at first (and after "Reset view").
+pub const DEFAULT_VIEW: OrbitView = OrbitView::from(30.0, 25.0);
+/// The frames' axes are this long; the boxes reach half of it from the centre to a face.
+const LENGTH: f64 = 1.0;
+/// Steps of the axis tips' paths.
+const SEGMENTS: usize = 48;
+/// How far t moves in a second while playing (there and back in 5 s).
+const SPEED: f64 = 0.4;
+
+/// What the animation remembers between frames (not part of the link).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Transient {
+    /// Whether t is moving.
+    pub playing: bool,
+    /// Whether t is moving back towards 0.
+    pub backwards: bool,
+}
+
+/// The accessible names of the two views.
+pub const VIEW_NAMES: [&str; 2] = ["Slerp view", "Matrix lerp view"];
+
+/// The interpolation between two orientations given as course Euler angles in degrees.
+///
+/// # Errors
+/// The core's error for non-finite angles.
+pub fn interpolation(
+    from_deg: [f64; 3],
+    to_deg: [f64; 3],
+) -> Result<Interpolation, wvp_core::views::ViewError> {
+    let q = |d: [f64; 3]| -> Result<Quaternion, wvp_core::MathError> {
+        let e = EulerAngles::from_degrees(d[0], d[1], d[2]).check_finite()?;
+        Ok(e.to_quaternion())
+    };
+    Interpolation::new(q(from_deg)?, q(to_deg)?)
+}
+
+/// Moves t while playing, back and forth between 0 and 1.
+fn animate(ui: &Ui, t: &mut f64, state: &mut Transient) {
+    if !state.playing {
+        return;
+    }
+    let dt = f64::from(ui.input(|i| i.stable_dt)).clamp(0.0, 0.1);
+    let step = SPEED * dt * if state.backwards { -1.0 } else { 1.0 };
+    let next = if t.is_finite() { *t + step } else { 0.0 };
+    if next >= 1.0 {
+        *t = 1.0;
+        state.backwards = true;
+    } else if next <= 0.0 {
+        *t = 0.0;
+        state.backwards = false;
+    } else {
+        *t = next;
+    }
+    ui.ctx().request_repaint();
+}
+
+/// The primitives and labels of `figure` that belong to one side: the end frames, and the
+/// chosen interpolation's frame, box and paths.
+fn side(figure: &Figure, body: Body) -> Figure {
+    let keep = |role: Role| match role {
+        Role::BodyAxis(b, _) => matches!(b, Body::From | Body::To) || b == body,
+        Role::AxisPath(b, _) | Role::BodyEdge(b) => b == body,
+        _ => false,
+    };
+    Figure {
+        primitives: figure
+            .primitives
+            .iter()
+            .filter(|p| keep(p.role))
+            .cloned()
+            .collect(),
+        labels: figure
+            .labels
+            .iter()
+            .filter(|l| keep(l.role))
+            .cloned()
+            .collect(),
+    }
+}
+
+/// The inputs (start and end orientations), t with play/pause, the two views and their numbers.
+#[allow(clippy::too_many_arguments)] // one section of the panel
+pub fn ui(
+    ui: &mut Ui,
+    from_deg: &mut [f64; 3],
+    to_deg: &mut [f64; 3],
+    views: &mut Views,
+    t: &mut Transient,
+    mut gpu: Option<&mut Gpu>,
+    p: usize,
+    editable: bool,
+) {
+    let pal = theme::of(ui);
+    if editable {
+        animate(ui, &mut views.slerp_t, t);
+    } else {
+        t.playing = false;
+    }
+    ui.add_enabled_ui(editable, |ui| {
+        widgets::vec3(
+            ui,
+            "Start q₀: yaw, pitch, roll (°)",
+            ["yaw₀", "pitch₀", "roll₀"],
+            from_deg,
+            1.0,
+        );
+        widgets::vec3(
+            ui,
+            "End q₁: yaw, pitch, roll (°)",
+            ["yaw₁", "pitch₁", "roll₁"],
+            to_deg,
+            1.0,
+        );
+        ui.horizontal_wrapped(|ui| {
+            let l = ui.label("t");
+            let r = ui
+                .add(
+                    egui::Slider::new(&mut views.slerp_t, 0.0..=1.0)
+                        .step_by(0.001)
+                        .show_value(false),
+                )
+                .labelled_by(l.id);
+            if r.changed() {
+                t.playing = false;
+            }
+            ui.label(RichText::new(num(views.slerp_t, 3)).monospace());
+            let label = if t.playing { "Pause" } else { "Play" };
+            if ui
+                .button(label)
+                .on_hover_text("t runs from 0 to 1 and back")
+                .clicked()
+            {
+                t.playing = !t.playing;
+            }
+        });
+    });
+    let interp = match interpolation(*from_deg, *to_deg) {
+        Ok(i) => i,
+        Err(e) => {
+            t.playing = false;
+            widgets::error(ui, &e.to_string());
+            return;
+        }
+    };
+    let tt = views.slerp_t;
+    let (blend, mut figure) = match (interp.at(tt), interp.figure(tt, LENGTH, SEGMENTS)) {
+        (Ok(b), Ok(f)) => (b, f),
+        (Err(e), _) | (_, Err(e)) => {
+            widgets::error(ui, &e.to_string());
+            return;
+        }
+    };
+    figure.primitives.extend(blend.boxes(LENGTH / 2.0));
+    let avail = ui.available_width();
+    let gap = ui.spacing().item_spacing.x * 2.0;
+    let beside = avail >= 2.0 * 300.0 + gap;
+    let width = if beside { (avail - gap) / 2.0 } else { avail }.clamp(160.0, 620.0);
+    let size = egui::vec2(width, (width * 0.85).clamp(200.0, 520.0));
+    let aspect = f64::from(size.x / size.y);
+    // Every frame and path stays within the sphere of the axes' length.
+    let cam = views.slerp.camera_around(DVec3::ZERO, LENGTH, aspect);
+    let clip = match cam.clip_from_world(aspect) {
+        Ok(m) => m,
+        Err(e) => {
+            widgets::error(ui, &format!("The views' camera is degenerate: {e}"));
+            return;
+        }
+    };
+    let mut one = |ui: &mut Ui, k: usize| {
+        ui.vertical(|ui| {
+            ui.set_width(width);
+            let body = [Body::Slerp, Body::MatrixLerp][k];
+            let title = [
+                "Slerp: R(q(t)), always a rotation",
+                "Matrix lerp: (1 − t) · R₀ + t · R₁",
+            ][k];
+            ui.add(egui::Label::new(RichText::new(title).strong()).wrap());
+            let shown = views3d::show(
+                ui,
+                gpu.as_deref_mut(),
+                Id::unique(("slerp view", k)),
+                size,
+                &Scene3d {
+                    figure: &side(&figure, body),
+                    clip_from_world: clip,
+                },
+                editable.then_some((&mut views.slerp, DEFAULT_VIEW)),
+            );
+            shown
+                .response
+                .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, VIEW_NAMES[k]));
+            if k == 0 {
+                slerp_numbers(ui, &blend, p);
+            } else {
+                lerp_numbers(ui, &blend, p);
+            }
+        });
+    };
+    if beside {
+        ui.horizontal_top(|ui| {
+            one(ui, 0);
+            one(ui, 1);
+        });
+    } else {
+        one(ui, 0);
+        one(ui, 1);
+    }
+    ui.add_enabled_ui(editable, |ui| {
+        ui.horizontal_wrapped(|ui| {
+            if ui
+                .button("Reset view")
+                .on_hover_text(
+                    "Or press 0 with a view focused; drag or arrow keys turn both, wheel, pinch \
+                     or +/− zoom",
+                )
+                .clicked()
+            {
+                views.slerp = DEFAULT_VIEW;
+            }
+            widgets::tag(ui, "faint: the frames at t = 0 and t = 1", pal.weak);
+            widgets::tag(ui, "slerp's box", pal.ok);
+            widgets::tag(ui, "the lerp's box", pal.warn);
+        });
+    });
+    widgets::caption(
+        ui,
+        "Each box is spanned by its frame's three axes, so its volume is the determinant: a \
+         rotation keeps the unit cube, the lerped matrix flattens it",
+    );
+}
+
+fn slerp_numbers(ui: &mut Ui, b: &Blend, p: usize) {
+    let pal = theme::of(ui);
+    ui.add(
+        egui::Label::new(RichText::new(format!("q(t) = {}", quaternion(b.slerp, p))).monospace())
+            .wrap(),
+    );
+    ui.add(
+        egui::Label::new(
+            RichText::new(format!(
+                "|q(t)| = {}, det R = {}",
+                num(b.slerp.norm(), p),
+                num(b.slerp_matrix.determinant(), p)
+            ))
+            .color(pal.ok),
+        )
+        .wrap(),
+    );
+}
+
+fn lerp_numbers(ui: &mut Ui, b: &Blend, p: usize) {
+    let pal = theme::of(ui);
+    let [x, y, z] = b.lerp_axis_lengths;
+    let colour = if (b.lerp_determinant - 1.0).abs() < 0.5 * 10f64.powi(-(p as i32)) {
+        pal.ok
+    } else {
+        pal.warn
+    };
+    ui.add(
+        egui::Label::new(
+            RichText::new(format!("det = {}", num(b.lerp_determinant, p)))
+                .strong()
+                .color(colour),
+        )
+        .wrap(),
+    );
+    ui.add(
+        egui::Label::new(format!(
+            "axis lengths {}, {}, {}",
+            num(x, p),
+            num(y, p),
+            num(z, p)
+        ))
+        .wrap(),
+    );
+    ui.add(
+        egui::Label::new(format!(
+            "largest |cos| between two axes {} (0 when perpendicular)",
+            num(b.lerp_skew, p)
+        ))
+        .wrap(),
+    );
+}
