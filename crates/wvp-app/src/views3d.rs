@@ -256,7 +256,9 @@ fn ring_axis(order: EulerOrder, level: RingLevel) -> Axis {
 
 fn body_colour(p: &Palette, body: Body) -> Color32 {
     match body {
-        Body::Gimbal(_) | Body::From => p.edge,
+        // The ship in the rings: neutral, apart from the axis colours of the rings around it.
+        Body::Gimbal(_) => p.text,
+        Body::From => p.edge,
         Body::WorldStepped | Body::Slerp => p.ok,
         Body::LocalStepped | Body::MatrixLerp => p.warn,
         Body::To => p.note,

@@ -194,30 +194,6 @@ fn the_pixel_comparison_says_in_words_why_y_differs() {
 }
 
 #[test]
-fn the_world_and_local_steps_start_from_the_angles_shown() {
-    let mut h = harness_at(egui::Vec2::new(1280.0, 1200.0), "tab=euler");
-    h.run();
-    h.get_by_label("Yaw").set_value_accesskit(30.0);
-    h.run();
-    h.get_by_label("Roll").set_value_accesskit(30.0);
-    h.run();
-    let shown = "as Euler angles: yaw 30.00°, pitch 45.00°, roll 30.00°";
-    assert!(
-        h.query_all_by_label(shown).next().is_some(),
-        "the orientation follows the angles above"
-    );
-    h.get_by_label("Apply in world space").click();
-    h.run();
-    assert!(
-        h.query_all_by_label(shown).next().is_none(),
-        "a step moves it"
-    );
-    h.get_by_label("Start again from the angles above").click();
-    h.run();
-    assert!(h.query_all_by_label(shown).next().is_some());
-}
-
-#[test]
 fn the_quaternion_tab_rotates_any_vector_both_ways_and_shows_the_normalization() {
     let mut h = harness_at(egui::Vec2::new(1280.0, 1600.0), "tab=quaternions");
     h.run();

@@ -152,7 +152,7 @@ pub fn ui(
     };
     let beside = orders.len() == 2 && avail >= 2.0 * 300.0 + gap;
     let width = if beside { (avail - gap) / 2.0 } else { avail }.clamp(160.0, 620.0);
-    let size = egui::vec2(width, (width * 0.85).clamp(200.0, 520.0));
+    let size = egui::vec2(width, (width * 0.75).clamp(200.0, 460.0));
     let mut one = |ui: &mut Ui, order: EulerOrder| {
         ui.vertical(|ui| {
             ui.set_width(width);

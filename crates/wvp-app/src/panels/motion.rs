@@ -72,7 +72,9 @@ fn play(ui: &Ui, t: &mut Transient, pair: &mut MotionPair) -> Result<bool, Strin
     t.last_time = Some(now);
     t.clock += dt;
     let mut stepped = false;
-    while t.clock >= period {
+    // A step due within a microsecond is due now: the remainder of 0.3 − 3 · 0.1 is not zero
+    // in floating point, and waiting for it would be a frame of its own.
+    while t.clock >= period - 1e-6 {
         pair.step().map_err(|e| e.to_string())?;
         t.clock -= period;
         stepped = true;

@@ -11,6 +11,7 @@ use wvp_core::steps;
 
 use super::UiState;
 use crate::format::{num, quaternion, tuple};
+use crate::layout::Layout;
 use crate::state::{Display, Views};
 use crate::theme;
 use crate::views3d::Gpu;
@@ -119,150 +120,177 @@ pub struct Cx<'a> {
     pub gpu: Option<&'a mut Gpu>,
 }
 
-/// Shows the panel.
+/// Shows the panel: the algebra beside the rotations in 3D when there is room, else one column.
 pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
     let p = cx.display.decimals.max(3);
-    let (s, notes, editable) = (&mut *cx.state, cx.notes, cx.editable);
-    crate::page::scroll_vertical(ui, "quaternions", |ui| {
-        heading(ui, "Quaternion algebra");
-        ui.label("q = a + ib + jc + kd, with i² = j² = k² = ijk = −1");
-        ui.add_enabled_ui(editable, |ui| {
-            quat_input(ui, "q1", &mut s.q1);
-            quat_input(ui, "q2", &mut s.q2);
-            ui.horizontal_wrapped(|ui| {
-                number(ui, "Scalar s", &mut s.scalar, 0.1, "");
-                number(ui, "Exponent α", &mut s.alpha, 0.05, "");
+    let width = ui.available_width();
+    match Layout::for_width(width) {
+        Layout::Narrow => {
+            crate::page::scroll_vertical(ui, "quaternions", |ui| {
+                algebra(ui, cx, p);
+                ui.separator();
+                rotations(ui, cx, p);
             });
-        });
-        let (q1, q2) = (s.q1, s.q2);
-        table(ui, "algebra", |ui| {
-            row(ui, "q1 + q2", q_text(Ok(q1 + q2), p));
-            row(ui, "s · q1", q_text(Ok(q1.scale(s.scalar)), p));
-            row(ui, "q1 · q2", q_text(Ok(q1 * q2), p));
-            row(ui, "q2 · q1 (not commutative)", q_text(Ok(q2 * q1), p));
-            row(ui, "‖q1‖", num(q1.norm(), p));
-            row(
-                ui,
-                "phase θ of q1",
-                q1.phase().map_or_else(
-                    |e| format!("Error: {e}"),
-                    |t| format!("{} rad = {}°", num(t, p), num(t.to_degrees(), p)),
-                ),
-            );
-            row(ui, "q1^α", q_text(q1.powf(s.alpha), p));
-            row(ui, "conjugate q1*", q_text(Ok(q1.conjugate()), p));
-            row(ui, "inverse q1⁻¹", q_text(q1.try_inverse(), p));
-            row(ui, "normalize(q1)", q_text(q1.try_normalize(), p));
-            row(ui, "dot(q1, q2)", num(q1.dot(q2), p));
-        });
-        notes_for(ui, notes, Topic::Algebra);
+        }
+        Layout::Medium | Layout::Wide => {
+            egui::Panel::left("quaternion_algebra")
+                .resizable(true)
+                .default_size((width * 0.38).clamp(400.0, 560.0))
+                .size_range(300.0..=720.0)
+                .show(ui, |ui| {
+                    crate::page::scroll_vertical(ui, "algebra_scroll", |ui| algebra(ui, cx, p));
+                });
+            egui::CentralPanel::default().show(ui, |ui| {
+                crate::page::scroll_vertical(ui, "rotations_scroll", |ui| rotations(ui, cx, p));
+            });
+        }
+    }
+}
 
-        ui.separator();
-        heading(ui, "Products of the basis");
-        table(ui, "basis", |ui| {
-            ui.label("·");
+/// The algebra of two quaternions and the products of the basis.
+fn algebra(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
+    let (s, notes, editable) = (&mut *cx.state, cx.notes, cx.editable);
+    heading(ui, "Quaternion algebra");
+    ui.label("q = a + ib + jc + kd, with i² = j² = k² = ijk = −1");
+    ui.add_enabled_ui(editable, |ui| {
+        quat_input(ui, "q1", &mut s.q1);
+        quat_input(ui, "q2", &mut s.q2);
+        ui.horizontal_wrapped(|ui| {
+            number(ui, "Scalar s", &mut s.scalar, 0.1, "");
+            number(ui, "Exponent α", &mut s.alpha, 0.05, "");
+        });
+    });
+    let (q1, q2) = (s.q1, s.q2);
+    table(ui, "algebra", |ui| {
+        row(ui, "q1 + q2", q_text(Ok(q1 + q2), p));
+        row(ui, "s · q1", q_text(Ok(q1.scale(s.scalar)), p));
+        row(ui, "q1 · q2", q_text(Ok(q1 * q2), p));
+        row(ui, "q2 · q1 (not commutative)", q_text(Ok(q2 * q1), p));
+        row(ui, "‖q1‖", num(q1.norm(), p));
+        row(
+            ui,
+            "phase θ of q1",
+            q1.phase().map_or_else(
+                |e| format!("Error: {e}"),
+                |t| format!("{} rad = {}°", num(t, p), num(t.to_degrees(), p)),
+            ),
+        );
+        row(ui, "q1^α", q_text(q1.powf(s.alpha), p));
+        row(ui, "conjugate q1*", q_text(Ok(q1.conjugate()), p));
+        row(ui, "inverse q1⁻¹", q_text(q1.try_inverse(), p));
+        row(ui, "normalize(q1)", q_text(q1.try_normalize(), p));
+        row(ui, "dot(q1, q2)", num(q1.dot(q2), p));
+    });
+    notes_for(ui, notes, Topic::Algebra);
+
+    ui.separator();
+    heading(ui, "Products of the basis");
+    table(ui, "basis", |ui| {
+        ui.label("·");
+        for b in Basis::ALL {
+            ui.label(RichText::new(b.symbol()).strong());
+        }
+        ui.end_row();
+        for a in Basis::ALL {
+            ui.label(RichText::new(a.symbol()).strong());
             for b in Basis::ALL {
-                ui.label(RichText::new(b.symbol()).strong());
+                let (sign, c) = a.product(b);
+                let sign = if sign < 0 { "−" } else { "" };
+                ui.label(RichText::new(format!("{sign}{}", c.symbol())).monospace());
             }
             ui.end_row();
-            for a in Basis::ALL {
-                ui.label(RichText::new(a.symbol()).strong());
-                for b in Basis::ALL {
-                    let (sign, c) = a.product(b);
-                    let sign = if sign < 0 { "−" } else { "" };
-                    ui.label(RichText::new(format!("{sign}{}", c.symbol())).monospace());
-                }
-                ui.end_row();
+        }
+    });
+}
+
+/// A rotation from axis and angle, drawn and computed, and slerp against matrix lerp.
+fn rotations(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
+    let (s, notes, editable) = (&mut *cx.state, cx.notes, cx.editable);
+    heading(ui, "Rotation from axis and angle");
+    ui.add_enabled_ui(editable, |ui| {
+        vec3(ui, "Axis", ["x", "y", "z"], &mut s.axis, 0.01);
+        number(ui, "Angle", &mut s.angle_deg, 1.0, "°");
+        vec3(ui, "Vector v", ["vx", "vy", "vz"], &mut s.vector, 0.05);
+        ui.horizontal_wrapped(|ui| {
+            if ui.button("90° about (cos 30°, sin 30°, 0)").clicked() {
+                s.axis = [30f64.to_radians().cos(), 30f64.to_radians().sin(), 0.0];
+                s.angle_deg = 90.0;
+            }
+            if ui.button("30° about B − A = (−3, 0, 0)").clicked() {
+                s.axis = [-3.0, 0.0, 0.0];
+                s.angle_deg = 30.0;
+            }
+            if ui.button("Δq: 6° about y").clicked() {
+                s.axis = [0.0, 1.0, 0.0];
+                s.angle_deg = 6.0;
             }
         });
-
-        ui.separator();
-        heading(ui, "Rotation from axis and angle");
-        ui.add_enabled_ui(editable, |ui| {
-            vec3(ui, "Axis", ["x", "y", "z"], &mut s.axis, 0.01);
-            number(ui, "Angle", &mut s.angle_deg, 1.0, "°");
-            vec3(ui, "Vector v", ["vx", "vy", "vz"], &mut s.vector, 0.05);
-            ui.horizontal_wrapped(|ui| {
-                if ui.button("90° about (cos 30°, sin 30°, 0)").clicked() {
-                    s.axis = [30f64.to_radians().cos(), 30f64.to_radians().sin(), 0.0];
-                    s.angle_deg = 90.0;
-                }
-                if ui.button("30° about B − A = (−3, 0, 0)").clicked() {
-                    s.axis = [-3.0, 0.0, 0.0];
-                    s.angle_deg = 30.0;
-                }
-                if ui.button("Δq: 6° about y").clicked() {
-                    s.axis = [0.0, 1.0, 0.0];
-                    s.angle_deg = 6.0;
-                }
-            });
-        });
-        match steps::axis_angle(DVec3::from_array(s.axis), s.angle_deg.to_radians()) {
-            Err(e) => widgets::error(ui, &e.to_string()),
-            Ok(aa) => {
-                let v = DVec3::from_array(s.vector);
-                let avail = ui.available_width();
-                let mut view = |ui: &mut Ui, width: f32| {
-                    super::axis_angle::ui(
-                        ui,
-                        aa.q,
-                        v,
-                        cx.views,
-                        cx.gpu.as_deref_mut(),
-                        width,
-                        editable,
-                    );
-                };
-                // The picture beside the numbers when both fit, else above them.
-                if avail >= 1000.0 {
-                    ui.horizontal_top(|ui| {
-                        let width = (avail * 0.45).min(620.0);
-                        ui.vertical(|ui| {
-                            ui.set_width(width);
-                            view(ui, width);
-                        });
-                        ui.vertical(|ui| axis_angle(ui, &aa, v, p));
+    });
+    match steps::axis_angle(DVec3::from_array(s.axis), s.angle_deg.to_radians()) {
+        Err(e) => widgets::error(ui, &e.to_string()),
+        Ok(aa) => {
+            let v = DVec3::from_array(s.vector);
+            let avail = ui.available_width();
+            let mut view = |ui: &mut Ui, width: f32| {
+                super::axis_angle::ui(
+                    ui,
+                    aa.q,
+                    v,
+                    cx.views,
+                    cx.gpu.as_deref_mut(),
+                    width,
+                    editable,
+                );
+            };
+            // The picture beside the numbers when both fit, else above them.
+            if avail >= 1000.0 {
+                ui.horizontal_top(|ui| {
+                    let width = (avail * 0.45).min(620.0);
+                    ui.vertical(|ui| {
+                        ui.set_width(width);
+                        view(ui, width);
                     });
-                } else {
-                    view(ui, avail);
-                    axis_angle(ui, &aa, v, p);
-                }
+                    ui.vertical(|ui| axis_angle(ui, &aa, v, p));
+                });
+            } else {
+                view(ui, avail);
+                axis_angle(ui, &aa, v, p);
             }
         }
-        notes_for(ui, notes, Topic::QuaternionMatrix);
-        let (q1n, q2n) = (s.q1.try_normalize(), s.q2.try_normalize());
-        if let (Ok(a), Ok(b)) = (q1n, q2n) {
-            let diff = a.composition_error(b);
-            ui.add(
-                egui::Label::new(format!(
-                    "M1·M2 ⇔ q1·q2: the largest difference between R(q1·q2) and R(q1)·R(q2) \
-                     for the normalized q1, q2 above is {}",
-                    num(diff, 12)
-                ))
-                .wrap(),
-            );
-        }
-
-        ui.separator();
-        heading(ui, "Slerp versus matrix lerp");
+    }
+    notes_for(ui, notes, Topic::QuaternionMatrix);
+    let (q1n, q2n) = (s.q1.try_normalize(), s.q2.try_normalize());
+    if let (Ok(a), Ok(b)) = (q1n, q2n) {
+        let diff = a.composition_error(b);
         ui.add(
-            egui::Label::new(
-                "Between two orientations, slerp turns at a steady rate and stays a rotation; \
-                 averaging the two matrices entry by entry does not",
-            )
+            egui::Label::new(format!(
+                "M1·M2 ⇔ q1·q2: the largest difference between R(q1·q2) and R(q1)·R(q2) \
+                 for the normalized q1, q2 above is {}",
+                num(diff, 12)
+            ))
             .wrap(),
         );
-        super::slerp::ui(
-            ui,
-            &mut s.slerp_from_deg,
-            &mut s.slerp_to_deg,
-            cx.views,
-            &mut cx.ui_state.slerp,
-            cx.gpu.as_deref_mut(),
-            p,
-            editable,
-        );
-    });
+    }
+
+    ui.separator();
+    heading(ui, "Slerp versus matrix lerp");
+    ui.add(
+        egui::Label::new(
+            "Between two orientations, slerp turns at a steady rate and stays a rotation; \
+             averaging the two matrices entry by entry does not",
+        )
+        .wrap(),
+    );
+    super::slerp::ui(
+        ui,
+        &mut s.slerp_from_deg,
+        &mut s.slerp_to_deg,
+        cx.views,
+        &mut cx.ui_state.slerp,
+        cx.gpu.as_deref_mut(),
+        p,
+        editable,
+    );
 }
 
 fn axis_angle(ui: &mut Ui, aa: &steps::AxisAngle, v: DVec3, p: usize) {

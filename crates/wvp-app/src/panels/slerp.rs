@@ -131,9 +131,8 @@ pub fn ui(
             let l = ui.label("t");
             let r = ui
                 .add(
-                    egui::Slider::new(&mut views.slerp_t, 0.0..=1.0)
-                        .step_by(0.001)
-                        .show_value(false),
+                    // No steps: a stepped slider rounds the moving t, which reads as an edit.
+                    egui::Slider::new(&mut views.slerp_t, 0.0..=1.0).show_value(false),
                 )
                 .labelled_by(l.id);
             if r.changed() {
@@ -171,7 +170,7 @@ pub fn ui(
     let gap = ui.spacing().item_spacing.x * 2.0;
     let beside = avail >= 2.0 * 300.0 + gap;
     let width = if beside { (avail - gap) / 2.0 } else { avail }.clamp(160.0, 620.0);
-    let size = egui::vec2(width, (width * 0.85).clamp(200.0, 520.0));
+    let size = egui::vec2(width, (width * 0.75).clamp(200.0, 460.0));
     let aspect = f64::from(size.x / size.y);
     // Every frame and path stays within the sphere of the axes' length.
     let cam = views.slerp.camera_around(DVec3::ZERO, LENGTH, aspect);
