@@ -66,7 +66,8 @@ impl OrbitView {
             ..OrbitCamera::default()
         };
         let mut cam = base.fitted_to(points.iter().copied(), aspect);
-        cam.zoom(self.zoom);
+        // Larger is closer: the wheel away, a pinch outwards and + all make it larger.
+        cam.zoom(1.0 / self.zoom);
         cam
     }
 
@@ -86,7 +87,8 @@ impl OrbitView {
             ..OrbitCamera::default()
         };
         let mut cam = base.fitted_sphere(centre, radius, aspect);
-        cam.zoom(self.zoom);
+        // Larger is closer: the wheel away, a pinch outwards and + all make it larger.
+        cam.zoom(1.0 / self.zoom);
         cam
     }
 

@@ -10,7 +10,7 @@ use std::rc::Rc;
 
 use egui::accesskit::Role;
 use egui_kittest::Harness;
-use egui_kittest::kittest::{By, Queryable};
+use egui_kittest::kittest::{By, NodeT as _, Queryable};
 use wvp_app::{ExplorerApp, Hooks, PageInput, StartOptions};
 
 struct Page {
@@ -146,10 +146,25 @@ fn every_matrix_is_whole_and_every_note_wraps() {
     }
 }
 
+/// The tabs whose every label is checked, by their link.
+const TABS: [(&str, &str); 3] = [
+    ("pipeline", ""),
+    ("Euler angles", "tab=euler"),
+    ("Quaternions", "tab=quaternions"),
+];
+
 #[test]
 fn no_label_is_narrower_than_one_word() {
-    for (name, w, h, ppp) in SIZES {
-        let p = open(w, h, ppp, "");
+    for (tab, fragment) in TABS {
+        for (size, w, h, ppp) in SIZES {
+            let name = format!("{tab}, {size}");
+            no_label_is_narrower_than_one_word_on(&open(w, h, ppp, fragment), &name);
+        }
+    }
+}
+
+fn no_label_is_narrower_than_one_word_on(p: &Page, name: &str) {
+    {
         let ctx = p.harness.ctx.clone();
         let font = egui::FontId::proportional(12.5);
         let mut narrow = Vec::new();
@@ -177,6 +192,61 @@ fn no_label_is_narrower_than_one_word() {
             }
         }
         assert!(narrow.is_empty(), "{name}:\n{}", narrow.join("\n"));
+    }
+}
+
+/// Whether `r` lies in an area that scrolls sideways (a wide table): it is not cut, it scrolls.
+fn scrolls_sideways(input: &PageInput, r: egui::Rect) -> bool {
+    input.zones.iter().any(|z| {
+        z.room_before.x + z.room_after.x > 0.5
+            && z.room_before.x.is_finite()
+            && z.rect.contains(r.left_top() + egui::vec2(0.5, 0.5))
+    })
+}
+
+#[test]
+fn nothing_is_cut_at_the_right_edge_of_the_euler_and_quaternion_tabs() {
+    let roles = [
+        Role::Label,
+        Role::Button,
+        Role::Image,
+        Role::SpinButton,
+        Role::CheckBox,
+        Role::RadioButton,
+        Role::Slider,
+    ];
+    for (tab, fragment) in &TABS[1..] {
+        for (size, w, h, ppp) in SIZES {
+            let p = open(w, h, ppp, fragment);
+            let input = p.input.borrow();
+            let mut cut = Vec::new();
+            let mut views = 0;
+            for role in roles {
+                for node in p.harness.query_all(By::new().role(role)) {
+                    let r = node.rect();
+                    if r.width() <= 0.0 || scrolls_sideways(&input, r) {
+                        continue;
+                    }
+                    if role == Role::Image {
+                        views += 1;
+                    }
+                    if r.right() > p.size.x + 0.5 || r.left() < -0.5 {
+                        let ak = node.accesskit_node();
+                        cut.push(format!(
+                            "{role:?} “{}” at {r:?}",
+                            ak.label().or_else(|| ak.value()).unwrap_or_default()
+                        ));
+                    }
+                }
+            }
+            assert!(views >= 2, "{tab}, {size}: only {views} 3D views found");
+            assert!(
+                cut.is_empty(),
+                "{tab}, {size}, cut at {}:\n{}",
+                p.size.x,
+                cut.join("\n")
+            );
+        }
     }
 }
 

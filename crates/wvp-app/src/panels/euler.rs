@@ -200,38 +200,54 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
 /// R, q and GLM's quaternion; the angles back from the matrix.
 fn numbers(ui: &mut Ui, e: EulerAngles, p: usize, notes: &[SeedNote]) {
     let q = e.to_quaternion();
+    let pal = theme::of(ui);
+    let printed = e.to_quaternion_as_printed();
+    let g = glm::quat_from_euler_vec3(e.pitch, e.yaw, e.roll);
+    let rows = [
+        ("q = qy · qx · qz", quaternion(q, p + 2), Some(pal.ok)),
+        (
+            "slide's expanded formula",
+            format!(
+                "{} (norm {})",
+                quaternion(printed, p + 2),
+                num(printed.norm(), p + 2)
+            ),
+            Some(pal.warn),
+        ),
+        (
+            "glm::quat(vec3(pitch, yaw, roll))",
+            format!("{} = qz · qy · qx", quaternion(g, p + 2)),
+            None,
+        ),
+    ];
+    let value = |text: &str, colour: Option<egui::Color32>| {
+        let t = RichText::new(text).monospace();
+        egui::Label::new(colour.map_or(t.clone(), |c| t.color(c))).wrap()
+    };
+    // A grid of name and value needs about 640 points; narrower, each value goes under its name.
+    let wide = ui.available_width() >= 640.0;
     ui.horizontal_wrapped(|ui| {
         ui.vertical(|ui| {
             ui.label(RichText::new("R").strong());
             grid(ui, "euler_r", &m3(e.to_mat3()), p, &[]);
         });
         ui.add_space(16.0);
-        egui::Grid::new("euler_q").striped(true).show(ui, |ui| {
-            ui.label("q = qy · qx · qz");
-            ui.label(
-                RichText::new(quaternion(q, p + 2))
-                    .monospace()
-                    .color(theme::of(ui).ok),
-            );
-            ui.end_row();
-            ui.label("slide's expanded formula");
-            let printed = e.to_quaternion_as_printed();
-            ui.label(
-                RichText::new(format!(
-                    "{} (norm {})",
-                    quaternion(printed, p + 2),
-                    num(printed.norm(), p + 2)
-                ))
-                .monospace()
-                .color(theme::of(ui).warn),
-            );
-            ui.end_row();
-            ui.label("glm::quat(vec3(pitch, yaw, roll))");
-            let g = glm::quat_from_euler_vec3(e.pitch, e.yaw, e.roll);
-            ui.label(RichText::new(format!("{} = qz · qy · qx", quaternion(g, p + 2))).monospace());
-            ui.end_row();
-        });
+        if wide {
+            egui::Grid::new("euler_q").striped(true).show(ui, |ui| {
+                for (name, text, colour) in &rows {
+                    ui.label(*name);
+                    ui.add(value(text, *colour));
+                    ui.end_row();
+                }
+            });
+        }
     });
+    if !wide {
+        for (name, text, colour) in &rows {
+            ui.label(*name);
+            ui.add(value(text, *colour));
+        }
+    }
     for topic in [Topic::Euler, Topic::Glm] {
         for n in notes.iter().filter(|n| n.topic == topic) {
             widgets::note(ui, n);

@@ -18,8 +18,13 @@ use crate::theme;
 use crate::views3d::{self, Gpu, OrbitView, Scene3d};
 use crate::widgets::{self, number};
 
-/// Where the view looks from at first (and after "Reset view").
-pub const DEFAULT_VIEW: OrbitView = OrbitView::from(15.0, 20.0);
+/// Where the view looks from at first (and after "Reset view"): closer than the sphere around
+/// both copies, which a wide view would frame with room to spare on either side.
+pub const DEFAULT_VIEW: OrbitView = OrbitView {
+    yaw_deg: 10.0,
+    pitch_deg: 20.0,
+    zoom: 1.5,
+};
 /// The copies' distance apart and size, world units.
 const SEPARATION: f64 = 3.2;
 const SIZE: f64 = 1.0;

@@ -59,17 +59,29 @@ impl Default for State {
 }
 
 fn quat_input(ui: &mut Ui, label: &str, q: &mut Quaternion) {
-    ui.horizontal_wrapped(|ui| {
-        ui.label(RichText::new(label).strong());
-        for (name, v) in [
-            ("a", &mut q.a),
-            ("b", &mut q.b),
-            ("c", &mut q.c),
-            ("d", &mut q.d),
-        ] {
-            number(ui, &format!("{label} {name}"), v, 0.01, "");
-        }
-    });
+    // A labelled input is a row of its own, which a wrapping row cannot break: on a phone the
+    // four go in two rows of two.
+    let per_row = if ui.available_width() >= 500.0 { 4 } else { 2 };
+    let mut fields = [
+        ("a", &mut q.a),
+        ("b", &mut q.b),
+        ("c", &mut q.c),
+        ("d", &mut q.d),
+    ];
+    let mut indent = 0.0;
+    for (i, chunk) in fields.chunks_mut(per_row).enumerate() {
+        ui.horizontal(|ui| {
+            if i == 0 {
+                indent = ui.label(RichText::new(label).strong()).rect.width();
+            } else {
+                // Under the first row's inputs.
+                ui.add_space(indent);
+            }
+            for (name, v) in chunk.iter_mut() {
+                number(ui, &format!("{label} {name}"), v, 0.01, "");
+            }
+        });
+    }
 }
 
 fn row(ui: &mut Ui, label: &str, value: String) {
@@ -339,7 +351,7 @@ fn axis_angle(ui: &mut Ui, aa: &steps::AxisAngle, v: DVec3, p: usize) {
             );
         }
     }
-    ui.horizontal_wrapped(|ui| {
+    let correct = |ui: &mut Ui| {
         ui.vertical(|ui| {
             ui.label(
                 RichText::new("R(q), column vectors (correct)")
@@ -348,7 +360,8 @@ fn axis_angle(ui: &mut Ui, aa: &steps::AxisAngle, v: DVec3, p: usize) {
             );
             grid(ui, "rq", &m3(q.to_mat3()), p, &[]);
         });
-        ui.add_space(16.0);
+    };
+    let printed = |ui: &mut Ui| {
         ui.vertical(|ui| {
             ui.label(
                 RichText::new("R(q) as the slide prints it")
@@ -356,12 +369,26 @@ fn axis_angle(ui: &mut Ui, aa: &steps::AxisAngle, v: DVec3, p: usize) {
                     .color(pal.warn),
             );
             grid(ui, "rq_printed", &m3(q.to_mat3_as_printed()), p, &[]);
-            ui.label(format!(
-                "as printed · v = {}",
-                tuple(&q.rotate_as_printed(v).to_array(), p)
-            ));
+            ui.add(
+                egui::Label::new(format!(
+                    "as printed · v = {}",
+                    tuple(&q.rotate_as_printed(v).to_array(), p)
+                ))
+                .wrap(),
+            );
         });
-    });
+    };
+    // Side by side only where both fit: a wrapping row does not wrap blocks, it overflows.
+    if ui.available_width() >= 500.0 {
+        ui.horizontal_top(|ui| {
+            correct(ui);
+            ui.add_space(16.0);
+            printed(ui);
+        });
+    } else {
+        correct(ui);
+        printed(ui);
+    }
 }
 
 fn notes_for(ui: &mut Ui, notes: &[SeedNote], topic: Topic) {

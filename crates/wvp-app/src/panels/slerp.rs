@@ -113,20 +113,7 @@ pub fn ui(
         t.playing = false;
     }
     ui.add_enabled_ui(editable, |ui| {
-        widgets::vec3(
-            ui,
-            "Start q₀: yaw, pitch, roll (°)",
-            ["yaw₀", "pitch₀", "roll₀"],
-            from_deg,
-            1.0,
-        );
-        widgets::vec3(
-            ui,
-            "End q₁: yaw, pitch, roll (°)",
-            ["yaw₁", "pitch₁", "roll₁"],
-            to_deg,
-            1.0,
-        );
+        ends(ui, from_deg, to_deg);
         ui.horizontal_wrapped(|ui| {
             let l = ui.label("t");
             let r = ui
@@ -242,6 +229,30 @@ pub fn ui(
         "Each box is spanned by its frame's three axes, so its volume is the determinant: a \
          rotation keeps the unit cube, the lerped matrix flattens it",
     );
+}
+
+/// The start and end orientations as a small table of Euler angles: a row per end, a column
+/// per angle; each input is named by its row and column ("Start q₀ yaw").
+fn ends(ui: &mut Ui, from_deg: &mut [f64; 3], to_deg: &mut [f64; 3]) {
+    let width = ((ui.available_width() - 110.0) / 3.0).clamp(44.0, widgets::INPUT_WIDTH);
+    egui::Grid::new("slerp_ends")
+        .spacing([6.0, 4.0])
+        .show(ui, |ui| {
+            ui.label("");
+            let columns =
+                ["yaw", "pitch", "roll"].map(|name| ui.label(RichText::new(name).weak()).id);
+            ui.end_row();
+            for (name, angles) in [("Start q₀", from_deg), ("End q₁", to_deg)] {
+                let row = ui.label(name).id;
+                for (value, column) in angles.iter_mut().zip(columns) {
+                    let h = ui.spacing().interact_size.y;
+                    ui.add_sized([width, h], widgets::drag(value, 1.0, "°"))
+                        .labelled_by(row)
+                        .labelled_by(column);
+                }
+                ui.end_row();
+            }
+        });
 }
 
 fn slerp_numbers(ui: &mut Ui, b: &Blend, p: usize) {
