@@ -183,8 +183,11 @@ fn no_label_is_narrower_than_one_word_on(p: &Page, name: &str) {
                     .size()
                     .x
             });
-            // Letter-by-letter wrapping leaves a label far narrower than its longest word.
-            if r.width() < 0.7 * word.min(p.size.x * 0.9) {
+            // Letter-by-letter wrapping leaves a label far narrower than its longest word, or
+            // (for a monospace label, wider than the font measured here) a narrow tower of
+            // lines.
+            let tower = text.chars().count() > 12 && r.height() > 4.0 * 17.0 && r.width() < 100.0;
+            if r.width() < 0.7 * word.min(p.size.x * 0.9) || tower {
                 narrow.push(format!(
                     "“{text}” is {:.0} wide, its word “{longest}” {word:.0}",
                     r.width()

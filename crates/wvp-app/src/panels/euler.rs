@@ -222,30 +222,44 @@ fn numbers(ui: &mut Ui, e: EulerAngles, p: usize, notes: &[SeedNote]) {
     ];
     let value = |text: &str, colour: Option<egui::Color32>| {
         let t = RichText::new(text).monospace();
-        egui::Label::new(colour.map_or(t.clone(), |c| t.color(c))).wrap()
+        egui::Label::new(match colour {
+            Some(c) => t.color(c),
+            None => t,
+        })
     };
-    // A grid of name and value needs about 640 points; narrower, each value goes under its name.
-    let wide = ui.available_width() >= 640.0;
-    ui.horizontal_wrapped(|ui| {
+    // The grid of names and values needs about 640 points, R beside it 180 more; narrower, R
+    // goes above it, and on a phone each value goes under its name.
+    let avail = ui.available_width();
+    let r = |ui: &mut Ui| {
         ui.vertical(|ui| {
             ui.label(RichText::new("R").strong());
             grid(ui, "euler_r", &m3(e.to_mat3()), p, &[]);
         });
-        ui.add_space(16.0);
-        if wide {
-            egui::Grid::new("euler_q").striped(true).show(ui, |ui| {
-                for (name, text, colour) in &rows {
-                    ui.label(*name);
-                    ui.add(value(text, *colour));
-                    ui.end_row();
-                }
-            });
-        }
-    });
-    if !wide {
+    };
+    let table = |ui: &mut Ui| {
+        egui::Grid::new("euler_q").striped(true).show(ui, |ui| {
+            for (name, text, colour) in &rows {
+                ui.label(*name);
+                // A grid squeezes a wrapping label to a column of letters.
+                ui.add(value(text, *colour).extend());
+                ui.end_row();
+            }
+        });
+    };
+    if avail >= 820.0 {
+        ui.horizontal_top(|ui| {
+            r(ui);
+            ui.add_space(16.0);
+            table(ui);
+        });
+    } else if avail >= 640.0 {
+        r(ui);
+        table(ui);
+    } else {
+        r(ui);
         for (name, text, colour) in &rows {
             ui.label(*name);
-            ui.add(value(text, *colour));
+            ui.add(value(text, *colour).wrap());
         }
     }
     for topic in [Topic::Euler, Topic::Glm] {
