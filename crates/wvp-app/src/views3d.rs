@@ -92,6 +92,21 @@ impl OrbitView {
         cam
     }
 
+    /// The core's orbit camera for this view, framing the box `bounds` as seen from the view's
+    /// direction: for a long subject in a wide view (two copies side by side), which a sphere
+    /// would frame with room to spare on either side.
+    #[must_use]
+    pub fn camera_around_box(&self, bounds: wvp_core::views::Bounds, aspect: f64) -> OrbitCamera {
+        let base = OrbitCamera {
+            yaw: self.yaw_deg.to_radians(),
+            pitch: self.pitch_deg.to_radians(),
+            ..OrbitCamera::default()
+        };
+        let mut cam = base.fitted_box(bounds, aspect);
+        cam.zoom(1.0 / self.zoom);
+        cam
+    }
+
     /// Applies a drag of `delta` points, a zoom factor and the arrow/plus/minus keys.
     fn interact(&mut self, ui: &Ui, response: &Response, defaults: Self) -> bool {
         let before = *self;

@@ -167,6 +167,25 @@ fn pitch_90_locks_the_gimbal_and_names_the_angle_that_survives() {
         "Nearly locked: the yaw and roll axes are 5.00° from parallel"
     ));
     assert!(!shows(&h, "Gimbal lock: at pitch"));
+    // GLM's order Rz(roll)·Ry(yaw)·Rx(pitch) locks at yaw = 90°, where roll − pitch survives:
+    // Rz(30°)·Ry(90°)·Rx(85°) = Rz(−55°)·Ry(90°).
+    h.get_by_label("Animate yaw to 90° (GLM's lock)").click();
+    h.run();
+    let glm = |roll: f64, yaw: f64, pitch: f64| {
+        DQuat::from_rotation_z(deg(roll))
+            * DQuat::from_rotation_y(deg(yaw))
+            * DQuat::from_rotation_x(deg(pitch))
+    };
+    assert!(glm(30.0, 90.0, 85.0).dot(glm(-55.0, 90.0, 0.0)).abs() > 1.0 - 1e-12);
+    assert!(
+        shows(
+            &h,
+            "Gimbal lock: at yaw = 90° the roll and pitch rings are coplanar"
+        ),
+        "{:?}",
+        found(&h, "lock")
+    );
+    assert!(shows(&h, "Only roll − pitch = −55.00° is determined"));
 }
 
 #[test]

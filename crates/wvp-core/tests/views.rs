@@ -796,6 +796,65 @@ fn fit_frames_the_whole_box_in_any_aspect() {
 }
 
 #[test]
+fn a_box_fit_keeps_every_corner_in_view_and_touches_an_edge() {
+    // Long along x, as the two stepped copies side by side.
+    let b = Bounds {
+        min: DVec3::new(-3.0, -1.4, -1.4),
+        max: DVec3::new(3.0, 1.4, 1.4),
+    };
+    for (yaw, pitch) in [(0.0, 0.0), (10.0, 20.0), (75.0, -40.0), (180.0, 89.5)] {
+        for size in [[800u32, 400u32], [364, 220], [300, 900]] {
+            let base = OrbitCamera {
+                yaw: deg(yaw),
+                pitch: deg(pitch),
+                ..OrbitCamera::default()
+            };
+            let aspect = f64::from(size[0]) / f64::from(size[1]);
+            let cam = base.fitted_box(b, aspect);
+            assert!(close3(cam.target, DVec3::ZERO, 1e-12));
+            // Every corner inside, and the outermost within a few per cent of an edge (the 5 %
+            // margin in distance).
+            let mut closest_edge = f64::INFINITY;
+            for i in 0..8 {
+                let corner = DVec3::new(
+                    if i & 1 == 0 { b.min.x } else { b.max.x },
+                    if i & 2 == 0 { b.min.y } else { b.max.y },
+                    if i & 4 == 0 { b.min.z } else { b.max.z },
+                );
+                let s = cam.project(corner, size).unwrap();
+                let (w, h) = (f64::from(size[0]), f64::from(size[1]));
+                assert!(
+                    s.px.x >= 0.0 && s.px.x <= w && s.px.y >= 0.0 && s.px.y <= h,
+                    "yaw {yaw} pitch {pitch} {size:?}: corner {corner} at {}",
+                    s.px
+                );
+                assert!(s.depth > 0.0 && s.depth < 1.0);
+                let margin = (s.px.x / w)
+                    .min(1.0 - s.px.x / w)
+                    .min(s.px.y / h)
+                    .min(1.0 - s.px.y / h);
+                closest_edge = closest_edge.min(margin);
+            }
+            assert!(
+                closest_edge < 0.06,
+                "yaw {yaw} pitch {pitch} {size:?}: {closest_edge} from the edge at best"
+            );
+            // A wide view of a long box is closer than the sphere fit.
+            if aspect > 1.5 && pitch.abs() < 30.0 && yaw.abs() < 20.0 {
+                assert!(cam.distance < base.fitted(b, aspect).distance * 0.8);
+            }
+        }
+    }
+    let cam = OrbitCamera::default();
+    let nan = Bounds {
+        min: DVec3::NAN,
+        max: DVec3::ONE,
+    };
+    assert_eq!(cam.fitted_box(nan, 1.0), cam);
+    assert_eq!(cam.fitted_box(b, f64::NAN), cam);
+}
+
+#[test]
 fn pixels_follow_wgpu_rasterization() {
     // Identity clip matrix: NDC = world xy.
     let m = DMat4::IDENTITY;

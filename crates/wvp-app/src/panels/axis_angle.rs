@@ -40,9 +40,10 @@ pub fn ui(
     // Long enough to stand out beyond v and its image.
     let reach = v.length().max(1.0);
     let mut figure = picture.figure(1.3 * reach);
-    figure.extend(world_axes(DVec3::ZERO, 0.9 * reach));
-    let width = width.clamp(160.0, 700.0);
-    let size = egui::vec2(width, (width * 0.8).clamp(200.0, 520.0));
+    // Shorter than v's reach, so that the x label and v's do not overlap at (1, 0, 0).
+    figure.extend(world_axes(DVec3::ZERO, 0.6 * reach));
+    let width = width.clamp(160.0, 620.0);
+    let size = egui::vec2(width, (width * 0.7).clamp(200.0, 440.0));
     let aspect = f64::from(size.x / size.y);
     let points: Vec<DVec3> = figure
         .primitives

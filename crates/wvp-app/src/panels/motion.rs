@@ -8,7 +8,7 @@ use egui::{Id, RichText, Ui};
 use wvp_core::glam::DVec3;
 use wvp_core::incremental::Space;
 use wvp_core::views::motion::{MotionPair, MotionState};
-use wvp_core::views::world_axes;
+use wvp_core::views::{Bounds, world_axes};
 use wvp_core::{EulerAngles, Quaternion};
 
 use super::euler::{Ship, State};
@@ -18,18 +18,14 @@ use crate::theme;
 use crate::views3d::{self, Gpu, OrbitView, Scene3d};
 use crate::widgets::{self, number};
 
-/// Where the view looks from at first (and after "Reset view"): closer than the sphere around
-/// both copies, which a wide view would frame with room to spare on either side.
-pub const DEFAULT_VIEW: OrbitView = OrbitView {
-    yaw_deg: 10.0,
-    pitch_deg: 20.0,
-    zoom: 1.5,
-};
+/// Where the view looks from at first (and after "Reset view").
+pub const DEFAULT_VIEW: OrbitView = OrbitView::from(10.0, 20.0);
 /// The copies' distance apart and size, world units.
 const SEPARATION: f64 = 3.2;
 const SIZE: f64 = 1.0;
-/// The sphere the view frames: each copy's axis arrow reaches 1.4 sizes from its centre.
-const FRAMED: f64 = SEPARATION / 2.0 + 1.4 * SIZE;
+/// How far from its centre a copy can reach whichever way it turns: its axis arrow, 1.4 sizes,
+/// and room for the arrow's label.
+const REACH: f64 = 1.6 * SIZE;
 /// Steps per second while playing.
 const STEPS_PER_SECOND: f64 = 10.0;
 
@@ -160,7 +156,13 @@ pub fn ui(
     let width = ui.available_width().clamp(160.0, 1000.0);
     let size = egui::vec2(width, (width * 0.5).clamp(220.0, 460.0));
     let aspect = f64::from(size.x / size.y);
-    let cam = views.motion.camera_around(DVec3::ZERO, FRAMED, aspect);
+    // The box both copies stay in, whatever their orientation: the camera holds still while
+    // they turn.
+    let framed = Bounds {
+        min: DVec3::new(-SEPARATION / 2.0 - REACH, -REACH, -REACH),
+        max: DVec3::new(SEPARATION / 2.0 + REACH, REACH, REACH),
+    };
+    let cam = views.motion.camera_around_box(framed, aspect);
     match cam.clip_from_world(aspect) {
         Ok(clip) => {
             let shown = views3d::show(

@@ -176,6 +176,65 @@ impl OrbitCamera {
         self.fitted_sphere(centre, radius, aspect)
     }
 
+    /// Aimed at the centre of `bounds` from just far enough that, seen from this camera's
+    /// direction, every corner of the box lies inside both fields of view of a viewport of
+    /// `aspect` (5% farther, to spare): tighter than [`Self::fitted`] for a long box in a wide
+    /// view, and still for a subject that turns inside the box. The zoom limits become 1/20 and
+    /// 20 times that distance; yaw, pitch and field of view are kept.
+    ///
+    /// A non-finite box or a bad aspect leaves the camera as it is.
+    #[must_use]
+    pub fn fitted_box(&self, bounds: Bounds, aspect: f64) -> Self {
+        let centre = bounds.centre();
+        if !(centre.is_finite()
+            && bounds.max.is_finite()
+            && aspect.is_finite()
+            && aspect > 0.0
+            && self.yaw.is_finite()
+            && self.pitch.is_finite())
+        {
+            return *self;
+        }
+        let pitch = self.pitch.clamp(-PITCH_LIMIT, PITCH_LIMIT);
+        // From the target towards the eye, and the eye's right and up.
+        let w = (Self { pitch, ..*self }.eye() - self.target) / self.distance;
+        let w = if w.is_finite() {
+            w
+        } else {
+            let (sy, cy) = self.yaw.sin_cos();
+            let (sp, cp) = pitch.sin_cos();
+            DVec3::new(cp * sy, sp, cp * cy)
+        };
+        let right = (-w).cross(DVec3::Y).normalize();
+        let up = right.cross(-w);
+        let tan_y = (self.fov_y / 2.0).tan();
+        let tan_x = aspect * tan_y;
+        let half = (bounds.max - bounds.min) / 2.0;
+        let mut distance = 0.0_f64;
+        for i in 0..8 {
+            let p = DVec3::new(
+                if i & 1 == 0 { -half.x } else { half.x },
+                if i & 2 == 0 { -half.y } else { half.y },
+                if i & 4 == 0 { -half.z } else { half.z },
+            );
+            // In front of the eye by d − p·w; inside when |p·right| ≤ that · tan_x and
+            // |p·up| ≤ that · tan_y.
+            let need = p.dot(w) + (p.dot(right).abs() / tan_x).max(p.dot(up).abs() / tan_y);
+            distance = distance.max(need);
+        }
+        let distance = 1.05 * distance.max(1e-6);
+        if !(distance.is_finite() && distance > 0.0) {
+            return *self;
+        }
+        Self {
+            target: centre,
+            distance,
+            min_distance: distance / 20.0,
+            max_distance: distance * 20.0,
+            ..*self
+        }
+    }
+
     /// Aimed at `centre` from just far enough that the sphere of `radius` fits the narrower of
     /// the two fields of view of a viewport of `aspect` (with 5% to spare); the zoom limits
     /// become 1/20 and 20 times that distance. Yaw, pitch and field of view are kept.
