@@ -92,17 +92,21 @@ impl OrbitView {
         cam
     }
 
-    /// The core's orbit camera for this view, framing the box `bounds` as seen from the view's
-    /// direction: for a long subject in a wide view (two copies side by side), which a sphere
-    /// would frame with room to spare on either side.
+    /// The core's orbit camera for this view, framing `spheres` (centre, radius) as seen from
+    /// the view's direction: for subjects that turn inside known spheres side by side (two
+    /// copies in a wide view), which one sphere around all would frame with room to spare.
     #[must_use]
-    pub fn camera_around_box(&self, bounds: wvp_core::views::Bounds, aspect: f64) -> OrbitCamera {
+    pub fn camera_around_spheres(
+        &self,
+        spheres: &[(wvp_core::glam::DVec3, f64)],
+        aspect: f64,
+    ) -> OrbitCamera {
         let base = OrbitCamera {
             yaw: self.yaw_deg.to_radians(),
             pitch: self.pitch_deg.to_radians(),
             ..OrbitCamera::default()
         };
-        let mut cam = base.fitted_box(bounds, aspect);
+        let mut cam = base.fitted_spheres(spheres, aspect);
         cam.zoom(1.0 / self.zoom);
         cam
     }

@@ -796,12 +796,27 @@ fn fit_frames_the_whole_box_in_any_aspect() {
 }
 
 #[test]
-fn a_box_fit_keeps_every_corner_in_view_and_touches_an_edge() {
-    // Long along x, as the two stepped copies side by side.
-    let b = Bounds {
-        min: DVec3::new(-3.0, -1.4, -1.4),
-        max: DVec3::new(3.0, 1.4, 1.4),
-    };
+fn a_fit_to_spheres_keeps_each_in_view_and_touches_an_edge() {
+    // Two bodies side by side, as the stepped copies, and a small one between them.
+    let spheres = [
+        (DVec3::new(-1.6, 0.0, 0.0), 1.6),
+        (DVec3::new(1.6, 0.0, 0.0), 1.6),
+        (DVec3::ZERO, 0.8),
+    ];
+    // Points on each sphere: the poles of the three axes and the diagonals between them.
+    let mut on_spheres = Vec::new();
+    for &(c, r) in &spheres {
+        for i in -1..=1 {
+            for j in -1..=1 {
+                for k in -1..=1 {
+                    let d = DVec3::new(f64::from(i), f64::from(j), f64::from(k));
+                    if d != DVec3::ZERO {
+                        on_spheres.push(c + d.normalize() * r);
+                    }
+                }
+            }
+        }
+    }
     for (yaw, pitch) in [(0.0, 0.0), (10.0, 20.0), (75.0, -40.0), (180.0, 89.5)] {
         for size in [[800u32, 400u32], [364, 220], [300, 900]] {
             let base = OrbitCamera {
@@ -810,22 +825,15 @@ fn a_box_fit_keeps_every_corner_in_view_and_touches_an_edge() {
                 ..OrbitCamera::default()
             };
             let aspect = f64::from(size[0]) / f64::from(size[1]);
-            let cam = base.fitted_box(b, aspect);
+            let cam = base.fitted_spheres(&spheres, aspect);
             assert!(close3(cam.target, DVec3::ZERO, 1e-12));
-            // Every corner inside, and the outermost within a few per cent of an edge (the 5 %
-            // margin in distance).
+            let (w, h) = (f64::from(size[0]), f64::from(size[1]));
             let mut closest_edge = f64::INFINITY;
-            for i in 0..8 {
-                let corner = DVec3::new(
-                    if i & 1 == 0 { b.min.x } else { b.max.x },
-                    if i & 2 == 0 { b.min.y } else { b.max.y },
-                    if i & 4 == 0 { b.min.z } else { b.max.z },
-                );
-                let s = cam.project(corner, size).unwrap();
-                let (w, h) = (f64::from(size[0]), f64::from(size[1]));
+            for &p in &on_spheres {
+                let s = cam.project(p, size).unwrap();
                 assert!(
                     s.px.x >= 0.0 && s.px.x <= w && s.px.y >= 0.0 && s.px.y <= h,
-                    "yaw {yaw} pitch {pitch} {size:?}: corner {corner} at {}",
+                    "yaw {yaw} pitch {pitch} {size:?}: {p} at {}",
                     s.px
                 );
                 assert!(s.depth > 0.0 && s.depth < 1.0);
@@ -835,23 +843,26 @@ fn a_box_fit_keeps_every_corner_in_view_and_touches_an_edge() {
                     .min(1.0 - s.px.y / h);
                 closest_edge = closest_edge.min(margin);
             }
+            // Tight: the 5 % to spare in distance, and the samples are not the silhouette.
             assert!(
-                closest_edge < 0.06,
+                closest_edge < 0.08,
                 "yaw {yaw} pitch {pitch} {size:?}: {closest_edge} from the edge at best"
             );
-            // A wide view of a long box is closer than the sphere fit.
+            // A wide view of the pair from the front is closer than one sphere around both.
             if aspect > 1.5 && pitch.abs() < 30.0 && yaw.abs() < 20.0 {
-                assert!(cam.distance < base.fitted(b, aspect).distance * 0.8);
+                let around = base.fitted_sphere(DVec3::ZERO, 3.2, aspect);
+                assert!(cam.distance < around.distance * 0.8, "{size:?}");
             }
         }
     }
+    // One sphere, square view: the same distance as the sphere fit.
+    let one = OrbitCamera::default().fitted_spheres(&[(DVec3::ONE, 2.0)], 1.0);
+    let sphere = OrbitCamera::default().fitted_sphere(DVec3::ONE, 2.0, 1.0);
+    assert!((one.distance - sphere.distance).abs() < 1e-12);
     let cam = OrbitCamera::default();
-    let nan = Bounds {
-        min: DVec3::NAN,
-        max: DVec3::ONE,
-    };
-    assert_eq!(cam.fitted_box(nan, 1.0), cam);
-    assert_eq!(cam.fitted_box(b, f64::NAN), cam);
+    assert_eq!(cam.fitted_spheres(&[], 1.0), cam);
+    assert_eq!(cam.fitted_spheres(&[(DVec3::NAN, 1.0)], 1.0), cam);
+    assert_eq!(cam.fitted_spheres(&spheres, f64::NAN), cam);
 }
 
 #[test]

@@ -8,7 +8,7 @@ use egui::{Id, RichText, Ui};
 use wvp_core::glam::DVec3;
 use wvp_core::incremental::Space;
 use wvp_core::views::motion::{MotionPair, MotionState};
-use wvp_core::views::{Bounds, world_axes};
+use wvp_core::views::world_axes;
 use wvp_core::{EulerAngles, Quaternion};
 
 use super::euler::{Ship, State};
@@ -26,6 +26,8 @@ const SIZE: f64 = 1.0;
 /// How far from its centre a copy can reach whichever way it turns: its axis arrow, 1.4 sizes,
 /// and room for the arrow's label.
 const REACH: f64 = 1.6 * SIZE;
+/// The world's axes, between the copies.
+const WORLD_AXES: f64 = 0.8 * SIZE;
 /// Steps per second while playing.
 const STEPS_PER_SECOND: f64 = 10.0;
 
@@ -152,17 +154,15 @@ pub fn ui(
         Some(ship) => pair.figure(ship.vertices, ship.edges, SEPARATION, SIZE),
         None => pair.figure(&[], &[], SEPARATION, SIZE),
     };
-    figure.extend(world_axes(DVec3::ZERO, 0.8 * SIZE));
+    figure.extend(world_axes(DVec3::ZERO, WORLD_AXES));
     let width = ui.available_width().clamp(160.0, 1000.0);
     let size = egui::vec2(width, (width * 0.5).clamp(220.0, 460.0));
     let aspect = f64::from(size.x / size.y);
-    // The box both copies stay in, whatever their orientation: the camera holds still while
-    // they turn.
-    let framed = Bounds {
-        min: DVec3::new(-SEPARATION / 2.0 - REACH, -REACH, -REACH),
-        max: DVec3::new(SEPARATION / 2.0 + REACH, REACH, REACH),
-    };
-    let cam = views.motion.camera_around_box(framed, aspect);
+    // The spheres each copy stays in whatever its orientation, and the world's axes between
+    // them: the camera holds still while they turn.
+    let [left, right] = MotionPair::centres(SEPARATION);
+    let framed = [(left, REACH), (right, REACH), (DVec3::ZERO, WORLD_AXES)];
+    let cam = views.motion.camera_around_spheres(&framed, aspect);
     match cam.clip_from_world(aspect) {
         Ok(clip) => {
             let shown = views3d::show(

@@ -130,6 +130,16 @@ impl MotionPair {
         ]
     }
 
+    /// Where [`Self::figure`] puts the copies `separation` apart: world first, at ∓`separation`/2
+    /// on the world x axis.
+    #[must_use]
+    pub fn centres(separation: f64) -> [DVec3; 2] {
+        [
+            DVec3::X * (-separation / 2.0),
+            DVec3::X * (separation / 2.0),
+        ]
+    }
+
     /// The figure: for each copy, centred at ∓`separation`/2 on the world x axis, its axes
     /// ([`Role::BodyAxis`], `size` long), its model's edges ([`Role::BodyEdge`], the model's
     /// vertices scaled by `size / (largest vertex distance)`), and its rotation axis as an
@@ -155,23 +165,11 @@ impl MotionPair {
             1.0
         };
         let copies = [
-            (
-                Body::WorldStepped,
-                self.world,
-                self.world_axis(),
-                -1.0,
-                "world",
-            ),
-            (
-                Body::LocalStepped,
-                self.local,
-                self.local_axis(),
-                1.0,
-                "local",
-            ),
+            (Body::WorldStepped, self.world, self.world_axis(), "world"),
+            (Body::LocalStepped, self.local, self.local_axis(), "local"),
         ];
-        for (body, q, axis, side, name) in copies {
-            let centre = DVec3::X * (side * separation / 2.0);
+        let centres = Self::centres(separation);
+        for ((body, q, axis, name), centre) in copies.into_iter().zip(centres) {
             let r = q.to_mat3();
             figure.primitives.extend(super::frame_axes(
                 |a: Axis| Role::BodyAxis(body, a),

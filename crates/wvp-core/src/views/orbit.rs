@@ -176,58 +176,54 @@ impl OrbitCamera {
         self.fitted_sphere(centre, radius, aspect)
     }
 
-    /// Aimed at the centre of `bounds` from just far enough that, seen from this camera's
-    /// direction, every corner of the box lies inside both fields of view of a viewport of
-    /// `aspect` (5% farther, to spare): tighter than [`Self::fitted`] for a long box in a wide
-    /// view, and still for a subject that turns inside the box. The zoom limits become 1/20 and
-    /// 20 times that distance; yaw, pitch and field of view are kept.
+    /// Aimed at the centre of the box around `spheres` (centre, radius) from just far enough
+    /// that, seen from this camera's direction, each sphere lies inside both fields of view of
+    /// a viewport of `aspect` (5% farther, to spare): for a subject that turns inside known
+    /// spheres, such as two bodies side by side in a wide view, which one sphere around both
+    /// would frame with room to spare above and below. The zoom limits become 1/20 and 20 times
+    /// that distance; yaw, pitch and field of view are kept.
     ///
-    /// A non-finite box or a bad aspect leaves the camera as it is.
+    /// Spheres with a non-finite centre or radius are left out; without any, or with a bad
+    /// aspect, the camera stays as it is.
     #[must_use]
-    pub fn fitted_box(&self, bounds: Bounds, aspect: f64) -> Self {
-        let centre = bounds.centre();
-        if !(centre.is_finite()
-            && bounds.max.is_finite()
-            && aspect.is_finite()
-            && aspect > 0.0
-            && self.yaw.is_finite()
-            && self.pitch.is_finite())
-        {
+    pub fn fitted_spheres(&self, spheres: &[(DVec3, f64)], aspect: f64) -> Self {
+        let spheres: Vec<(DVec3, f64)> = spheres
+            .iter()
+            .copied()
+            .filter(|(c, r)| c.is_finite() && r.is_finite())
+            .map(|(c, r)| (c, r.abs()))
+            .collect();
+        let Some(bounds) = Bounds::of(spheres.iter().flat_map(|&(c, r)| [c - r, c + r])) else {
+            return *self;
+        };
+        if !(aspect.is_finite() && aspect > 0.0 && self.yaw.is_finite() && self.pitch.is_finite()) {
             return *self;
         }
+        let target = bounds.centre();
         let pitch = self.pitch.clamp(-PITCH_LIMIT, PITCH_LIMIT);
         // From the target towards the eye, and the eye's right and up.
-        let w = (Self { pitch, ..*self }.eye() - self.target) / self.distance;
-        let w = if w.is_finite() {
-            w
-        } else {
-            let (sy, cy) = self.yaw.sin_cos();
-            let (sp, cp) = pitch.sin_cos();
-            DVec3::new(cp * sy, sp, cp * cy)
-        };
+        let (sy, cy) = self.yaw.sin_cos();
+        let (sp, cp) = pitch.sin_cos();
+        let w = DVec3::new(cp * sy, sp, cp * cy);
         let right = (-w).cross(DVec3::Y).normalize();
         let up = right.cross(-w);
-        let tan_y = (self.fov_y / 2.0).tan();
-        let tan_x = aspect * tan_y;
-        let half = (bounds.max - bounds.min) / 2.0;
+        let half_y = self.fov_y / 2.0;
+        let half_x = (aspect * half_y.tan()).atan();
         let mut distance = 0.0_f64;
-        for i in 0..8 {
-            let p = DVec3::new(
-                if i & 1 == 0 { -half.x } else { half.x },
-                if i & 2 == 0 { -half.y } else { half.y },
-                if i & 4 == 0 { -half.z } else { half.z },
-            );
-            // In front of the eye by d − p·w; inside when |p·right| ≤ that · tan_x and
-            // |p·up| ≤ that · tan_y.
-            let need = p.dot(w) + (p.dot(right).abs() / tan_x).max(p.dot(up).abs() / tan_y);
-            distance = distance.max(need);
+        for &(c, r) in &spheres {
+            let c = c - target;
+            // A sphere x off the axis, `depth` in front of the eye, is inside a half-angle h
+            // when |x| · cos h + r ≤ depth · sin h; its depth is d − c · w.
+            for (x, h) in [(c.dot(right), half_x), (c.dot(up), half_y)] {
+                distance = distance.max(c.dot(w) + (x.abs() * h.cos() + r) / h.sin());
+            }
         }
         let distance = 1.05 * distance.max(1e-6);
         if !(distance.is_finite() && distance > 0.0) {
             return *self;
         }
         Self {
-            target: centre,
+            target,
             distance,
             min_distance: distance / 20.0,
             max_distance: distance * 20.0,
