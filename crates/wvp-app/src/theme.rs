@@ -314,6 +314,10 @@ pub fn text_pairs(p: &Palette) -> Vec<(&'static str, Color32, Color32)> {
     ));
     pairs.push(("selected option", p.selection_text, p.selection));
     pairs.push(("selected text", p.text, over(p.selection, 0.35, p.panel)));
+    // The 3D views' legends: the axis colours as text on the panel.
+    for fg in p.axes {
+        pairs.push(("legend", fg, p.panel));
+    }
     // Labels on the plot and the 3D views.
     for fg in [
         p.plot_text,

@@ -558,4 +558,50 @@ fn both_tabs_in_both_themes_at_a_laptop_and_a_phone() {
             }
         }
     }
+    // The lock, and the two copies after ten steps.
+    for theme in ["light", "dark"] {
+        let fragment = format!("tab=euler&theme={theme}&euler.angles_deg=120,90,30");
+        let mut h = open(egui::vec2(1280.0, 800.0), &fragment);
+        h.render()
+            .unwrap()
+            .save(dir.join(format!("views-Euler-locked-{theme}-1280x800.png")))
+            .unwrap();
+        let mut h = open(
+            egui::vec2(1280.0, 1800.0),
+            &format!("tab=euler&theme={theme}"),
+        );
+        for _ in 0..10 {
+            h.get_by_label("Step").click_accesskit();
+            h.run();
+        }
+        h.render()
+            .unwrap()
+            .save(dir.join(format!("views-Euler-10-steps-{theme}-1280x1800.png")))
+            .unwrap();
+    }
+}
+
+#[test]
+fn a_link_keeps_the_views_a_teacher_set_up() {
+    let mut state = wvp_app::AppState {
+        tab: wvp_app::Tab::Quaternions,
+        ..wvp_app::AppState::default()
+    };
+    state.views.slerp_t = 0.25;
+    state.views.glm_rings = false;
+    state.views.gimbal.yaw_deg = 80.0;
+    state.views.motion.zoom = 2.0;
+    state.euler.angles_deg = [120.0, 90.0, 30.0];
+    let fragment = wvp_app::link::encode(&state);
+    for key in [
+        "views.slerp_t=0.25",
+        "views.glm_rings=false",
+        "views.gimbal.yaw_deg=80",
+        "views.motion.zoom=2",
+    ] {
+        assert!(fragment.contains(key), "{key} in {fragment}");
+    }
+    let decoded = wvp_app::link::decode("", &fragment);
+    assert!(decoded.ignored.is_empty(), "{:?}", decoded.ignored);
+    assert_eq!(decoded.state, state);
 }

@@ -203,7 +203,7 @@ pub fn ui(
         widgets::tag(ui, "about x: pitch", p.axes[0]);
         widgets::tag(ui, "about z: roll", p.axes[2]);
         widgets::tag(ui, "near the lock", p.warn);
-        widgets::tag(ui, "the ship's own axes: x, y, z", p.text);
+        widgets::tag(ui, "the ship and its own axes", p.text);
     });
 }
 
