@@ -66,7 +66,48 @@ impl OrbitView {
             ..OrbitCamera::default()
         };
         let mut cam = base.fitted_to(points.iter().copied(), aspect);
-        cam.zoom(self.zoom);
+        // Larger is closer: the wheel away, a pinch outwards and + all make it larger.
+        cam.zoom(1.0 / self.zoom);
+        cam
+    }
+
+    /// The core's orbit camera for this view, framing the sphere of `radius` about `centre`:
+    /// for a subject that turns inside a known sphere (rings, stepped copies, interpolated
+    /// frames), so that the camera stays still while the subject moves.
+    #[must_use]
+    pub fn camera_around(
+        &self,
+        centre: wvp_core::glam::DVec3,
+        radius: f64,
+        aspect: f64,
+    ) -> OrbitCamera {
+        let base = OrbitCamera {
+            yaw: self.yaw_deg.to_radians(),
+            pitch: self.pitch_deg.to_radians(),
+            ..OrbitCamera::default()
+        };
+        let mut cam = base.fitted_sphere(centre, radius, aspect);
+        // Larger is closer: the wheel away, a pinch outwards and + all make it larger.
+        cam.zoom(1.0 / self.zoom);
+        cam
+    }
+
+    /// The core's orbit camera for this view, framing `spheres` (centre, radius) as seen from
+    /// the view's direction: for subjects that turn inside known spheres side by side (two
+    /// copies in a wide view), which one sphere around all would frame with room to spare.
+    #[must_use]
+    pub fn camera_around_spheres(
+        &self,
+        spheres: &[(wvp_core::glam::DVec3, f64)],
+        aspect: f64,
+    ) -> OrbitCamera {
+        let base = OrbitCamera {
+            yaw: self.yaw_deg.to_radians(),
+            pitch: self.pitch_deg.to_radians(),
+            ..OrbitCamera::default()
+        };
+        let mut cam = base.fitted_spheres(spheres, aspect);
+        cam.zoom(1.0 / self.zoom);
         cam
     }
 
@@ -237,7 +278,9 @@ fn ring_axis(order: EulerOrder, level: RingLevel) -> Axis {
 
 fn body_colour(p: &Palette, body: Body) -> Color32 {
     match body {
-        Body::Gimbal(_) | Body::From => p.edge,
+        // The ship in the rings: neutral, apart from the axis colours of the rings around it.
+        Body::Gimbal(_) => p.text,
+        Body::From => p.edge,
         Body::WorldStepped | Body::Slerp => p.ok,
         Body::LocalStepped | Body::MatrixLerp => p.warn,
         Body::To => p.note,
@@ -279,12 +322,18 @@ pub fn style(p: &Palette, prim: &Primitive, ppp: f32) -> Option<Style> {
             1.5,
         ),
         Role::RingMark { order, level } => (axis_colour(p, ring_axis(order, level)), 10.0),
+        // The box an interpolated frame spans: thinner than its axes, which stand out of it.
+        Role::BodyEdge(b @ (Body::Slerp | Body::MatrixLerp)) => (body_colour(p, b), 1.5),
         Role::BodyEdge(b) => (body_colour(p, b), 2.5),
+        // The ends of an interpolation: the frame at t stands out against them.
+        Role::BodyAxis(Body::From | Body::To, a) => (with_alpha(axis_colour(p, a), 0.45), 1.5),
         Role::BodyAxis(_, a) => (axis_colour(p, a), 2.5),
-        Role::AxisPath(_, a) => (with_alpha(axis_colour(p, a), 0.5), 1.0),
+        Role::AxisPath(_, a) => (with_alpha(axis_colour(p, a), 0.6), 1.5),
         Role::RotationAxis(b) => (body_colour(p, b), 3.0),
-        Role::QuaternionAxis => (p.accent, 3.0),
-        Role::RotationArc => (p.note, 2.5),
+        // Not the accent: it is the blue of the z axis in both themes, and the picture shows
+        // the world's axes too. The arc is the path of v's tip, in the colour of its image.
+        Role::QuaternionAxis => (p.note, 3.0),
+        Role::RotationArc => (p.vertex, 2.5),
         Role::Vector => (p.text, 3.0),
         Role::RotatedVector => (p.vertex, 3.0),
         Role::ArcSpoke => (with_alpha(p.plot_frame, 0.7), 1.0),
@@ -311,6 +360,9 @@ fn label_colour(p: &Palette, role: Role) -> Color32 {
             VertexFlag::BehindCamera => p.error,
         },
         Role::RingMark { order, level } => axis_colour(p, ring_axis(order, level)),
+        Role::RotationAxis(b) => body_colour(p, b),
+        Role::QuaternionAxis => p.note,
+        Role::RotatedVector => p.vertex,
         _ => p.plot_text,
     }
 }
