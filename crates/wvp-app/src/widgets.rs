@@ -292,6 +292,19 @@ pub fn number(
     speed: f64,
     suffix: &str,
 ) -> egui::Response {
+    // In a wrapping row the pair moves to the next row as one: a nested group does not wrap.
+    if ui.layout().main_wrap && !ui.layout().is_vertical() {
+        let font = egui::TextStyle::Body.resolve(ui.style());
+        let label_w = ui
+            .painter()
+            .layout_no_wrap(label.to_string(), font, Color32::WHITE)
+            .size()
+            .x;
+        let needed = label_w + ui.spacing().item_spacing.x + INPUT_WIDTH;
+        if ui.available_size_before_wrap().x < needed {
+            ui.end_row();
+        }
+    }
     ui.horizontal(|ui| {
         let l = ui.label(label);
         add_input(ui, drag(value, speed, suffix), INPUT_WIDTH, l.id)
