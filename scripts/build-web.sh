@@ -1,17 +1,20 @@
 #!/usr/bin/env bash
 # Builds the web page into dist/: dist/index.html, dist/web/, dist/pkg/wvp_web{.js,_bg.wasm}.
 # Needs what `scripts/setup.sh --web` installs; wasm-bindgen runs as a library (crates/xtask).
-# With --single-file it also writes dist/wvp-explorer.html (scripts/single-file.sh).
+# With --single-file it also writes dist/wvp-explorer.html (scripts/single-file.sh); with
+# --keep-names the wasm keeps its function names (for a CPU profile; about 220 kB more gzip).
 set -euo pipefail
 # shellcheck source=lib.sh
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 cd "$REPO_ROOT"
 
 single_file=false
+bindgen_flags=()
 for arg in "$@"; do
     case "$arg" in
         --single-file) single_file=true ;;
-        *) die "unknown argument '$arg' (usage: scripts/build-web.sh [--single-file])" ;;
+        --keep-names) bindgen_flags+=(--keep-names) ;;
+        *) die "unknown argument '$arg' (usage: scripts/build-web.sh [--single-file] [--keep-names])" ;;
     esac
 done
 
@@ -34,7 +37,7 @@ version="$(check_bindgen_version)"
 log "Generating the JavaScript bindings (wasm-bindgen $version, as a library)"
 rm -rf "$DIST_DIR/pkg" "$DIST_DIR/web" "$DIST_DIR/index.html" "$DIST_DIR/wvp-explorer.html"
 mkdir -p "$DIST_DIR"
-"$CARGO_TARGET_DIR/debug/xtask" bindgen "$CARGO_TARGET_DIR/$WASM_TARGET/release/wvp_web.wasm" \
+"$CARGO_TARGET_DIR/debug/xtask" bindgen "${bindgen_flags[@]}" "$CARGO_TARGET_DIR/$WASM_TARGET/release/wvp_web.wasm" \
     "$DIST_DIR/pkg"
 # No wasm-opt: Debian's binaryen (108) produces a module that Chromium rejects, and npm's takes
 # minutes for about 10 % after compression (see shared/TOOLCHAIN.md).

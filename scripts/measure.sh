@@ -1,12 +1,19 @@
 #!/usr/bin/env bash
-# A measurement, not a test: prints the download size, the time to the first frame in headless
-# Chromium, and how long the test command (scripts/test.sh) takes. Budgets are printed beside the
-# figures; a figure over budget is reported, not failed.
+# A measurement, not a test: the explorer against the bare eframe + wgpu app it stands on
+# (shared/bench/bare-eframe, built with the same release flags), side by side in one run, and how
+# long the test command (scripts/test.sh) takes. Budgets are printed beside the figures; a figure
+# over budget is reported, not failed.
 #
-#   scripts/measure.sh          sizes, first frame, test command twice on the current cache
-#   scripts/measure.sh --cold   instead the README's two commands from empty target directories
-#                               (a fresh CARGO_TARGET_DIR in /tmp each, deleted afterwards): time
-#                               to a served page, the whole test command, then a warm re-run (long)
+#   scripts/measure.sh          test command twice on the current cache, then sizes, first frame,
+#                               input to frame, idle frames (headless Chromium) and native CPU per
+#                               frame, each with its ratio to the bare app
+#   scripts/measure.sh --cold   the same, but the README's two commands from empty target
+#                               directories (a fresh CARGO_TARGET_DIR in /tmp each, deleted
+#                               afterwards): time to a served page, the whole test command, then
+#                               a warm re-run (long)
+#
+# The bare app is found at $BARE_EFRAME_DIR (default: shared/bench/bare-eframe beside the
+# repository) and built into a temporary folder with its own build.sh.
 #
 # Every timing is printed with the mean and peak 1-minute load average during it: on a shared
 # machine other builds inflate wall times, so compare figures taken at a similar load. A build of
@@ -24,10 +31,14 @@ case "${1:-}" in
 esac
 
 SIZE_BUDGET=2600000 # bytes, gzip, wasm + JS
+SIZE_RATIO_BUDGET=1.10
+FIRST_FRAME_RATIO_BUDGET=1.10
+LATENCY_RATIO_BUDGET=1.25
 COLD_SERVE_BUDGET_S=210
 COLD_TEST_BUDGET_S=600
-FIRST_FRAME_BUDGET_MS=1000
-LOADS=5
+LOADS=7
+STEPS=30
+BARE_DIR="${BARE_EFRAME_DIR:-$REPO_ROOT/../shared/bench/bare-eframe}"
 
 results=()
 record() { results+=("$(printf '%-34s %s' "$1" "$2")"); }
@@ -138,31 +149,84 @@ for run in "$logs"/test-*.log; do
     step_tables+=("${name#test-} run:" "$(steps_of "$run")" "")
 done
 
+# --- The bare app --------------------------------------------------------------------------------
+
+[[ -f "$BARE_DIR/build.sh" ]] || die "no bare eframe app at $BARE_DIR (set BARE_EFRAME_DIR)"
+bare_dist="$logs/bare-dist"
+log "Building the bare eframe + wgpu app ($BARE_DIR)"
+if ! bash "$BARE_DIR/build.sh" "$bare_dist" >"$logs/bare-build.log" 2>&1; then
+    tail -n 40 "$logs/bare-build.log" >&2
+    die "building the bare app failed; full log in $logs/bare-build.log"
+fi
+
+# "R× (within|OVER the B× budget)" for A / B.
+ratio() {
+    awk -v a="$1" -v b="$2" -v budget="$3" 'BEGIN {
+        r = a / b
+        printf "%.2f× (%s the %.2f× budget)", r, (r <= budget + 1e-9 ? "within" : "OVER"), budget
+    }'
+}
+
 # --- Sizes (of what the test command just built) -------------------------------------------------
 
 read -r wasm_raw wasm_gz < <(sizes_of "$DIST_DIR/pkg/wvp_web_bg.wasm")
 read -r js_raw js_gz < <(sizes_of "$DIST_DIR/pkg/wvp_web.js")
+read -r _ bare_wasm_gz < <(sizes_of "$bare_dist/spike_app_bg.wasm")
+read -r _ bare_js_gz < <(sizes_of "$bare_dist/spike_app.js")
 total_gz=$((wasm_gz + js_gz))
+bare_gz=$((bare_wasm_gz + bare_js_gz))
 record "wasm, raw / gzip" "$wasm_raw / $wasm_gz bytes"
 record "JS glue, raw / gzip" "$js_raw / $js_gz bytes"
 verdict=$( ((total_gz <= SIZE_BUDGET)) && echo "within" || echo "OVER")
 record "download, gzip total" "$(mb "$total_gz") ($verdict the $(mb $SIZE_BUDGET) budget)"
+record "bare app's download, gzip" "$(mb "$bare_gz")"
+record "download, ratio to the bare app" "$(ratio "$total_gz" "$bare_gz" "$SIZE_RATIO_BUDGET")"
 
-# --- First frame ---------------------------------------------------------------------------------
+# --- In the browser: first frame, input to frame, idle -------------------------------------------
 
-log "First frame, $LOADS loads in headless Chromium (WebGL2 on SwiftShader)"
-ff_out="$(cd tests/browser && node first-frame.mjs "$LOADS")"
-printf '%s\n' "$ff_out" >&2
-ff_json="$(tail -n1 <<<"$ff_out")"
-median_ms="$(node -e 'console.log(Math.round(JSON.parse(process.argv[1]).medianMs))' "$ff_json")"
-all_ms="$(node -e 'console.log(JSON.parse(process.argv[1]).firstFrameMs.map(Math.round).join(", "))' "$ff_json")"
-verdict=$( ((median_ms <= FIRST_FRAME_BUDGET_MS)) && echo "within" || echo "OVER")
-record "first frame, median of $LOADS" "$median_ms ms ($verdict the $FIRST_FRAME_BUDGET_MS ms budget; all: $all_ms)"
+log "First frame ($LOADS alternating loads each), input to frame ($STEPS moves), idle: headless Chromium"
+bench_out="$(cd tests/browser && node bench.mjs --bare "$bare_dist" --loads "$LOADS" --steps "$STEPS")"
+printf '%s\n' "$bench_out" >&2
+bench_json="$(tail -n1 <<<"$bench_out")"
+# Reads the bench's JSON summary line: q EXPRESSION (of s, the summary).
+q() { node -e 'const s = JSON.parse(process.argv[1]); console.log(eval(process.argv[2]))' "$bench_json" "$1"; }
+range_of() { q "((a) => Math.round(Math.min(...a)) + '–' + Math.round(Math.max(...a)))($1)"; }
+record "first frame, explorer" \
+    "$(q 'Math.round(s.firstFrameMedianMs.explorer)') ms median ($(range_of s.firstFrameMs.explorer)) of $LOADS loads"
+record "first frame, bare app" \
+    "$(q 'Math.round(s.firstFrameMedianMs.bare)') ms median ($(range_of s.firstFrameMs.bare))"
+record "first frame, ratio" \
+    "$(ratio "$(q s.firstFrameMedianMs.explorer)" "$(q s.firstFrameMedianMs.bare)" "$FIRST_FRAME_RATIO_BUDGET")"
+record "first frame with the 3D views" \
+    "$(q 'Math.round(s.firstViewsMedianMs)') ms median ($(range_of s.firstViewsMs))"
+record "input to presented frame, explorer" \
+    "$(q 'Math.round(s.inputToFrameMedianMs.explorer)') ms median ($(range_of s.inputToFrameMs.explorer)) of $STEPS moves"
+record "input to presented frame, bare" \
+    "$(q 'Math.round(s.inputToFrameMedianMs.bare)') ms median ($(range_of s.inputToFrameMs.bare))"
+record "input to presented frame, ratio" \
+    "$(ratio "$(q s.inputToFrameMedianMs.explorer)" "$(q s.inputToFrameMedianMs.bare)" "$LATENCY_RATIO_BUDGET")"
+record "input to the frame's script end" \
+    "explorer $(q 'Math.round(s.inputToScriptEndMedianMs.explorer)') ms, bare $(q 'Math.round(s.inputToScriptEndMedianMs.bare)') ms: $(q 's.inputToScriptEndRatio.toFixed(2)')×"
+record "frames per move, explorer / bare" \
+    "$(range_of s.framesPerMove.explorer) / $(range_of s.framesPerMove.bare); traces per move $(range_of s.tracesShownPerMove) (1: its first frame shows the final trace)"
+record "idle frames in 3 s, explorer / bare" "$(q s.idleFrames.explorer) / $(q s.idleFrames.bare) (budget 0)"
+
+# --- Native CPU per frame ------------------------------------------------------------------------
+
+log "Native CPU time per frame (cargo bench -p wvp-app --bench frame)"
+if ! frame_out="$(cargo bench -q -p wvp-app --bench frame 2>"$logs/frame-bench.log")"; then
+    tail -n 40 "$logs/frame-bench.log" >&2
+    die "the frame bench failed; full log in $logs/frame-bench.log"
+fi
+frame_lines=()
+while IFS= read -r line; do frame_lines+=("  $line"); done <<<"$frame_out"
 
 # --- Report --------------------------------------------------------------------------------------
 
 rm -rf "$logs"
 printf '\nwvp-explorer measurements (%s, %s cores)\n\n' "$(date -u +%Y-%m-%dT%H:%MZ)" "$(nproc)"
 printf '  %s\n' "${results[@]}"
+printf '\nnative CPU per frame (egui pass + tessellation, no GPU):\n\n'
+printf '%s\n' "${frame_lines[@]}"
 printf '\nseconds per step of scripts/test.sh, by run:\n\n'
 printf '%s\n' "${step_tables[@]}"

@@ -77,6 +77,9 @@ pub struct Hooks {
     pub scene_changed: Option<TextCallback>,
     /// Called once, after the first frame has been rendered.
     pub first_frame: Option<Box<dyn FnOnce()>>,
+    /// Called once, at the end of the first frame in which a 3D view was drawn on the GPU (they
+    /// follow the first frame, see [`views3d::Gpu`]).
+    pub views_drawn: Option<Box<dyn FnOnce()>>,
     /// Called at the end of every frame with the number of frames so far: the page shows it as
     /// `window.wvp.frameCount`, so that a test can wait for the frame that follows its input.
     pub frame_done: Option<Box<dyn FnMut(u64)>>,
@@ -124,6 +127,13 @@ pub struct Computed {
 }
 
 impl Computed {
+    /// Brings them up to date with `scene` (nothing to do when it is the scene they are of).
+    pub fn update(&mut self, scene: &Scene) {
+        if self.scene != *scene {
+            *self = Self::of(scene);
+        }
+    }
+
     fn of(scene: &Scene) -> Self {
         let trace = wvp_core::trace(scene);
         let comparisons = trace
@@ -315,9 +325,7 @@ impl ExplorerApp {
 
     /// Recomputes the trace if the scene changed since it was computed.
     fn refresh(&mut self) {
-        if self.computed.scene != self.state.scene {
-            self.computed = Computed::of(&self.state.scene);
-        }
+        self.computed.update(&self.state.scene);
     }
 
     fn apply_display(&self, ctx: &egui::Context) {
@@ -452,7 +460,7 @@ impl ExplorerApp {
                     &mut panels::pipeline::Cx {
                         scene: &mut self.state.scene,
                         display,
-                        computed: &self.computed,
+                        computed: &mut self.computed,
                         notes: &self.notes,
                         conversion_problem: &mut self.conversion_problem,
                         editable,
@@ -497,6 +505,14 @@ impl ExplorerApp {
             *page.borrow_mut() = page::end_frame(&ctx);
         }
         self.frames += 1;
+        if let Some(gpu) = self.gpu.as_mut() {
+            gpu.first_frame_painted();
+            if gpu.has_drawn()
+                && let Some(cb) = self.hooks.views_drawn.take()
+            {
+                cb();
+            }
+        }
         if let Some(cb) = self.hooks.frame_done.as_mut() {
             cb(self.frames);
         }

@@ -209,6 +209,54 @@ pub fn end_frame(ctx: &egui::Context) -> PageInput {
     }
 }
 
+/// A part of a scrolling page that is laid out only where it can be seen: when it lies well
+/// outside the visible area, the space it took when last laid out (at the same width) is kept
+/// for it and nothing in it is laid out, painted or rendered. Text layout and the 3D views of
+/// parts of the page no one sees would otherwise cost most of each frame.
+///
+/// Everything is laid out when something has the keyboard focus or a key was pressed (Tab
+/// order and focus need every control), when a screen reader listens (AccessKit on), and the
+/// first time. Returns what `add` returned, or `None` when the part was skipped.
+pub fn section<R>(ui: &mut Ui, id_salt: &str, add: impl FnOnce(&mut Ui) -> R) -> Option<R> {
+    let id = ui.scope_id().with(("wvp-section", id_salt));
+    let width = ui.available_width();
+    let known: Option<Vec2> = ui.data(|d| d.get_temp(id));
+    if let Some(size) = known
+        && (size.x - width).abs() < 0.5
+        && may_skip(ui, id)
+    {
+        let rect = Rect::from_min_size(ui.cursor().min, Vec2::new(width, size.y));
+        // A little overscan: what a wheel step brings in is ready.
+        let clip = ui.clip_rect();
+        let seen = clip.expand2(Vec2::new(0.0, OVERSCAN));
+        if !seen.intersects(rect) {
+            ui.allocate_space(Vec2::new(width, size.y));
+            return None;
+        }
+    }
+    // Its own id, so that the ids inside do not depend on which parts before it were skipped.
+    let out = ui.scope_builder(egui::UiBuilder::new().id_salt(id), add);
+    let height = out.response.rect.height();
+    ui.data_mut(|d| d.insert_temp(id, Vec2::new(width, height)));
+    Some(out.inner)
+}
+
+/// How far beyond the visible area, in points, [`section`] still lays parts out.
+const OVERSCAN: f32 = 64.0;
+
+/// Whether parts of the page may be skipped this frame (see [`section`]).
+fn may_skip(ui: &Ui, id: Id) -> bool {
+    let ctx = ui.ctx();
+    ctx.memory(|m| m.focused().is_none())
+        && !ctx.input(|i| {
+            i.events
+                .iter()
+                .any(|e| matches!(e, egui::Event::Key { .. } | egui::Event::Text(_)))
+        })
+        // Only a context that builds the accessibility tree gives a node builder.
+        && ctx.accesskit_node_builder(id, |_| ()).is_none()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -257,5 +305,49 @@ mod tests {
         assert!(at(FocusPlace::Only).tab_leaves(false));
         assert!(!at(FocusPlace::Between).tab_leaves(false));
         assert!(!at(FocusPlace::None).tab_leaves(false));
+    }
+
+    /// Ten parts of 100 points in a 200-point scroll area, each counting its layouts.
+    fn page_of_parts(ctx: &egui::Context, laid_out: &mut [u32; 10], focus: bool) -> f32 {
+        let mut content = 0.0;
+        let input = egui::RawInput {
+            screen_rect: Some(Rect::from_min_size(Pos2::ZERO, Vec2::new(300.0, 200.0))),
+            ..Default::default()
+        };
+        let mut out = ctx.run_ui(input, |ui| {
+            let out = egui::ScrollArea::vertical().show(ui, |ui| {
+                for (i, n) in laid_out.iter_mut().enumerate() {
+                    section(ui, &format!("part {i}"), |ui| {
+                        *n += 1;
+                        let (_, r) =
+                            ui.allocate_exact_size(Vec2::new(100.0, 100.0), egui::Sense::click());
+                        if focus && i == 0 {
+                            r.request_focus();
+                        }
+                    });
+                }
+            });
+            content = out.content_size.y;
+        });
+        out.textures_delta.clear();
+        content
+    }
+
+    #[test]
+    fn parts_out_of_sight_are_not_laid_out_but_keep_their_space() {
+        let ctx = egui::Context::default();
+        let mut laid_out = [0; 10];
+        let first = page_of_parts(&ctx, &mut laid_out, false);
+        assert_eq!(laid_out, [1; 10], "the first frame lays out everything");
+        let second = page_of_parts(&ctx, &mut laid_out, false);
+        assert!((first - second).abs() < 0.5, "{first} then {second}");
+        // The 200-point viewport and the overscan below it: parts 0, 1 and 2.
+        let seen: Vec<usize> = (0..10).filter(|&i| laid_out[i] == 2).collect();
+        assert_eq!(seen, [0, 1, 2]);
+        // With a control focused, everything is laid out (Tab order needs it).
+        let mut again = [0; 10];
+        page_of_parts(&ctx, &mut again, true);
+        page_of_parts(&ctx, &mut again, true);
+        assert_eq!(again, [2; 10]);
     }
 }

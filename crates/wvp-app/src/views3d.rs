@@ -175,10 +175,15 @@ struct Slot {
 }
 
 /// Every 3D view's GPU resources, keyed by the view's id; built when eframe runs on wgpu.
+///
+/// The pipelines (shaders compiled by the driver: about a tenth of a second on a software
+/// renderer) are built after the first frame, so that the page's first frame is not kept
+/// waiting for them; in that frame the views show their background and ask for the next one.
 pub struct Gpu {
     state: egui_wgpu::RenderState,
     format: TargetFormat,
-    pipelines: ScenePipelines,
+    pipelines: Option<ScenePipelines>,
+    may_build: bool,
     slots: HashMap<Id, Slot>,
 }
 
@@ -188,28 +193,50 @@ impl Gpu {
     pub fn new(state: &egui_wgpu::RenderState) -> Self {
         let format = TargetFormat::texture(4).supported(&state.adapter);
         Self {
-            pipelines: ScenePipelines::new(&state.device, format),
+            pipelines: None,
+            may_build: false,
             state: state.clone(),
             format,
             slots: HashMap::new(),
         }
     }
 
+    /// Says that the page has painted a frame: from now on the views draw.
+    pub fn first_frame_painted(&mut self) {
+        self.may_build = true;
+    }
+
+    /// Whether a view has been drawn.
+    #[must_use]
+    pub fn has_drawn(&self) -> bool {
+        self.slots.values().any(|s| s.drawn.is_some())
+    }
+
     /// The texture showing `list` at `size_px`, drawn again only if the list, the clear colour
-    /// or the size changed since the last frame.
+    /// or the size changed since the last frame; `None` before the first frame is painted.
     fn texture(
         &mut self,
         id: Id,
         size_px: [u32; 2],
         list: &DrawList,
         clear: [f32; 4],
-    ) -> egui::TextureId {
+    ) -> Option<egui::TextureId> {
+        if self.pipelines.is_none() {
+            if !self.may_build {
+                return None;
+            }
+            self.pipelines = Some(ScenePipelines::new(&self.state.device, self.format));
+        }
         let Self {
             state,
             format,
-            pipelines,
+            pipelines: Some(pipelines),
             slots,
-        } = self;
+            ..
+        } = self
+        else {
+            return None;
+        };
         let device = &state.device;
         let slot = slots.entry(id).or_insert_with(|| {
             let target = ViewTarget::new(device, *format, size_px);
@@ -247,7 +274,7 @@ impl Gpu {
                 .render(device, &state.queue, list, &slot.target, clear);
             slot.drawn = Some((list.clone(), clear));
         }
-        slot.texture
+        Some(slot.texture)
     }
 }
 
@@ -412,15 +439,19 @@ pub fn show(
     let mut list = DrawList::from_matrix(scene.clip_from_world);
     list.add_figure(scene.figure, |prim| style(p, prim, ppp));
     let clear = theme::rgba(p.plot_bg);
-    match gpu {
-        Some(gpu) => {
-            let texture = gpu.texture(id, size_px, &list, clear);
+    match gpu.map(|gpu| gpu.texture(id, size_px, &list, clear)) {
+        Some(Some(texture)) => {
             ui.painter().image(
                 texture,
                 rect,
                 Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
                 Color32::WHITE,
             );
+        }
+        Some(None) => {
+            // The first frame: the view follows in the next one.
+            ui.painter().rect_filled(rect, 0.0, p.plot_bg);
+            ui.ctx().request_repaint();
         }
         None => {
             ui.painter().rect_filled(rect, 0.0, p.plot_bg);

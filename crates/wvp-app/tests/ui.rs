@@ -391,3 +391,32 @@ fn the_camera_image_shows_the_tables_pixels() {
     assert!(!h.state().state.views.zoom_to_ship);
     save(&mut h, "camera-image-whole-screen");
 }
+
+#[test]
+fn the_frame_of_an_edit_shows_its_trace() {
+    let mut h = harness();
+    h.run();
+    assert!(h.query_by_label("A (343, 275)").is_some());
+    h.get_by_label("Yaw").set_value_accesskit(90.0);
+    // One frame: the edit, and the tables and views of the edited scene, without waiting for
+    // another repaint.
+    h.step();
+    let mut scene = wvp_core::Scene::starship();
+    let wvp_core::scene::Rotation::Euler { yaw_deg, .. } = &mut scene.ship.rotation else {
+        panic!("the starship is turned by Euler angles")
+    };
+    *yaw_deg = 90.0;
+    let t = wvp_core::trace(&scene).unwrap();
+    let [x, y] = t
+        .vertex("A")
+        .unwrap()
+        .pixel_rounded(scene.screen.pixel_y)
+        .unwrap();
+    assert_ne!([x, y], [343, 275], "yaw 90° moves A");
+    let label = format!("A ({x}, {y})");
+    assert!(
+        h.query_by_label(&label).is_some(),
+        "the frame that took the edit shows {label}"
+    );
+    assert!(h.query_by_label("A (343, 275)").is_none());
+}

@@ -284,6 +284,12 @@ impl Shared {
                     s.first_frame();
                 }
             })),
+            views_drawn: Some(Box::new(|| {
+                // For scripts/measure.sh: the first frame with the 3D views.
+                if let Some(p) = web_sys::window().and_then(|w| w.performance()) {
+                    p.mark("wvp-views-drawn").ok();
+                }
+            })),
             frame_done: Some(Box::new(move |n| {
                 if let Some(s) = frame.upgrade() {
                     // f64: exact for any frame count a page reaches.

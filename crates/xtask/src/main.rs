@@ -1,7 +1,9 @@
 //! Build tasks that run on the host, as `cargo run -p xtask -- TASK ...`:
 //!
-//! - `bindgen IN.wasm OUT_DIR` does what `wasm-bindgen IN.wasm --out-dir OUT_DIR --target web
-//!   --no-typescript` does, with wasm-bindgen's own library (`wasm-bindgen-cli-support`).
+//! - `bindgen [--keep-names] IN.wasm OUT_DIR` does what `wasm-bindgen IN.wasm --out-dir OUT_DIR
+//!   --target web --no-typescript --remove-name-section --remove-producers-section` does, with
+//!   wasm-bindgen's own library (`wasm-bindgen-cli-support`). The function names are a tenth of
+//!   the gzipped download and only a profiler shows them: `--keep-names` keeps them for one.
 //!
 //! The library is a dependency of this workspace, so Cargo.lock pins it next to the `wasm-bindgen`
 //! that `wvp-web` links: nothing is `cargo install`ed, and the two cannot drift apart unnoticed
@@ -13,13 +15,18 @@ use std::ffi::OsString;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-const USAGE: &str = "usage: xtask bindgen IN.wasm OUT_DIR";
+const USAGE: &str = "usage: xtask bindgen [--keep-names] IN.wasm OUT_DIR";
 
 fn main() -> ExitCode {
     let args: Vec<OsString> = std::env::args_os().skip(1).collect();
-    match args.as_slice() {
-        [task, input, out_dir] if task == "bindgen" => {
-            match bindgen(PathBuf::from(input), PathBuf::from(out_dir)) {
+    let (keep_names, rest) = match args.as_slice() {
+        [task, flag, rest @ ..] if task == "bindgen" && flag == "--keep-names" => (true, rest),
+        [task, rest @ ..] if task == "bindgen" => (false, rest),
+        _ => (false, &[][..]),
+    };
+    match rest {
+        [input, out_dir] => {
+            match bindgen(PathBuf::from(input), PathBuf::from(out_dir), keep_names) {
                 Ok(()) => ExitCode::SUCCESS,
                 Err(e) => {
                     eprintln!("xtask bindgen: {e}");
@@ -34,12 +41,13 @@ fn main() -> ExitCode {
     }
 }
 
-/// Writes `OUT_DIR/<stem>.js` and `OUT_DIR/<stem>_bg.wasm` for an ES-module page.
+/// Writes `OUT_DIR/<stem>.js` and `OUT_DIR/<stem>_bg.wasm` for an ES-module page, without the
+/// name and producers sections unless `keep_names`.
 ///
 /// # Errors
 /// The library's error with its causes, e.g. when the module was built against a different
 /// wasm-bindgen schema (the message names both versions).
-fn bindgen(input: PathBuf, out_dir: PathBuf) -> Result<(), String> {
+fn bindgen(input: PathBuf, out_dir: PathBuf, keep_names: bool) -> Result<(), String> {
     let mut bindgen = wasm_bindgen_cli_support::Bindgen::new();
     // The CLI's defaults where the library's differ: without the default module path the page's
     // `init()` has no URL to fetch the .wasm from; the CLI also ignores WASM_BINDGEN_EXTERNREF
@@ -51,6 +59,8 @@ fn bindgen(input: PathBuf, out_dir: PathBuf) -> Result<(), String> {
         .omit_default_module_path(false)
         .reference_types(false);
     bindgen
+        .remove_name_section(!keep_names)
+        .remove_producers_section(!keep_names)
         .web(true)
         .and_then(|b| b.generate(out_dir))
         // The library's errors are anyhow's, which `{:#}` prints with their causes.

@@ -145,35 +145,24 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
             "Each ring turns about an axis of the ring around it and carries the rings inside. \
              Drag a ring to turn it; drag beside the rings to turn the view",
         );
-        super::gimbal::ui(
-            ui,
-            &mut s.angles_deg,
-            cx.views,
-            t,
-            cx.gpu.as_deref_mut(),
-            ship,
-            p,
-            editable,
-        );
+        crate::page::section(ui, "rings", |ui| {
+            super::gimbal::ui(
+                ui,
+                &mut s.angles_deg,
+                cx.views,
+                t,
+                cx.gpu.as_deref_mut(),
+                ship,
+                p,
+                editable,
+            );
+        });
         // A ring drag or the lock animation may have moved the angles this frame.
         let e = EulerAngles::from_degrees(s.angles_deg[0], s.angles_deg[1], s.angles_deg[2]);
         ui.separator();
-        numbers(ui, e, p, cx.notes);
+        crate::page::section(ui, "numbers", |ui| numbers(ui, e, p, cx.notes));
 
         ui.separator();
-        ui.add(
-            egui::Label::new(
-                RichText::new("World space q' = Δq · q, local space q' = q · Δq").heading(),
-            )
-            .wrap(),
-        );
-        ui.add(
-            egui::Label::new(
-                "Two copies of the ship start from the angles above; each step turns the left one \
-                 by Δq about a fixed world axis and the right one about its own axis",
-            )
-            .wrap(),
-        );
         // A change of the input, bit for bit (not a numerical comparison).
         if s.started_from.map(f64::to_bits) != s.angles_deg.map(f64::to_bits) {
             // New angles above: both copies start again from them.
@@ -183,17 +172,33 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
             s.steps = 0;
             s.problem = None;
         }
-        super::motion::ui(
-            ui,
-            s,
-            e,
-            cx.views,
-            &mut cx.ui_state.motion,
-            cx.gpu.as_deref_mut(),
-            ship,
-            p,
-            editable,
-        );
+        // Off screen, playing waits (nothing asks for frames for it).
+        crate::page::section(ui, "motion", |ui| {
+            ui.add(
+                egui::Label::new(
+                    RichText::new("World space q' = Δq · q, local space q' = q · Δq").heading(),
+                )
+                .wrap(),
+            );
+            ui.add(
+                egui::Label::new(
+                    "Two copies of the ship start from the angles above; each step turns the left \
+                     one by Δq about a fixed world axis and the right one about its own axis",
+                )
+                .wrap(),
+            );
+            super::motion::ui(
+                ui,
+                s,
+                e,
+                cx.views,
+                &mut cx.ui_state.motion,
+                cx.gpu.as_deref_mut(),
+                ship,
+                p,
+                editable,
+            );
+        });
     });
 }
 

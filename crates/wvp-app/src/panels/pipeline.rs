@@ -23,8 +23,9 @@ pub struct Cx<'a> {
     pub scene: &'a mut Scene,
     /// How things are shown.
     pub display: Display,
-    /// The trace of the scene and its comparison with the slide.
-    pub computed: &'a Computed,
+    /// The trace of the scene and its comparison with the slide, brought up to date after the
+    /// inputs, so that the frame in which an input changes shows its trace.
+    pub computed: &'a mut Computed,
     /// The seed notes, shown beside the tables they concern.
     pub notes: &'a [SeedNote],
     /// A failed conversion between representations (e.g. quaternion to Euler angles).
@@ -39,14 +40,12 @@ pub struct Cx<'a> {
     pub gpu: Option<&'a mut Gpu>,
 }
 
-impl<'a> Cx<'a> {
-    /// The comparisons with the slide, or none when comparing is off.
-    fn comparisons(&self) -> &'a [Comparison] {
-        if self.display.compare {
-            &self.computed.comparisons
-        } else {
-            &[]
-        }
+/// The comparisons with the slide, or none when comparing is off; borrows only `computed`.
+fn comparisons(display: Display, computed: &Computed) -> &[Comparison] {
+    if display.compare {
+        &computed.comparisons
+    } else {
+        &[]
     }
 }
 
@@ -127,6 +126,11 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
 }
 
 fn inputs(ui: &mut Ui, cx: &mut Cx<'_>, compact: bool) {
+    edit_inputs(ui, cx, compact);
+    cx.computed.update(cx.scene);
+}
+
+fn edit_inputs(ui: &mut Ui, cx: &mut Cx<'_>, compact: bool) {
     ui.add_enabled_ui(cx.editable, |ui| {
         ui.horizontal_wrapped(|ui| {
             if ui.button("Reset to the slide's values").clicked() {
@@ -200,7 +204,7 @@ fn product_row(
 
 fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
     let p = cx.display.decimals;
-    let cmp = cx.comparisons();
+    let cmp = comparisons(cx.display, cx.computed);
     let t = match &cx.computed.trace {
         Err(e) => {
             error(ui, &format!("The scene cannot be traced: {e}"));
@@ -213,44 +217,59 @@ fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
         Ok(t) => t,
     };
     let m = &t.matrices;
-    heading(ui, "Step I · World matrix");
-    let world: Vec<&MatrixInfo> = m.world_factors.iter().collect();
-    product_row(ui, &world, &m.world_from_object, p, cmp);
-    notes_about(ui, cx.notes, Topic::WorldMatrix);
+    let notes = cx.notes;
+    page::section(ui, "step 1", |ui| {
+        heading(ui, "Step I · World matrix");
+        let world: Vec<&MatrixInfo> = m.world_factors.iter().collect();
+        product_row(ui, &world, &m.world_from_object, p, cmp);
+        notes_about(ui, notes, Topic::WorldMatrix);
+    });
     ui.separator();
-    heading(ui, "Step II · View matrix");
-    let view: Vec<&MatrixInfo> = m.view_factors.iter().collect();
-    product_row(ui, &view, &m.view_from_world, p, cmp);
+    page::section(ui, "step 2", |ui| {
+        heading(ui, "Step II · View matrix");
+        let view: Vec<&MatrixInfo> = m.view_factors.iter().collect();
+        product_row(ui, &view, &m.view_from_world, p, cmp);
+    });
     ui.separator();
-    heading(ui, "Step III · Projection");
-    matrix(ui, &m.clip_from_view, p, "projection", cmp);
-    notes_about(ui, cx.notes, Topic::Projection);
+    page::section(ui, "step 3", |ui| {
+        heading(ui, "Step III · Projection");
+        matrix(ui, &m.clip_from_view, p, "projection", cmp);
+        notes_about(ui, notes, Topic::Projection);
+    });
     ui.separator();
-    heading(ui, "Steps I-II-III · World-View-Projection");
-    product_row(
-        ui,
-        &[&m.clip_from_view, &m.view_from_world, &m.world_from_object],
-        &m.clip_from_object,
-        p,
-        cmp,
-    );
-    notes_about(ui, cx.notes, Topic::Wvp);
+    page::section(ui, "wvp", |ui| {
+        heading(ui, "Steps I-II-III · World-View-Projection");
+        product_row(
+            ui,
+            &[&m.clip_from_view, &m.view_from_world, &m.world_from_object],
+            &m.clip_from_object,
+            p,
+            cmp,
+        );
+        notes_about(ui, notes, Topic::Wvp);
+    });
     ui.separator();
-    heading(ui, "Every vertex through every stage");
     let highlight = super::observer::SPACES
         .iter()
         .find(|s| (s.stop() - cx.views.stop).abs() < 0.5)
         .map(|s| s.stage_key());
-    if let Some(key) = super::stages::ui(ui, t, &cx.computed.vertices, p, cmp, highlight)
+    let vertices = &cx.computed.vertices;
+    let clicked = page::section(ui, "stages", |ui| {
+        heading(ui, "Every vertex through every stage");
+        let clicked = super::stages::ui(ui, t, vertices, p, cmp, highlight);
+        super::stages::pixel_comparison(ui, t, cmp);
+        for key in ["clip", "ndc"] {
+            widgets::comparison(ui, cmp, key, &format!("{key} values"));
+        }
+        notes_about(ui, notes, Topic::Pixels);
+        clicked
+    })
+    .flatten();
+    if let Some(key) = clicked
         && let Some(space) = super::observer::space_of_stage(key)
     {
         cx.ui_state.journey_target = Some(space.stop());
     }
-    super::stages::pixel_comparison(ui, t, cmp);
-    for key in ["clip", "ndc"] {
-        widgets::comparison(ui, cmp, key, &format!("{key} values"));
-    }
-    notes_about(ui, cx.notes, Topic::Pixels);
 }
 
 fn heading(ui: &mut Ui, text: &str) {
@@ -266,34 +285,42 @@ fn views(ui: &mut Ui, cx: &mut Cx<'_>) {
             return;
         }
     };
-    heading(ui, "Observer: world, camera and view volume");
-    super::observer::ui(
-        ui,
-        t,
-        &cx.computed.vertices,
-        cx.views,
-        &mut cx.ui_state.journey_target,
-        cx.gpu.as_deref_mut(),
-        cx.editable,
-    );
+    page::section(ui, "observer", |ui| {
+        heading(ui, "Observer: world, camera and view volume");
+        super::observer::ui(
+            ui,
+            t,
+            &cx.computed.vertices,
+            cx.views,
+            &mut cx.ui_state.journey_target,
+            cx.gpu.as_deref_mut(),
+            cx.editable,
+        );
+    });
     ui.separator();
-    heading(ui, "Camera image: the GPU's drawing and the tables' pixels");
-    cx.ui_state.plot_rect = super::camera_image::ui(
-        ui,
-        t,
-        &cx.computed.vertices,
-        cx.views,
-        cx.gpu.as_deref_mut(),
-    );
-    notes_about(ui, cx.notes, Topic::Screen);
-    widgets::caption(
-        ui,
-        &format!(
-            "The GPU gets C_wgpu · M_WVP, where C_wgpu is {}",
-            t.gpu.conversion.formula
-        ),
-    );
-    matrix(ui, &t.gpu.conversion, cx.display.decimals, "gpu", &[]);
+    let camera = page::section(ui, "camera image", |ui| {
+        heading(ui, "Camera image: the GPU's drawing and the tables' pixels");
+        let plot = super::camera_image::ui(
+            ui,
+            t,
+            &cx.computed.vertices,
+            cx.views,
+            cx.gpu.as_deref_mut(),
+        );
+        notes_about(ui, cx.notes, Topic::Screen);
+        widgets::caption(
+            ui,
+            &format!(
+                "The GPU gets C_wgpu · M_WVP, where C_wgpu is {}",
+                t.gpu.conversion.formula
+            ),
+        );
+        matrix(ui, &t.gpu.conversion, cx.display.decimals, "gpu", &[]);
+        plot
+    });
+    if let Some(plot) = camera {
+        cx.ui_state.plot_rect = plot;
+    }
 }
 
 /// Whether an error concerns the field at `path` (the near/far pair is shown on both fields).

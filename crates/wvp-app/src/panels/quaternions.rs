@@ -285,24 +285,30 @@ fn rotations(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
     }
 
     ui.separator();
-    heading(ui, "Slerp versus matrix lerp");
-    ui.add(
-        egui::Label::new(
-            "Between two orientations, slerp turns at a steady rate and stays a rotation; \
-             averaging the two matrices entry by entry does not",
-        )
-        .wrap(),
-    );
-    super::slerp::ui(
-        ui,
-        &mut s.slerp_from_deg,
-        &mut s.slerp_to_deg,
-        cx.views,
-        &mut cx.ui_state.slerp,
-        cx.gpu.as_deref_mut(),
-        p,
-        editable,
-    );
+    let views = &mut *cx.views;
+    let slerp_state = &mut cx.ui_state.slerp;
+    let gpu = cx.gpu.as_deref_mut();
+    // Off screen, the animation waits (nothing asks for frames for it).
+    crate::page::section(ui, "slerp", |ui| {
+        heading(ui, "Slerp versus matrix lerp");
+        ui.add(
+            egui::Label::new(
+                "Between two orientations, slerp turns at a steady rate and stays a rotation; \
+                 averaging the two matrices entry by entry does not",
+            )
+            .wrap(),
+        );
+        super::slerp::ui(
+            ui,
+            &mut s.slerp_from_deg,
+            &mut s.slerp_to_deg,
+            views,
+            slerp_state,
+            gpu,
+            p,
+            editable,
+        );
+    });
 }
 
 fn axis_angle(ui: &mut Ui, aa: &steps::AxisAngle, v: DVec3, p: usize) {
