@@ -63,6 +63,40 @@ fn measure(fragment: &str, mut change: impl FnMut(&mut ExplorerApp, usize)) -> (
     (percentile(&times, 0.5), percentile(&times, 0.9))
 }
 
+/// Triangles and the area they cover (in window areas: 1 = every pixel once) of a frame at
+/// 1280 × 800: what a software rasterizer (the browser's SwiftShader) has to shade.
+fn triangles(fragment: &str) -> (usize, f64) {
+    let ctx = egui::Context::default();
+    let start = StartOptions {
+        query: String::new(),
+        fragment: fragment.into(),
+    };
+    let mut app = ExplorerApp::with_context(&ctx, Hooks::default(), &start);
+    let size = egui::vec2(1280.0, 800.0);
+    let input = |t: f64| egui::RawInput {
+        screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, size)),
+        time: Some(t),
+        ..Default::default()
+    };
+    let mut result = (0, 0.0);
+    for i in 0..3 {
+        let out = ctx.run_ui(input(f64::from(i) / 60.0), |ui| app.show(ui));
+        let prims = ctx.tessellate(out.shapes, out.pixels_per_point);
+        let (mut n, mut area) = (0, 0.0);
+        for p in &prims {
+            if let egui::epaint::Primitive::Mesh(m) = &p.primitive {
+                for t in m.indices.chunks_exact(3) {
+                    let [a, b, c] = [t[0], t[1], t[2]].map(|i| m.vertices[i as usize].pos);
+                    area += f64::from(((b - a).x * (c - a).y - (b - a).y * (c - a).x).abs() / 2.0);
+                    n += 1;
+                }
+            }
+        }
+        result = (n, area / f64::from(size.x * size.y));
+    }
+    result
+}
+
 fn edit_yaw(app: &mut ExplorerApp, i: usize) {
     if let Rotation::Euler { yaw_deg, .. } = &mut app.state.scene.ship.rotation {
         *yaw_deg = 120.0 + (i % 90) as f64;
@@ -89,6 +123,18 @@ fn main() {
     }
     let verdict = if worst <= BUDGET_MS { "within" } else { "OVER" };
     println!("densest tab median {worst:.2} ms: {verdict} the {BUDGET_MS} ms budget");
+
+    println!();
+    println!("what a frame at 1280 × 800 gives the rasterizer (3D views not counted)");
+    for (name, fragment) in [
+        ("Starship pipeline", ""),
+        ("Quaternions", "tab=quaternions"),
+        ("Euler angles", "tab=euler"),
+        ("Seed notes", "tab=notes"),
+    ] {
+        let (n, area) = triangles(fragment);
+        println!("{name:<22} {n:>7} triangles covering {area:>5.2} windows");
+    }
 
     println!();
     println!("{:<44} {:>16}", "a 3D view animating", "med / p90");

@@ -44,6 +44,18 @@ pub fn views_width(total: f32) -> f32 {
     (total * 0.28).clamp(340.0, 820.0)
 }
 
+/// The frame of a panel of the page: its margins, no fill. The window is cleared to the
+/// panels' colour (the app's `clear_color`), and a fill of the whole window would cost a
+/// software renderer a tenth of its time per frame.
+pub fn side_frame(style: &egui::Style) -> egui::Frame {
+    egui::Frame::side_top_panel(style).fill(egui::Color32::TRANSPARENT)
+}
+
+/// The frame of a central panel inside the page: its margins, no fill (see [`side_frame`]).
+pub fn central_frame(style: &egui::Style) -> egui::Frame {
+    egui::Frame::central_panel(style).fill(egui::Color32::TRANSPARENT)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

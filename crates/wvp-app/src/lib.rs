@@ -410,6 +410,12 @@ impl eframe::App for ExplorerApp {
         self.show(ui);
     }
 
+    /// The page's background, so that no panel has to fill the window again (see
+    /// [`layout::central_frame`]).
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        visuals.panel_fill.to_normalized_gamma_f32()
+    }
+
     #[cfg(target_arch = "wasm32")]
     fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
         Some(&mut *self)
@@ -452,51 +458,53 @@ impl ExplorerApp {
 
         self.refresh();
         let editable = !self.state.display.readonly;
-        egui::CentralPanel::default().show(ui, |ui| {
-            let display = self.state.display;
-            match self.state.tab {
-                Tab::Pipeline => panels::pipeline::ui(
-                    ui,
-                    &mut panels::pipeline::Cx {
-                        scene: &mut self.state.scene,
-                        display,
-                        computed: &mut self.computed,
-                        notes: &self.notes,
-                        conversion_problem: &mut self.conversion_problem,
-                        editable,
-                        ui_state: &mut self.ui_state,
-                        views: &mut self.state.views,
-                        gpu: self.gpu.as_mut(),
-                    },
-                ),
-                Tab::Quaternions => panels::quaternions::ui(
-                    ui,
-                    &mut panels::quaternions::Cx {
-                        state: &mut self.state.quaternions,
-                        display,
-                        notes: &self.notes,
-                        editable,
-                        views: &mut self.state.views,
-                        ui_state: &mut self.ui_state,
-                        gpu: self.gpu.as_mut(),
-                    },
-                ),
-                Tab::Euler => panels::euler::ui(
-                    ui,
-                    &mut panels::euler::Cx {
-                        state: &mut self.state.euler,
-                        display,
-                        notes: &self.notes,
-                        editable,
-                        views: &mut self.state.views,
-                        ui_state: &mut self.ui_state,
-                        gpu: self.gpu.as_mut(),
-                        computed: &self.computed,
-                    },
-                ),
-                Tab::Notes => panels::notes::ui(ui, &self.notes),
-            }
-        });
+        egui::CentralPanel::default()
+            .frame(layout::central_frame(ui.style()))
+            .show(ui, |ui| {
+                let display = self.state.display;
+                match self.state.tab {
+                    Tab::Pipeline => panels::pipeline::ui(
+                        ui,
+                        &mut panels::pipeline::Cx {
+                            scene: &mut self.state.scene,
+                            display,
+                            computed: &mut self.computed,
+                            notes: &self.notes,
+                            conversion_problem: &mut self.conversion_problem,
+                            editable,
+                            ui_state: &mut self.ui_state,
+                            views: &mut self.state.views,
+                            gpu: self.gpu.as_mut(),
+                        },
+                    ),
+                    Tab::Quaternions => panels::quaternions::ui(
+                        ui,
+                        &mut panels::quaternions::Cx {
+                            state: &mut self.state.quaternions,
+                            display,
+                            notes: &self.notes,
+                            editable,
+                            views: &mut self.state.views,
+                            ui_state: &mut self.ui_state,
+                            gpu: self.gpu.as_mut(),
+                        },
+                    ),
+                    Tab::Euler => panels::euler::ui(
+                        ui,
+                        &mut panels::euler::Cx {
+                            state: &mut self.state.euler,
+                            display,
+                            notes: &self.notes,
+                            editable,
+                            views: &mut self.state.views,
+                            ui_state: &mut self.ui_state,
+                            gpu: self.gpu.as_mut(),
+                            computed: &self.computed,
+                        },
+                    ),
+                    Tab::Notes => panels::notes::ui(ui, &self.notes),
+                }
+            });
         self.state.display = self.state.display.clamped();
         self.apply_display(&ctx);
         self.refresh();
@@ -505,13 +513,10 @@ impl ExplorerApp {
             *page.borrow_mut() = page::end_frame(&ctx);
         }
         self.frames += 1;
-        if let Some(gpu) = self.gpu.as_mut() {
-            gpu.first_frame_painted();
-            if gpu.has_drawn()
-                && let Some(cb) = self.hooks.views_drawn.take()
-            {
-                cb();
-            }
+        if self.gpu.as_ref().is_some_and(views3d::Gpu::has_drawn)
+            && let Some(cb) = self.hooks.views_drawn.take()
+        {
+            cb();
         }
         if let Some(cb) = self.hooks.frame_done.as_mut() {
             cb(self.frames);

@@ -83,74 +83,75 @@ fn theme_menu(ui: &mut Ui, d: &mut Display) {
 pub fn ui(ui: &mut Ui, state: &mut AppState, notice: Option<&Notice>, page: bool) -> Vec<Action> {
     let mut actions = Vec::new();
     let compact = state.display.compact;
-    egui::Panel::top("toolbar").show(ui, |ui| {
-        ui.horizontal_wrapped(|ui| {
-            if !compact {
-                ui.label(RichText::new("wvp-explorer").heading().strong());
-                ui.separator();
-                for (tab, label) in Tab::ALL {
-                    ui.selectable_value(&mut state.tab, tab, label);
-                }
-                ui.separator();
-                ui.menu_button("File", |ui| {
-                    let editable = !state.display.readonly;
-                    if page
-                        && ui
-                            .add_enabled(editable, egui::Button::new("Load scene…"))
-                            .on_hover_text("Or drop a scene file (JSON) on the page")
+    egui::Panel::top("toolbar")
+        .frame(crate::layout::side_frame(ui.style()))
+        .show(ui, |ui| {
+            ui.horizontal_wrapped(|ui| {
+                if !compact {
+                    ui.label(RichText::new("wvp-explorer").heading().strong());
+                    ui.separator();
+                    for (tab, label) in Tab::ALL {
+                        ui.selectable_value(&mut state.tab, tab, label);
+                    }
+                    ui.separator();
+                    ui.menu_button("File", |ui| {
+                        let editable = !state.display.readonly;
+                        if page
+                            && ui
+                                .add_enabled(editable, egui::Button::new("Load scene…"))
+                                .on_hover_text("Or drop a scene file (JSON) on the page")
+                                .clicked()
+                        {
+                            actions.push(Action::OpenScene);
+                        }
+                        if page && ui.button("Save scene (JSON)").clicked() {
+                            actions.push(Action::SaveScene);
+                        }
+                        if page && ui.button("Export trace (CSV)").clicked() {
+                            actions.push(Action::ExportCsv);
+                        }
+                        if page && ui.button("Save camera image (PNG)").clicked() {
+                            actions.push(Action::SavePlot);
+                        }
+                        if ui
+                            .add_enabled(editable, egui::Button::new("Reset everything"))
+                            .on_hover_text("Every input back to the slide's values")
                             .clicked()
-                    {
-                        actions.push(Action::OpenScene);
-                    }
-                    if page && ui.button("Save scene (JSON)").clicked() {
-                        actions.push(Action::SaveScene);
-                    }
-                    if page && ui.button("Export trace (CSV)").clicked() {
-                        actions.push(Action::ExportCsv);
-                    }
-                    if page && ui.button("Save camera image (PNG)").clicked() {
-                        actions.push(Action::SavePlot);
-                    }
+                        {
+                            actions.push(Action::ResetAll);
+                        }
+                    });
                     if ui
-                        .add_enabled(editable, egui::Button::new("Reset everything"))
-                        .on_hover_text("Every input back to the slide's values")
+                        .button("Copy link")
+                        .on_hover_text("A link to exactly this view")
                         .clicked()
                     {
-                        actions.push(Action::ResetAll);
+                        actions.push(Action::CopyLink);
                     }
-                });
-                if ui
-                    .button("Copy link")
-                    .on_hover_text("A link to exactly this view")
-                    .clicked()
-                {
-                    actions.push(Action::CopyLink);
-                }
-                if page
-                    && ui
+                    if page && ui
                         .button("Text view")
                         .on_hover_text(
                             "Every matrix and stage as text: for screen readers, search and print",
                         )
                         .clicked()
-                {
-                    actions.push(Action::TextView);
+                    {
+                        actions.push(Action::TextView);
+                    }
+                    ui.separator();
                 }
-                ui.separator();
-            }
-            theme_menu(ui, &mut state.display);
-            text_size(ui, &mut state.display);
-        });
-        if let Some(n) = notice {
-            let p = theme::of(ui);
-            ui.horizontal_wrapped(|ui| {
-                let colour = if n.problem { p.error } else { p.ok };
-                ui.add(egui::Label::new(RichText::new(&n.text).color(colour)).wrap());
-                if ui.small_button("Dismiss").clicked() {
-                    actions.push(Action::DismissNotice);
-                }
+                theme_menu(ui, &mut state.display);
+                text_size(ui, &mut state.display);
             });
-        }
-    });
+            if let Some(n) = notice {
+                let p = theme::of(ui);
+                ui.horizontal_wrapped(|ui| {
+                    let colour = if n.problem { p.error } else { p.ok };
+                    ui.add(egui::Label::new(RichText::new(&n.text).color(colour)).wrap());
+                    if ui.small_button("Dismiss").clicked() {
+                        actions.push(Action::DismissNotice);
+                    }
+                });
+            }
+        });
     actions
 }

@@ -179,11 +179,11 @@ struct Slot {
 /// The pipelines (shaders compiled by the driver: about a tenth of a second on a software
 /// renderer) are built after the first frame, so that the page's first frame is not kept
 /// waiting for them; in that frame the views show their background and ask for the next one.
+/// Nothing is drawn in a pass that egui will discard (its sizing pass for new grids).
 pub struct Gpu {
     state: egui_wgpu::RenderState,
     format: TargetFormat,
     pipelines: Option<ScenePipelines>,
-    may_build: bool,
     slots: HashMap<Id, Slot>,
 }
 
@@ -194,16 +194,10 @@ impl Gpu {
         let format = TargetFormat::texture(4).supported(&state.adapter);
         Self {
             pipelines: None,
-            may_build: false,
             state: state.clone(),
             format,
             slots: HashMap::new(),
         }
-    }
-
-    /// Says that the page has painted a frame: from now on the views draw.
-    pub fn first_frame_painted(&mut self) {
-        self.may_build = true;
     }
 
     /// Whether a view has been drawn.
@@ -213,18 +207,20 @@ impl Gpu {
     }
 
     /// The texture showing `list` at `size_px`, drawn again only if the list, the clear colour
-    /// or the size changed since the last frame; `None` before the first frame is painted.
+    /// or the size changed since the last frame; `None` before the first frame is painted and
+    /// in a pass that will be discarded.
     fn texture(
         &mut self,
+        ctx: &egui::Context,
         id: Id,
         size_px: [u32; 2],
         list: &DrawList,
         clear: [f32; 4],
     ) -> Option<egui::TextureId> {
+        if ctx.cumulative_frame_nr() == 0 || ctx.will_discard() {
+            return None;
+        }
         if self.pipelines.is_none() {
-            if !self.may_build {
-                return None;
-            }
             self.pipelines = Some(ScenePipelines::new(&self.state.device, self.format));
         }
         let Self {
@@ -439,7 +435,7 @@ pub fn show(
     let mut list = DrawList::from_matrix(scene.clip_from_world);
     list.add_figure(scene.figure, |prim| style(p, prim, ppp));
     let clear = theme::rgba(p.plot_bg);
-    match gpu.map(|gpu| gpu.texture(id, size_px, &list, clear)) {
+    match gpu.map(|gpu| gpu.texture(ui.ctx(), id, size_px, &list, clear)) {
         Some(Some(texture)) => {
             ui.painter().image(
                 texture,

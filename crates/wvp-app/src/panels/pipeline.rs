@@ -55,6 +55,7 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
     match Layout::for_width(width) {
         Layout::Wide => {
             egui::Panel::left("inputs")
+                .frame(crate::layout::side_frame(ui.style()))
                 .resizable(true)
                 .default_size(layout::inputs_width(width))
                 .size_range(240.0..=480.0)
@@ -64,6 +65,7 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
                     });
                 });
             egui::Panel::right("views")
+                .frame(crate::layout::side_frame(ui.style()))
                 .resizable(true)
                 .default_size(layout::views_width(width))
                 .size_range(300.0..=1000.0)
@@ -72,19 +74,22 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
                         views(ui, cx);
                     });
                 });
-            egui::CentralPanel::default().show(ui, |ui| {
-                // Vertical only: a horizontally scrolling area reports last frame's content width
-                // as available, and rows of matrices would never wrap. Wide tables scroll on
-                // their own.
-                page::scroll_vertical(ui, "tables_scroll", |ui| {
-                    tables(ui, cx);
+            egui::CentralPanel::default()
+                .frame(crate::layout::central_frame(ui.style()))
+                .show(ui, |ui| {
+                    // Vertical only: a horizontally scrolling area reports last frame's content width
+                    // as available, and rows of matrices would never wrap. Wide tables scroll on
+                    // their own.
+                    page::scroll_vertical(ui, "tables_scroll", |ui| {
+                        tables(ui, cx);
+                    });
                 });
-            });
         }
         Layout::Medium => {
             let closed = cx.ui_state.inputs_closed;
             let mut open = !closed;
             egui::Panel::left("inputs")
+                .frame(crate::layout::side_frame(ui.style()))
                 .resizable(true)
                 .default_size(layout::inputs_width(width))
                 .size_range(240.0..=420.0)
@@ -94,21 +99,23 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
                     });
                 });
             cx.ui_state.inputs_closed = !open;
-            egui::CentralPanel::default().show(ui, |ui| {
-                let label = if closed {
-                    "Show the inputs"
-                } else {
-                    "Hide the inputs"
-                };
-                if ui.button(label).clicked() {
-                    cx.ui_state.inputs_closed = !closed;
-                }
-                page::scroll_vertical(ui, "centre_scroll", |ui| {
-                    views(ui, cx);
-                    ui.separator();
-                    tables(ui, cx);
+            egui::CentralPanel::default()
+                .frame(crate::layout::central_frame(ui.style()))
+                .show(ui, |ui| {
+                    let label = if closed {
+                        "Show the inputs"
+                    } else {
+                        "Hide the inputs"
+                    };
+                    if ui.button(label).clicked() {
+                        cx.ui_state.inputs_closed = !closed;
+                    }
+                    page::scroll_vertical(ui, "centre_scroll", |ui| {
+                        views(ui, cx);
+                        ui.separator();
+                        tables(ui, cx);
+                    });
                 });
-            });
         }
         Layout::Narrow => {
             page::scroll_vertical(ui, "column_scroll", |ui| {

@@ -146,15 +146,18 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
         }
         Layout::Medium | Layout::Wide => {
             egui::Panel::left("quaternion_algebra")
+                .frame(crate::layout::side_frame(ui.style()))
                 .resizable(true)
                 .default_size((width * 0.38).clamp(400.0, 560.0))
                 .size_range(300.0..=720.0)
                 .show(ui, |ui| {
                     crate::page::scroll_vertical(ui, "algebra_scroll", |ui| algebra(ui, cx, p));
                 });
-            egui::CentralPanel::default().show(ui, |ui| {
-                crate::page::scroll_vertical(ui, "rotations_scroll", |ui| rotations(ui, cx, p));
-            });
+            egui::CentralPanel::default()
+                .frame(crate::layout::central_frame(ui.style()))
+                .show(ui, |ui| {
+                    crate::page::scroll_vertical(ui, "rotations_scroll", |ui| rotations(ui, cx, p));
+                });
         }
     }
 }
