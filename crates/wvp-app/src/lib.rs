@@ -69,8 +69,6 @@ pub enum PageRequest {
 /// Callbacks for the page that embeds the app (the web entry exposes them as `window.wvp`).
 #[derive(Default)]
 pub struct Hooks {
-    /// Called with the current trace JSON whenever the scene changes (and once at start).
-    pub trace_changed: Option<TextCallback>,
     /// Called with the link fragment of the state whenever the state changes (and once at start).
     pub state_changed: Option<TextCallback>,
     /// Called with the scene JSON whenever the scene changes (and once at start).
@@ -122,8 +120,9 @@ pub struct Computed {
     pub vertices: Vec<VertexTrace>,
     /// Every printed number of the slide next to the computed one (empty without a trace).
     pub comparisons: Vec<Comparison>,
-    /// The trace as the export JSON, or `{"error": …, "field": …}`.
-    pub json: String,
+    /// The trace as the export JSON, or `{"error": …, "field": …}`: made when first asked for
+    /// (a script or an export), not on every edit.
+    json: std::cell::OnceCell<String>,
 }
 
 impl Computed {
@@ -134,6 +133,14 @@ impl Computed {
         }
     }
 
+    /// The trace as the export JSON, or a JSON object `{"error": …, "field": …}`.
+    pub fn json(&self) -> &str {
+        self.json.get_or_init(|| match &self.trace {
+            Ok(t) => t.to_json(),
+            Err(e) => serde_json::json!({ "error": e.to_string(), "field": e.field() }).to_string(),
+        })
+    }
+
     fn of(scene: &Scene) -> Self {
         let trace = wvp_core::trace(scene);
         let comparisons = trace
@@ -141,16 +148,12 @@ impl Computed {
             .map(|t| seed::compare(t, t.screen.pixel_y))
             .unwrap_or_default();
         let vertices = trace.as_ref().map(Trace::vertices).unwrap_or_default();
-        let json = match &trace {
-            Ok(t) => t.to_json(),
-            Err(e) => serde_json::json!({ "error": e.to_string(), "field": e.field() }).to_string(),
-        };
         Self {
             scene: scene.clone(),
             trace,
             vertices,
             comparisons,
-            json,
+            json: std::cell::OnceCell::new(),
         }
     }
 }
@@ -264,7 +267,7 @@ impl ExplorerApp {
     /// The current trace as the export JSON, or a JSON object `{"error": …, "field": …}`.
     #[must_use]
     pub fn trace_json(&self) -> &str {
-        &self.computed.json
+        self.computed.json()
     }
 
     /// The current scene as JSON, in the scene file format.
@@ -346,13 +349,8 @@ impl ExplorerApp {
             .as_ref()
             .is_none_or(|r| r.scene != self.state.scene);
         self.reported = Some(self.state.clone());
-        if scene_changed {
-            if let Some(cb) = self.hooks.trace_changed.as_mut() {
-                cb(&self.computed.json);
-            }
-            if let Some(cb) = self.hooks.scene_changed.as_mut() {
-                cb(&self.state.scene.to_json());
-            }
+        if scene_changed && let Some(cb) = self.hooks.scene_changed.as_mut() {
+            cb(&self.state.scene.to_json());
         }
         let fragment = link::encode(&self.state);
         if let Some(cb) = self.hooks.state_changed.as_mut() {

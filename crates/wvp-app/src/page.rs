@@ -214,23 +214,31 @@ pub fn end_frame(ctx: &egui::Context) -> PageInput {
 /// for it and nothing in it is laid out, painted or rendered. Text layout and the 3D views of
 /// parts of the page no one sees would otherwise cost most of each frame.
 ///
-/// Everything is laid out when something has the keyboard focus or a key was pressed (Tab
-/// order and focus need every control), when a screen reader listens (AccessKit on), and the
-/// first time. Returns what `add` returned, or `None` when the part was skipped.
+/// A part that has never been laid out is skipped only when it starts below the visible area
+/// (so the first frame lays out what can be seen, and no more); its space is a guess until it
+/// comes into sight. Everything is laid out when something has the keyboard focus or a key was
+/// pressed (Tab order and focus need every control) and when a screen reader listens
+/// (AccessKit on). Returns what `add` returned, or `None` when the part was skipped.
 pub fn section<R>(ui: &mut Ui, id_salt: &str, add: impl FnOnce(&mut Ui) -> R) -> Option<R> {
     let id = ui.scope_id().with(("wvp-section", id_salt));
     let width = ui.available_width();
     let known: Option<Vec2> = ui.data(|d| d.get_temp(id));
-    if let Some(size) = known
-        && (size.x - width).abs() < 0.5
-        && may_skip(ui, id)
-    {
-        let rect = Rect::from_min_size(ui.cursor().min, Vec2::new(width, size.y));
+    if may_skip(ui, id) {
         // A little overscan: what a wheel step brings in is ready.
         let clip = ui.clip_rect();
         let seen = clip.expand2(Vec2::new(0.0, OVERSCAN));
-        if !seen.intersects(rect) {
-            ui.allocate_space(Vec2::new(width, size.y));
+        let top = ui.cursor().min.y;
+        let skip = match known {
+            Some(size) if (size.x - width).abs() < 0.5 => {
+                let rect = Rect::from_min_size(ui.cursor().min, Vec2::new(width, size.y));
+                (!seen.intersects(rect)).then_some(size.y)
+            }
+            // Never laid out at this width: certainly out of sight when it starts below what
+            // is seen; its space is a guess until it is laid out.
+            other => (top > seen.bottom()).then(|| other.map_or(GUESSED_HEIGHT, |s| s.y)),
+        };
+        if let Some(height) = skip {
+            ui.allocate_space(Vec2::new(width, height));
             return None;
         }
     }
@@ -243,6 +251,9 @@ pub fn section<R>(ui: &mut Ui, id_salt: &str, add: impl FnOnce(&mut Ui) -> R) ->
 
 /// How far beyond the visible area, in points, [`section`] still lays parts out.
 const OVERSCAN: f32 = 64.0;
+
+/// The space [`section`] keeps for a part below the visible area that has not been laid out.
+const GUESSED_HEIGHT: f32 = 400.0;
 
 /// Whether parts of the page may be skipped this frame (see [`section`]).
 fn may_skip(ui: &Ui, id: Id) -> bool {
@@ -338,16 +349,31 @@ mod tests {
         let ctx = egui::Context::default();
         let mut laid_out = [0; 10];
         let first = page_of_parts(&ctx, &mut laid_out, false);
-        assert_eq!(laid_out, [1; 10], "the first frame lays out everything");
-        let second = page_of_parts(&ctx, &mut laid_out, false);
-        assert!((first - second).abs() < 0.5, "{first} then {second}");
-        // The 200-point viewport and the overscan below it: parts 0, 1 and 2.
-        let seen: Vec<usize> = (0..10).filter(|&i| laid_out[i] == 2).collect();
-        assert_eq!(seen, [0, 1, 2]);
-        // With a control focused, everything is laid out (Tab order needs it).
+        // The 200-point viewport and the overscan below it: parts 0, 1 and 2; the others
+        // get a guessed height.
+        assert_eq!(laid_out, [1, 1, 1, 0, 0, 0, 0, 0, 0, 0]);
+        let guessed = 3.0 * 100.0 + 7.0 * GUESSED_HEIGHT;
+        assert!(first >= guessed, "{first}");
+        page_of_parts(&ctx, &mut laid_out, false);
+        assert_eq!(
+            laid_out,
+            [2, 2, 2, 0, 0, 0, 0, 0, 0, 0],
+            "the same parts next frame"
+        );
+        // With a control focused, everything is laid out (Tab order needs it), and then the
+        // space kept for each part is its own.
         let mut again = [0; 10];
         page_of_parts(&ctx, &mut again, true);
         page_of_parts(&ctx, &mut again, true);
         assert_eq!(again, [2; 10]);
+        ctx.memory_mut(|m| {
+            if let Some(id) = m.focused() {
+                m.surrender_focus(id);
+            }
+        });
+        let mut after = [0; 10];
+        let known = page_of_parts(&ctx, &mut after, false);
+        assert_eq!(after, [1, 1, 1, 0, 0, 0, 0, 0, 0, 0]);
+        assert!((known - 10.0 * 100.0).abs() < 10.0 * 10.0, "{known}");
     }
 }

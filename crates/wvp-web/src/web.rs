@@ -276,7 +276,6 @@ impl Shared {
         let frame = Weak::clone(&w);
         let request = Weak::clone(&w);
         Hooks {
-            trace_changed: on(|s, json| json.clone_into(&mut s.reported.borrow_mut().trace)),
             state_changed: on(Self::state_changed),
             scene_changed: on(Self::scene_changed),
             first_frame: Some(Box::new(move || {
@@ -416,9 +415,16 @@ impl Shared {
         set(&self.window, GLOBAL_NAME, wvp)
     }
 
+    /// The app makes the trace's JSON when first asked for it; the last one read is kept for a
+    /// call while the app is busy.
     fn trace(&self) -> String {
-        self.read_app(|a| a.trace_json().to_owned())
-            .unwrap_or_else(|| self.reported.borrow().trace.clone())
+        match self.read_app(|a| a.trace_json().to_owned()) {
+            Some(json) => {
+                json.clone_into(&mut self.reported.borrow_mut().trace);
+                json
+            }
+            None => self.reported.borrow().trace.clone(),
+        }
     }
 
     fn scene(&self) -> JsValue {
