@@ -64,8 +64,9 @@ fn measure(fragment: &str, mut change: impl FnMut(&mut ExplorerApp, usize)) -> (
 }
 
 /// Triangles and the area they cover (in window areas: 1 = every pixel once) of a frame at
-/// 1280 × 800: what a software rasterizer (the browser's SwiftShader) has to shade.
-fn triangles(fragment: &str) -> (usize, f64) {
+/// 1280 × 800, what a software rasterizer (the browser's SwiftShader) has to shade; and the
+/// passes and time of the first frame (fonts, first layout of everything in sight).
+fn triangles(fragment: &str) -> (usize, f64, usize, f64) {
     let ctx = egui::Context::default();
     let start = StartOptions {
         query: String::new(),
@@ -78,9 +79,14 @@ fn triangles(fragment: &str) -> (usize, f64) {
         time: Some(t),
         ..Default::default()
     };
-    let mut result = (0, 0.0);
+    let mut result = (0, 0.0, 0, 0.0);
     for i in 0..3 {
+        let t0 = Instant::now();
         let out = ctx.run_ui(input(f64::from(i) / 60.0), |ui| app.show(ui));
+        if i == 0 {
+            result.2 = out.platform_output.num_completed_passes;
+            result.3 = t0.elapsed().as_secs_f64() * 1e3;
+        }
         let prims = ctx.tessellate(out.shapes, out.pixels_per_point);
         let (mut n, mut area) = (0, 0.0);
         for p in &prims {
@@ -92,7 +98,7 @@ fn triangles(fragment: &str) -> (usize, f64) {
                 }
             }
         }
-        result = (n, area / f64::from(size.x * size.y));
+        (result.0, result.1) = (n, area / f64::from(size.x * size.y));
     }
     result
 }
@@ -125,15 +131,19 @@ fn main() {
     println!("densest tab median {worst:.2} ms: {verdict} the {BUDGET_MS} ms budget");
 
     println!();
-    println!("what a frame at 1280 × 800 gives the rasterizer (3D views not counted)");
+    println!(
+        "a frame at 1280 × 800: what it gives the rasterizer (3D views not counted), and the first frame"
+    );
     for (name, fragment) in [
         ("Starship pipeline", ""),
         ("Quaternions", "tab=quaternions"),
         ("Euler angles", "tab=euler"),
         ("Seed notes", "tab=notes"),
     ] {
-        let (n, area) = triangles(fragment);
-        println!("{name:<22} {n:>7} triangles covering {area:>5.2} windows");
+        let (n, area, passes, first) = triangles(fragment);
+        println!(
+            "{name:<22} {n:>7} triangles covering {area:>5.2} windows; first frame {passes} pass(es), {first:.1} ms"
+        );
     }
 
     println!();

@@ -55,16 +55,18 @@ fn cell_width(ui: &Ui, rows: &[Vec<f64>], precision: usize) -> f32 {
 
 /// A grid of numbers, right-aligned in columns of one fixed width, in a monospace font; cells
 /// marked [`Mark::Differs`] get the palette's "differs" background.
-pub fn grid(ui: &mut Ui, id: &str, rows: &[Vec<f64>], precision: usize, marks: &[Vec<Mark>]) {
-    let cell = cell_width(ui, rows, precision) + 2.0 * CELL_PAD;
-    let height = ui.text_style_height(&egui::TextStyle::Monospace);
+///
+/// Every cell has the same, known size, so the grid is one allocation painted cell by cell:
+/// no `egui::Grid`, which would measure its columns in an extra pass the first time it is shown
+/// (a whole extra layout of the page in its first frame).
+pub fn grid(ui: &mut Ui, rows: &[Vec<f64>], precision: usize, marks: &[Vec<Mark>]) {
+    let cell = (cell_width(ui, rows, precision) + 2.0 * CELL_PAD).ceil();
+    let height = ui.text_style_height(&egui::TextStyle::Monospace).ceil();
     let p = theme::of(ui);
-    egui::Grid::new(id)
-        .spacing([GRID_SPACING, 1.0])
-        .min_col_width(cell)
-        .max_col_width(cell)
-        .show(ui, |ui| {
-            for (r, row) in rows.iter().enumerate() {
+    ui.vertical(|ui| {
+        ui.spacing_mut().item_spacing = egui::vec2(GRID_SPACING, GRID_ROW_SPACING);
+        for (r, row) in rows.iter().enumerate() {
+            ui.horizontal(|ui| {
                 for (c, v) in row.iter().enumerate() {
                     let mark = marks
                         .get(r)
@@ -85,9 +87,9 @@ pub fn grid(ui: &mut Ui, id: &str, rows: &[Vec<f64>], precision: usize, marks: &
                         p.text,
                     );
                 }
-                ui.end_row();
-            }
-        });
+            });
+        }
+    });
 }
 
 /// The width a [`matrix`] block takes: four columns of its widest number and the spacing
@@ -95,16 +97,17 @@ pub fn grid(ui: &mut Ui, id: &str, rows: &[Vec<f64>], precision: usize, marks: &
 #[must_use]
 pub fn matrix_width(ui: &Ui, m: &MatrixInfo, precision: usize) -> f32 {
     let rows: Vec<Vec<f64>> = m.rows().iter().map(|r| r.to_vec()).collect();
-    4.0 * (cell_width(ui, &rows, precision) + 2.0 * CELL_PAD) + 3.0 * GRID_SPACING + 8.0
+    4.0 * (cell_width(ui, &rows, precision) + 2.0 * CELL_PAD).ceil() + 3.0 * GRID_SPACING + 8.0
 }
 
 const GRID_MIN_COL: f32 = 28.0;
 const GRID_SPACING: f32 = 4.0;
+const GRID_ROW_SPACING: f32 = 1.0;
 const CELL_PAD: f32 = 2.0;
 
 /// A matrix with its symbol, name and formula above it, in a block of [`matrix_width`]; with
 /// `cmp`, the cells that differ from the slide are marked and a line says how it compares.
-pub fn matrix(ui: &mut Ui, m: &MatrixInfo, precision: usize, context: &str, cmp: &[Comparison]) {
+pub fn matrix(ui: &mut Ui, m: &MatrixInfo, precision: usize, cmp: &[Comparison]) {
     let width = matrix_width(ui, m, precision);
     ui.allocate_ui(egui::vec2(width, 0.0), |ui| {
         ui.set_width(width);
@@ -116,13 +119,7 @@ pub fn matrix(ui: &mut Ui, m: &MatrixInfo, precision: usize, context: &str, cmp:
             });
             let rows: Vec<Vec<f64>> = m.rows().iter().map(|r| r.to_vec()).collect();
             let marks = marks(cmp, m.key, 4, 4);
-            grid(
-                ui,
-                &format!("{context}/{}", m.key),
-                &rows,
-                precision,
-                &marks,
-            );
+            grid(ui, &rows, precision, &marks);
             ui.add(egui::Label::new(RichText::new(&m.formula).small().weak()).wrap());
             comparison(ui, cmp, m.key, "values");
         });

@@ -238,7 +238,7 @@ fn numbers(ui: &mut Ui, e: EulerAngles, p: usize, notes: &[SeedNote]) {
     let r = |ui: &mut Ui| {
         ui.vertical(|ui| {
             ui.label(RichText::new("R").strong());
-            grid(ui, "euler_r", &m3(e.to_mat3()), p, &[]);
+            grid(ui, &m3(e.to_mat3()), p, &[]);
         });
     };
     let table = |ui: &mut Ui| {

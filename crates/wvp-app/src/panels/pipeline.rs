@@ -203,7 +203,7 @@ fn product_row(
                     egui::vec2(sign_width, 80.0),
                     egui::Label::new(RichText::new(sign).heading()),
                 );
-                matrix(ui, m, precision, result.key, cmp);
+                matrix(ui, m, precision, cmp);
             }
         });
     }
@@ -240,7 +240,7 @@ fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
     ui.separator();
     page::section(ui, "step 3", |ui| {
         heading(ui, "Step III · Projection");
-        matrix(ui, &m.clip_from_view, p, "projection", cmp);
+        matrix(ui, &m.clip_from_view, p, cmp);
         notes_about(ui, notes, Topic::Projection);
     });
     ui.separator();
@@ -322,7 +322,7 @@ fn views(ui: &mut Ui, cx: &mut Cx<'_>) {
                 t.gpu.conversion.formula
             ),
         );
-        matrix(ui, &t.gpu.conversion, cx.display.decimals, "gpu", &[]);
+        matrix(ui, &t.gpu.conversion, cx.display.decimals, &[]);
         plot
     });
     if let Some(plot) = camera {

@@ -367,7 +367,7 @@ fn axis_angle(ui: &mut Ui, aa: &steps::AxisAngle, v: DVec3, p: usize) {
                     .strong()
                     .color(pal.ok),
             );
-            grid(ui, "rq", &m3(q.to_mat3()), p, &[]);
+            grid(ui, &m3(q.to_mat3()), p, &[]);
         });
     };
     let printed = |ui: &mut Ui| {
@@ -377,7 +377,7 @@ fn axis_angle(ui: &mut Ui, aa: &steps::AxisAngle, v: DVec3, p: usize) {
                     .strong()
                     .color(pal.warn),
             );
-            grid(ui, "rq_printed", &m3(q.to_mat3_as_printed()), p, &[]);
+            grid(ui, &m3(q.to_mat3_as_printed()), p, &[]);
             ui.add(
                 egui::Label::new(format!(
                     "as printed · v = {}",
