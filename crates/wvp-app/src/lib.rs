@@ -425,6 +425,7 @@ impl ExplorerApp {
     pub fn show(&mut self, ui: &mut egui::Ui) {
         let ctx = ui.ctx().clone();
         page::begin_frame(&ctx);
+        let back_in = page::shift_tab_from_nothing(&ctx);
         self.handle_dropped_files(&ctx);
         // egui's own zoom keys (Ctrl +/−) change the zoom factor: keep the state in step.
         let zoom = ctx.zoom_factor();
@@ -507,6 +508,9 @@ impl ExplorerApp {
         self.apply_display(&ctx);
         self.refresh();
         self.report();
+        if back_in {
+            page::focus_last(&ctx);
+        }
         if let Some(page) = &self.hooks.page_input {
             *page.borrow_mut() = page::end_frame(&ctx);
         }

@@ -185,16 +185,7 @@ pub fn end_frame(ctx: &egui::Context) -> PageInput {
     let pointer = ctx.input(|i| i.pointer.latest_pos());
     let focused = ctx.memory(|m| m.focused());
     let focus = focused.map_or(FocusPlace::None, |id| {
-        // Tab order is the order in which widgets interested in focus were added: the order of
-        // the focusable widgets of the page's layer.
-        let order: Vec<Id> = ctx.viewport(|vp| {
-            vp.this_pass
-                .widgets
-                .get_layer(egui::LayerId::background())
-                .filter(|w| w.enabled && w.sense.is_focusable())
-                .map(|w| w.id)
-                .collect()
-        });
+        let order = tab_order(ctx);
         match (order.first(), order.last()) {
             (Some(first), Some(last)) if *first == id && *last == id => FocusPlace::Only,
             (Some(first), _) if *first == id => FocusPlace::First,
@@ -206,6 +197,41 @@ pub fn end_frame(ctx: &egui::Context) -> PageInput {
         zones,
         pointer,
         focus,
+    }
+}
+
+/// Tab order: the order in which widgets interested in focus were added this pass, the
+/// focusable widgets of the page's layer.
+fn tab_order(ctx: &egui::Context) -> Vec<Id> {
+    ctx.viewport(|vp| {
+        vp.this_pass
+            .widgets
+            .get_layer(egui::LayerId::background())
+            .filter(|w| w.enabled && w.sense.is_focusable())
+            .map(|w| w.id)
+            .collect()
+    })
+}
+
+/// Whether this frame's input has Shift+Tab while no control has the focus (coming in
+/// backwards). egui then focuses the last control of the previous pass, which is not the last
+/// one if parts of the page were skipped in it (see [`section`]): call [`focus_last`] at the end
+/// of the frame.
+#[must_use]
+pub fn shift_tab_from_nothing(ctx: &egui::Context) -> bool {
+    ctx.memory(|m| m.focused().is_none())
+        && ctx.input(|i| {
+            i.events.iter().any(|e| {
+                matches!(e, egui::Event::Key { key: egui::Key::Tab, pressed: true, modifiers, .. }
+                    if modifiers.shift_only())
+            })
+        })
+}
+
+/// Gives the focus to the last control of this pass (see [`shift_tab_from_nothing`]).
+pub fn focus_last(ctx: &egui::Context) {
+    if let Some(last) = tab_order(ctx).last().copied() {
+        ctx.memory_mut(|m| m.request_focus(last));
     }
 }
 
