@@ -129,15 +129,26 @@ pub fn ui(
     }
     // The tables' pixels: a ring around where the GPU drew each vertex, the closest pixel's
     // cell when pixels are large, and the coordinates in the chosen convention.
-    for v in vertices {
-        let (Some(px), Some(shown_px), Some(rounded)) = (
-            v.pixel,
-            v.pixel_in(t.screen.pixel_y),
-            v.pixel_rounded(PixelY::Down),
-        ) else {
-            continue;
-        };
-        let at = to_screen(px);
+    let shown: Vec<(Pos2, String, [i64; 2])> = vertices
+        .iter()
+        .filter_map(|v| {
+            let (Some(px), Some(shown_px), Some(rounded)) = (
+                v.pixel,
+                v.pixel_in(t.screen.pixel_y),
+                v.pixel_rounded(PixelY::Down),
+            ) else {
+                return None;
+            };
+            let text = format!("{} ({:.2}, {:.2})", v.name, shown_px.x, shown_px.y);
+            Some((to_screen(px), text, rounded))
+        })
+        .collect();
+    let rings: Vec<egui::Rect> = shown
+        .iter()
+        .map(|(at, ..)| egui::Rect::from_center_size(*at, egui::Vec2::splat(RING * 2.0)))
+        .collect();
+    let mut placed: Vec<egui::Rect> = Vec::new();
+    for (at, text, rounded) in shown {
         if boundaries {
             let cell = egui::Rect::from_min_max(
                 to_screen(DVec2::new(rounded[0] as f64 - 0.5, rounded[1] as f64 - 0.5)),
@@ -150,23 +161,11 @@ pub fn ui(
                 egui::StrokeKind::Inside,
             );
         }
-        painter.circle_stroke(at, 9.0, Stroke::new(1.5, p.vertex));
-        let text = format!("{} ({:.2}, {:.2})", v.name, shown_px.x, shown_px.y);
+        painter.circle_stroke(at, RING, Stroke::new(1.5, p.vertex));
         let galley = painter.layout_no_wrap(text, FontId::monospace(13.0), p.vertex);
-        // Beside the ring, on the side where the text fits inside the image.
-        let right = at.x + 11.0 + galley.size().x <= rect.right();
-        let above = at.y - 11.0 - galley.size().y >= rect.top();
-        let x = if right {
-            at.x + 11.0
-        } else {
-            at.x - 11.0 - galley.size().x
-        };
-        let y = if above {
-            at.y - 11.0 - galley.size().y
-        } else {
-            at.y + 11.0
-        };
-        painter.galley(Pos2::new(x, y), galley, p.vertex);
+        let label = label_place(at, galley.size(), rect, &rings, &placed);
+        placed.push(label);
+        painter.galley(label.min, galley, p.vertex);
     }
     let off: Vec<String> = vertices
         .iter()
@@ -196,4 +195,97 @@ pub fn ui(
         .color(p.weak),
     );
     Some(rect)
+}
+
+/// The radius of the ring around a vertex, in points.
+const RING: f32 = 9.0;
+
+/// Where a label of `size` beside the ring at `at` goes: the first of the places around it
+/// (right-above, right-below, left-above, left-below, beside, then further out) that lies
+/// inside `image` and overlaps neither another ring nor a label already placed; if none does,
+/// the first that lies inside (and if none does, the first).
+fn label_place(
+    at: Pos2,
+    size: egui::Vec2,
+    image: egui::Rect,
+    rings: &[egui::Rect],
+    placed: &[egui::Rect],
+) -> egui::Rect {
+    let gap = RING + 2.0;
+    let (w, h) = (size.x, size.y);
+    let mut candidates = vec![
+        Pos2::new(at.x + gap, at.y - gap - h),
+        Pos2::new(at.x + gap, at.y + gap),
+        Pos2::new(at.x - gap - w, at.y - gap - h),
+        Pos2::new(at.x - gap - w, at.y + gap),
+        Pos2::new(at.x + gap, at.y - h / 2.0),
+        Pos2::new(at.x - gap - w, at.y - h / 2.0),
+    ];
+    for out in [h + 2.0, 2.0 * (h + 2.0)] {
+        candidates.extend([
+            Pos2::new(at.x - w / 2.0, at.y - gap - h - out),
+            Pos2::new(at.x - w / 2.0, at.y + gap + out),
+        ]);
+    }
+    let boxes: Vec<egui::Rect> = candidates
+        .iter()
+        .map(|min| egui::Rect::from_min_size(*min, size))
+        .collect();
+    let ring = egui::Rect::from_center_size(at, egui::Vec2::splat(RING * 2.0));
+    let inside = |r: &&egui::Rect| image.contains_rect(**r);
+    let free = |r: &&egui::Rect| {
+        !placed.iter().any(|p| p.intersects(**r))
+            && !rings.iter().any(|o| *o != ring && o.intersects(**r))
+    };
+    boxes
+        .iter()
+        .filter(inside)
+        .find(free)
+        .or_else(|| boxes.iter().find(inside))
+        .or_else(|| boxes.first())
+        .copied()
+        .unwrap_or_else(|| egui::Rect::from_min_size(at, size))
+}
+
+#[cfg(test)]
+mod label_tests {
+    use super::*;
+
+    #[test]
+    fn labels_of_close_vertices_do_not_overlap() {
+        let image = egui::Rect::from_min_size(Pos2::ZERO, egui::vec2(400.0, 300.0));
+        let size = egui::vec2(150.0, 14.0);
+        let at = [
+            Pos2::new(100.0, 100.0),
+            Pos2::new(130.0, 108.0),
+            Pos2::new(110.0, 125.0),
+        ];
+        let rings: Vec<egui::Rect> = at
+            .iter()
+            .map(|p| egui::Rect::from_center_size(*p, egui::Vec2::splat(RING * 2.0)))
+            .collect();
+        let mut placed = Vec::new();
+        for p in at {
+            let r = label_place(p, size, image, &rings, &placed);
+            assert!(image.contains_rect(r), "{r:?}");
+            assert!(
+                !placed.iter().any(|q: &egui::Rect| q.intersects(r)),
+                "{r:?} {placed:?}"
+            );
+            placed.push(r);
+        }
+    }
+
+    #[test]
+    fn a_label_at_the_right_edge_goes_left() {
+        let image = egui::Rect::from_min_size(Pos2::ZERO, egui::vec2(400.0, 300.0));
+        let r = label_place(
+            Pos2::new(390.0, 150.0),
+            egui::vec2(150.0, 14.0),
+            image,
+            &[],
+            &[],
+        );
+        assert!(r.right() <= 400.0 && r.left() < 390.0, "{r:?}");
+    }
 }
