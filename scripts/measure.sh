@@ -7,6 +7,8 @@
 #   scripts/measure.sh          test command twice on the current cache, then sizes, first frame,
 #                               input to frame, idle frames (headless Chromium) and native CPU per
 #                               frame, each with its ratio to the bare app
+#   scripts/measure.sh --quick  the same without the test command: the page as dist/ holds it
+#                               (build it first with scripts/build-web.sh)
 #   scripts/measure.sh --cold   the same, but the README's two commands from empty target
 #                               directories (a fresh CARGO_TARGET_DIR in /tmp each, deleted
 #                               afterwards): time to a served page, the whole test command, then
@@ -24,10 +26,12 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 cd "$REPO_ROOT"
 
 cold=false
+quick=false
 case "${1:-}" in
     "") ;;
     --cold) cold=true ;;
-    *) die "usage: $0 [--cold]" ;;
+    --quick) quick=true ;;
+    *) die "usage: $0 [--cold | --quick]" ;;
 esac
 
 SIZE_BUDGET=2600000 # bytes, gzip, wasm + JS
@@ -113,7 +117,9 @@ logs="$(mktemp -d /tmp/wvp-measure.XXXXXX)"
 
 # --- Test command --------------------------------------------------------------------------------
 
-if $cold; then
+if $quick; then
+    [[ -f "$DIST_DIR/pkg/wvp_web_bg.wasm" ]] || die "no page in $DIST_DIR: run scripts/build-web.sh"
+elif $cold; then
     log "Serve command, cold (empty CARGO_TARGET_DIR in /tmp)"
     load_watch_start
     serve_s="$(time_cold_serve "$logs/serve-cold.log")"
@@ -145,6 +151,7 @@ fi
 steps_of() { sed -n '/^step  *seconds$/,/^total/p' "$1"; }
 step_tables=()
 for run in "$logs"/test-*.log; do
+    [[ -f "$run" ]] || continue
     name="$(basename "$run" .log)"
     step_tables+=("${name#test-} run:" "$(steps_of "$run")" "")
 done
@@ -228,5 +235,7 @@ printf '\nwvp-explorer measurements (%s, %s cores)\n\n' "$(date -u +%Y-%m-%dT%H:
 printf '  %s\n' "${results[@]}"
 printf '\nnative CPU per frame (egui pass + tessellation, no GPU):\n\n'
 printf '%s\n' "${frame_lines[@]}"
-printf '\nseconds per step of scripts/test.sh, by run:\n\n'
-printf '%s\n' "${step_tables[@]}"
+if ((${#step_tables[@]})); then
+    printf '\nseconds per step of scripts/test.sh, by run:\n\n'
+    printf '%s\n' "${step_tables[@]}"
+fi
