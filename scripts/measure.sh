@@ -191,7 +191,13 @@ record "download, ratio to the bare app" "$(ratio "$total_gz" "$bare_gz" "$SIZE_
 
 # --- In the browser: first frame, input to frame, idle -------------------------------------------
 
-log "First frame ($LOADS alternating loads each), input to frame ($STEPS moves), idle: headless Chromium"
+# The builds before leave the machine busy for a while (the load average decays over a minute):
+# the page timings wait for it to calm down, up to two minutes.
+quiet_start=$SECONDS
+while (($(awk '{ print ($1 < 1.0) ? 0 : 1 }' /proc/loadavg))) && ((SECONDS - quiet_start < 120)); do
+    sleep 5
+done
+log "First frame ($LOADS alternating loads each), input to frame ($STEPS moves), idle: headless Chromium (load $(cut -d' ' -f1 /proc/loadavg))"
 bench_out="$(cd tests/browser && node bench.mjs --bare "$bare_dist" --loads "$LOADS" --steps "$STEPS")"
 printf '%s\n' "$bench_out" >&2
 bench_json="$(tail -n1 <<<"$bench_out")"

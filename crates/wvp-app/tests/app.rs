@@ -1,0 +1,6 @@
+//! wvp-app's integration tests, one module per file, in one binary.
+
+mod glm_copy;
+mod layout;
+mod ui;
+mod views_tabs;
