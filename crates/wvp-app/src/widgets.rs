@@ -309,17 +309,39 @@ pub fn number(
     .inner
 }
 
-/// A row of a two-column input grid: the label, then the input; call `end_row` after it (or
-/// after an error under the input).
+/// The width of the widest of `labels` in the body font: a column of labels.
+#[must_use]
+pub fn label_width(ui: &Ui, labels: &[&str]) -> f32 {
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    labels
+        .iter()
+        .map(|l| {
+            ui.painter()
+                .layout_no_wrap((*l).to_string(), font.clone(), Color32::WHITE)
+                .size()
+                .x
+        })
+        .fold(0.0, f32::max)
+}
+
+/// A label in a column `label_width` wide, then its input: a row of a two-column form.
 pub fn number_row(
     ui: &mut Ui,
     label: &str,
+    label_width: f32,
     value: &mut f64,
     speed: f64,
     suffix: &str,
 ) -> egui::Response {
-    let l = ui.label(label);
-    add_input(ui, drag(value, speed, suffix), INPUT_WIDTH, l.id)
+    ui.horizontal(|ui| {
+        let l = ui.label(label);
+        let pad = label_width - l.rect.width();
+        if pad > 0.0 {
+            ui.add_space(pad);
+        }
+        add_input(ui, drag(value, speed, suffix), INPUT_WIDTH, l.id)
+    })
+    .inner
 }
 
 /// Three labelled inputs, e.g. x, y, z of a position: the label on its own line, the three

@@ -6,7 +6,7 @@ use wvp_core::scene::{PixelY, Projection, Rotation, View};
 use wvp_core::{DepthRange, Scene, SceneError};
 
 use super::pipeline::error_concerns;
-use crate::widgets::{caption, error, number_row, vec3};
+use crate::widgets::{caption, error, label_width, number_row, vec3};
 
 /// Shows the error under the input at `path`, if it concerns it.
 fn field_error(ui: &mut Ui, err: Option<&SceneError>, path: &str) {
@@ -30,29 +30,33 @@ fn section(ui: &mut Ui, title: &str, open: bool, add: impl FnOnce(&mut Ui)) {
 /// A projection input: label, value, drag speed, suffix and the field's key in the scene.
 type ProjectionField<'a> = (&'static str, &'a mut f64, f64, &'static str, &'static str);
 
-/// Label and input rows, aligned in two columns.
-fn rows(ui: &mut Ui, id: &str, add: impl FnOnce(&mut Ui)) {
-    egui::Grid::new(("editor_rows", id))
-        .num_columns(2)
-        .spacing([8.0, 4.0])
-        .show(ui, add);
+/// Label and input rows, aligned in two columns; `add` gets the width of the labels' column,
+/// the widest of `labels`. (Not an `egui::Grid`: a new grid measures itself in an extra pass
+/// of the whole page, and these are in its first frame.)
+fn rows(ui: &mut Ui, labels: &[&str], add: impl FnOnce(&mut Ui, f32)) {
+    let width = label_width(ui, labels);
+    ui.vertical(|ui| {
+        ui.spacing_mut().item_spacing = egui::vec2(8.0, 4.0);
+        add(ui, width);
+    });
 }
 
-/// A number row of a [`rows`] grid, with its error (if any) under the input.
+/// A number row of [`rows`], with its error (if any) under the input.
 fn number_field(
     ui: &mut Ui,
+    label_width: f32,
     (label, value, speed, suffix): (&str, &mut f64, f64, &str),
     err: Option<&SceneError>,
     path: &str,
 ) {
-    number_row(ui, label, value, speed, suffix);
-    ui.end_row();
+    number_row(ui, label, label_width, value, speed, suffix);
     if let Some(e) = err
         && error_concerns(e, path)
     {
-        ui.label("");
-        error(ui, &e.to_string());
-        ui.end_row();
+        ui.horizontal(|ui| {
+            ui.add_space(label_width);
+            error(ui, &e.to_string());
+        });
     }
 }
 
@@ -114,28 +118,27 @@ pub fn ui(
                 pitch_deg,
                 roll_deg,
             } => {
-                rows(ui, "ship_euler", |ui| {
+                rows(ui, &["Yaw", "Pitch", "Roll"], |ui, w| {
                     for (label, v, key) in [
                         ("Yaw", yaw_deg, "yaw_deg"),
                         ("Pitch", pitch_deg, "pitch_deg"),
                         ("Roll", roll_deg, "roll_deg"),
                     ] {
                         let path = format!("ship.rotation.euler.{key}");
-                        number_field(ui, (label, v, 1.0, "°"), err, &path);
+                        number_field(ui, w, (label, v, 1.0, "°"), err, &path);
                     }
                 });
                 caption(ui, "R = Ry(yaw) · Rx(pitch) · Rz(roll)");
             }
             Rotation::Quaternion(q) => {
-                rows(ui, "ship_quaternion", |ui| {
+                rows(ui, &["a", "b (i)", "c (j)", "d (k)"], |ui, w| {
                     for (label, v) in [
                         ("a", &mut q.a),
                         ("b (i)", &mut q.b),
                         ("c (j)", &mut q.c),
                         ("d (k)", &mut q.d),
                     ] {
-                        number_row(ui, label, v, 0.01, "");
-                        ui.end_row();
+                        number_row(ui, label, w, v, 0.01, "");
                     }
                 });
                 field_error(ui, err, "ship.rotation.quaternion");
@@ -172,13 +175,15 @@ pub fn ui(
                 let base = "camera.view.look_in_direction";
                 vec3(ui, "Position", ["cx", "cy", "cz"], position, 0.1);
                 field_error(ui, err, &format!("{base}.position"));
-                rows(ui, "camera_angles", |ui| {
+                let labels = ["Alpha (yaw)", "Beta (pitch)", "Rho (roll)"];
+                rows(ui, &labels, |ui, w| {
                     for (label, v, key) in [
-                        ("Alpha (yaw)", yaw_deg, "yaw_deg"),
-                        ("Beta (pitch)", pitch_deg, "pitch_deg"),
-                        ("Rho (roll)", roll_deg, "roll_deg"),
+                        (labels[0], yaw_deg, "yaw_deg"),
+                        (labels[1], pitch_deg, "pitch_deg"),
+                        (labels[2], roll_deg, "roll_deg"),
                     ] {
-                        number_field(ui, (label, v, 1.0, "°"), err, &format!("{base}.{key}"));
+                        let path = format!("{base}.{key}");
+                        number_field(ui, w, (label, v, 1.0, "°"), err, &path);
                     }
                 });
                 caption(ui, "M_V = Rz(−ρ) · Rx(−β) · Ry(−α) · T(−c)");
@@ -244,10 +249,11 @@ pub fn ui(
                 ],
             ),
         };
-        rows(ui, "projection", |ui| {
+        let labels: Vec<&str> = fields.iter().map(|f| f.0).collect();
+        rows(ui, &labels, |ui, w| {
             for (label, v, speed, suffix, key) in fields {
                 let path = format!("camera.projection.{kind}.{key}");
-                number_field(ui, (label, v, speed, suffix), err, &path);
+                number_field(ui, w, (label, v, speed, suffix), err, &path);
             }
         });
         ui.vertical(|ui| {
