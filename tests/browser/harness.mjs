@@ -1,4 +1,4 @@
-// Shared by the browser test and the first-frame measurement: a static server over dist/ and
+// Shared by the browser test and the side-by-side measurement (bench.mjs): a static server over dist/ and
 // Debian's headless Chromium through playwright-core (which never downloads a browser itself).
 
 import { createServer } from 'node:http';
