@@ -417,6 +417,28 @@ fn pixels(ui: &Ui, size: Vec2) -> [u32; 2] {
     ]
 }
 
+/// The "Reset view" button of a 3D view (or of several that share `view`): puts `view` back to
+/// `default`; `hint` names the keyboard and pointer alternatives, shown on hover.
+pub fn reset_button(
+    ui: &mut Ui,
+    enabled: bool,
+    view: &mut OrbitView,
+    default: OrbitView,
+    hint: &str,
+) {
+    if ui
+        .add_enabled(enabled, egui::Button::new("Reset view"))
+        .on_hover_text(hint)
+        .clicked()
+    {
+        *view = default;
+    }
+}
+
+/// The usual [`reset_button`] hint: one view, turned by drag or arrow keys.
+pub const RESET_HINT: &str =
+    "Or press 0 with the view focused; drag or arrow keys turn it, wheel, pinch or +/− zoom";
+
 /// Shows `scene` in a rect of `size` points: the texture, then its labels. Drag, wheel or
 /// pinch and the keys change `orbit` (the caller rebuilds the camera from it next frame);
 /// the view takes the wheel from the host page.

@@ -309,6 +309,11 @@ pub fn number(
     .inner
 }
 
+/// A section heading that wraps (never a column of letters in a narrow panel).
+pub fn heading(ui: &mut Ui, text: &str) {
+    ui.add(egui::Label::new(RichText::new(text).heading()).wrap());
+}
+
 /// The width of the widest of `labels` in the body font: a column of labels.
 #[must_use]
 pub fn label_width(ui: &Ui, labels: &[&str]) -> f32 {

@@ -72,16 +72,13 @@ pub fn ui(
     }
     ui.add_enabled_ui(editable, |ui| {
         ui.horizontal_wrapped(|ui| {
-            if ui
-                .button("Reset view")
-                .on_hover_text(
-                    "Or press 0 with the view focused; drag or arrow keys turn it, wheel, pinch \
-                     or +/− zoom",
-                )
-                .clicked()
-            {
-                views.axis_angle = DEFAULT_VIEW;
-            }
+            views3d::reset_button(
+                ui,
+                true,
+                &mut views.axis_angle,
+                DEFAULT_VIEW,
+                views3d::RESET_HINT,
+            );
             widgets::tag(ui, "axis n", pal.note);
             widgets::tag(ui, "v", pal.text);
             widgets::tag(ui, "q·v·q* and the arc to it", pal.vertex);

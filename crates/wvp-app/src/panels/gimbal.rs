@@ -185,16 +185,14 @@ pub fn ui(
     let p = theme::of(ui);
     ui.add_enabled_ui(editable, |ui| {
         ui.horizontal_wrapped(|ui| {
-            if ui
-                .button("Reset view")
-                .on_hover_text(
-                    "Or press 0 with a view focused; drag beside the rings or use the arrow keys \
-                     to turn it, the wheel, a pinch or +/− to zoom",
-                )
-                .clicked()
-            {
-                views.gimbal = DEFAULT_VIEW;
-            }
+            views3d::reset_button(
+                ui,
+                true,
+                &mut views.gimbal,
+                DEFAULT_VIEW,
+                "Or press 0 with a view focused; drag beside the rings or use the arrow keys to \
+                 turn it, the wheel, a pinch or +/− to zoom",
+            );
             ui.checkbox(&mut views.glm_rings, "GLM's order beside");
         });
     });

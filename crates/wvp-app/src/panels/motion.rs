@@ -184,16 +184,13 @@ pub fn ui(
     }
     ui.add_enabled_ui(editable, |ui| {
         ui.horizontal_wrapped(|ui| {
-            if ui
-                .button("Reset view")
-                .on_hover_text(
-                    "Or press 0 with the view focused; drag or arrow keys turn it, wheel, pinch \
-                     or +/− zoom",
-                )
-                .clicked()
-            {
-                views.motion = DEFAULT_VIEW;
-            }
+            views3d::reset_button(
+                ui,
+                true,
+                &mut views.motion,
+                DEFAULT_VIEW,
+                views3d::RESET_HINT,
+            );
             widgets::tag(ui, "world space, left", pal.ok);
             widgets::tag(ui, "local space, right", pal.warn);
             widgets::tag(ui, "arrows: the axis each turns about", pal.text);

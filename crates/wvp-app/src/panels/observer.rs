@@ -216,13 +216,13 @@ pub fn ui(
     }
     let p = theme::of(ui);
     ui.horizontal_wrapped(|ui| {
-        if ui
-            .add_enabled(editable, egui::Button::new("Reset view"))
-            .on_hover_text("Or press 0 with the view focused; drag or arrow keys turn it, wheel, pinch or +/− zoom")
-            .clicked()
-        {
-            views.observer = OrbitView::default();
-        }
+        views3d::reset_button(
+            ui,
+            editable,
+            &mut views.observer,
+            OrbitView::default(),
+            views3d::RESET_HINT,
+        );
         widgets::tag(ui, "inside", p.ok);
         widgets::tag(ui, "outside", p.warn);
         widgets::tag(ui, "behind the camera", p.error);

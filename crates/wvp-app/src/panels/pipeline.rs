@@ -226,26 +226,26 @@ fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
     let m = &t.matrices;
     let notes = cx.notes;
     page::section(ui, "step 1", |ui| {
-        heading(ui, "Step I · World matrix");
+        widgets::heading(ui, "Step I · World matrix");
         let world: Vec<&MatrixInfo> = m.world_factors.iter().collect();
         product_row(ui, &world, &m.world_from_object, p, cmp);
         notes_about(ui, notes, Topic::WorldMatrix);
     });
     ui.separator();
     page::section(ui, "step 2", |ui| {
-        heading(ui, "Step II · View matrix");
+        widgets::heading(ui, "Step II · View matrix");
         let view: Vec<&MatrixInfo> = m.view_factors.iter().collect();
         product_row(ui, &view, &m.view_from_world, p, cmp);
     });
     ui.separator();
     page::section(ui, "step 3", |ui| {
-        heading(ui, "Step III · Projection");
+        widgets::heading(ui, "Step III · Projection");
         matrix(ui, &m.clip_from_view, p, cmp);
         notes_about(ui, notes, Topic::Projection);
     });
     ui.separator();
     page::section(ui, "wvp", |ui| {
-        heading(ui, "Steps I-II-III · World-View-Projection");
+        widgets::heading(ui, "Steps I-II-III · World-View-Projection");
         product_row(
             ui,
             &[&m.clip_from_view, &m.view_from_world, &m.world_from_object],
@@ -262,7 +262,7 @@ fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
         .map(|s| s.stage_key());
     let vertices = &cx.computed.vertices;
     let clicked = page::section(ui, "stages", |ui| {
-        heading(ui, "Every vertex through every stage");
+        widgets::heading(ui, "Every vertex through every stage");
         let clicked = super::stages::ui(ui, t, vertices, p, cmp, highlight);
         super::stages::pixel_comparison(ui, t, cmp);
         for key in ["clip", "ndc"] {
@@ -279,10 +279,6 @@ fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
     }
 }
 
-fn heading(ui: &mut Ui, text: &str) {
-    ui.add(egui::Label::new(RichText::new(text).heading()).wrap());
-}
-
 /// The 3D views: the observer with the journey through the spaces, and the camera image.
 fn views(ui: &mut Ui, cx: &mut Cx<'_>) {
     let t: &Trace = match &cx.computed.trace {
@@ -293,7 +289,7 @@ fn views(ui: &mut Ui, cx: &mut Cx<'_>) {
         }
     };
     page::section(ui, "observer", |ui| {
-        heading(ui, "Observer: world, camera and view volume");
+        widgets::heading(ui, "Observer: world, camera and view volume");
         super::observer::ui(
             ui,
             t,
@@ -306,7 +302,7 @@ fn views(ui: &mut Ui, cx: &mut Cx<'_>) {
     });
     ui.separator();
     let camera = page::section(ui, "camera image", |ui| {
-        heading(ui, "Camera image: the GPU's drawing and the tables' pixels");
+        widgets::heading(ui, "Camera image: the GPU's drawing and the tables' pixels");
         let plot = super::camera_image::ui(
             ui,
             t,

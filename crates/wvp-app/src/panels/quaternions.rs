@@ -110,10 +110,6 @@ fn m3(m: DMat3) -> Vec<Vec<f64>> {
         .collect()
 }
 
-fn heading(ui: &mut Ui, text: &str) {
-    ui.add(egui::Label::new(RichText::new(text).heading()).wrap());
-}
-
 /// What the panel reads and edits.
 pub struct Cx<'a> {
     /// The panel's inputs.
@@ -165,7 +161,7 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
 /// The algebra of two quaternions and the products of the basis.
 fn algebra(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
     let (s, notes, editable) = (&mut *cx.state, cx.notes, cx.editable);
-    heading(ui, "Quaternion algebra");
+    widgets::heading(ui, "Quaternion algebra");
     ui.label("q = a + ib + jc + kd, with i² = j² = k² = ijk = −1");
     ui.add_enabled_ui(editable, |ui| {
         quat_input(ui, "q1", &mut s.q1);
@@ -199,7 +195,7 @@ fn algebra(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
     notes_for(ui, notes, Topic::Algebra);
 
     ui.separator();
-    heading(ui, "Products of the basis");
+    widgets::heading(ui, "Products of the basis");
     table(ui, "basis", |ui| {
         ui.label("·");
         for b in Basis::ALL {
@@ -221,7 +217,7 @@ fn algebra(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
 /// A rotation from axis and angle, drawn and computed, and slerp against matrix lerp.
 fn rotations(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
     let (s, notes, editable) = (&mut *cx.state, cx.notes, cx.editable);
-    heading(ui, "Rotation from axis and angle");
+    widgets::heading(ui, "Rotation from axis and angle");
     ui.add_enabled_ui(editable, |ui| {
         vec3(ui, "Axis", ["x", "y", "z"], &mut s.axis, 0.01);
         number(ui, "Angle", &mut s.angle_deg, 1.0, "°");
@@ -293,7 +289,7 @@ fn rotations(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
     let gpu = cx.gpu.as_deref_mut();
     // Off screen, the animation waits (nothing asks for frames for it).
     crate::page::section(ui, "slerp", |ui| {
-        heading(ui, "Slerp versus matrix lerp");
+        widgets::heading(ui, "Slerp versus matrix lerp");
         ui.add(
             egui::Label::new(
                 "Between two orientations, slerp turns at a steady rate and stays a rotation; \

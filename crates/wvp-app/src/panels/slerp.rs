@@ -209,16 +209,14 @@ pub fn ui(
     }
     ui.add_enabled_ui(editable, |ui| {
         ui.horizontal_wrapped(|ui| {
-            if ui
-                .button("Reset view")
-                .on_hover_text(
-                    "Or press 0 with a view focused; drag or arrow keys turn both, wheel, pinch \
-                     or +/− zoom",
-                )
-                .clicked()
-            {
-                views.slerp = DEFAULT_VIEW;
-            }
+            views3d::reset_button(
+                ui,
+                true,
+                &mut views.slerp,
+                DEFAULT_VIEW,
+                "Or press 0 with a view focused; drag or arrow keys turn both, wheel, pinch or +/− \
+                 zoom",
+            );
             widgets::tag(ui, "faint: the frames at t = 0 and t = 1", pal.weak);
             widgets::tag(ui, "slerp's box", pal.ok);
             widgets::tag(ui, "the lerp's box", pal.warn);
