@@ -73,10 +73,7 @@ native_tests() {
 }
 
 browser_test() {
-    # Two processes, each with half of the suites (see PARTS in explorer.test.mjs): the suites
-    # spend much of their time waiting for frames and timers, so two at once take two thirds.
-    (cd tests/browser &&
-        node --test --test-concurrency=2 --test-reporter=tap part1.test.mjs part2.test.mjs)
+    (cd tests/browser && node --test --test-reporter=tap explorer.test.mjs)
 }
 
 # --- Runner --------------------------------------------------------------------------------------

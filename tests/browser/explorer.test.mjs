@@ -6,40 +6,12 @@ import assert from 'node:assert/strict';
 import { copyFile, mkdir, mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { after, before, describe as describeAll, it } from 'node:test';
+import { after, before, describe, it } from 'node:test';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 
 import { DIST_DIR, STRICT_CSP, launch, serve, waitForFirstFrame } from './harness.mjs';
 
 /** Host pages for the embedding tests, served from another port: another origin. */
-/**
- * The suites are independent (each starts its own server and browser), so scripts/test.sh runs
- * them in two processes at once: part1.test.mjs and part2.test.mjs set WVP_PART to 0 or 1. Run
- * alone, this file runs them all. A suite in neither part fails the run at once.
- */
-const PARTS = [
-  [
-    'explorer in headless Chromium',
-    'a link to any state',
-    'window.wvp',
-    'files in and out',
-    'text view',
-  ],
-  [
-    'page without what the explorer needs',
-    'a good guest on a course page',
-    'postMessage from a course page on another origin',
-    'one file for an LMS, and a strict CSP',
-  ],
-];
-const PART = process.env.WVP_PART === undefined ? undefined : PARTS[Number(process.env.WVP_PART)];
-const describe = (name, fn) => {
-  if (!PARTS.flat().includes(name)) {
-    throw new Error(`the suite '${name}' is in no part of PARTS (explorer.test.mjs)`);
-  }
-  return PART && !PART.includes(name) ? undefined : describeAll(name, fn);
-};
-
 const FIXTURES = fileURLToPath(new URL('./fixtures', import.meta.url));
 
 /** Where the README can embed the screenshot from. */
