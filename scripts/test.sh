@@ -12,11 +12,25 @@ cd "$REPO_ROOT"
 # The crates that build for the browser; wvp-app without its native window.
 WASM_CRATES=(-p wvp-core -p wvp-render -p wvp-app -p wvp-web)
 
-# The xtask apart, as in native_tests: the same package selections give the same features, so
-# the host crates (proc macros, build scripts) that clippy builds serve the tests too.
-clippy_native() {
-    cargo clippy --workspace --exclude xtask --all-targets -- -D warnings
-    cargo clippy -p xtask --all-targets -- -D warnings
+# Native lints without a second build of the dependency tree: clippy's driver compiles the
+# workspace's own crates (RUSTC_WORKSPACE_WRAPPER, as `cargo clippy` does, but in build mode), and
+# plain rustc the dependencies, so the one dev build serves both the lints and the tests. `cargo
+# clippy` would check every dependency again (118 s of a cold run on 2 cores). The driver turns
+# MIR optimisations off for what it compiles; that is harmless for the tests, but the page is
+# built without it (scripts/build-web.sh), so clippy_wasm stays a check.
+#   with_lints COMMAND...
+with_lints() {
+    local driver
+    driver="$(rustc --print sysroot)/bin/clippy-driver"
+    [[ -x "$driver" ]] || die "no clippy-driver in the toolchain: run scripts/setup.sh"
+    RUSTC_WORKSPACE_WRAPPER="$driver" CLIPPY_ARGS="-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__" "$@"
+}
+
+# Every target clippy --all-targets would lint (benches and examples too), built for the tests.
+# The xtask apart, as in native_tests: the same package selections give the same features.
+build_native() {
+    with_lints cargo build --workspace --exclude xtask --all-targets
+    with_lints cargo build -p xtask --all-targets
 }
 
 clippy_wasm() {
@@ -66,10 +80,11 @@ native_tests() {
     [[ -f "$icd" ]] || die "no lavapipe Vulkan driver (lvp_icd.*.json): run scripts/setup.sh"
     export WGPU_BACKEND=vulkan VK_DRIVER_FILES="$icd" VK_ICD_FILENAMES="$icd"
     printf 'wgpu backend %s, Vulkan driver %s\n' "$WGPU_BACKEND" "$icd"
-    cargo test --workspace --exclude xtask
+    # The same wrapper and flags as build_native, so nothing is compiled again.
+    with_lints cargo test --workspace --exclude xtask
     # Alone, so that its dependencies get the features `cargo build -p xtask` gives them and
     # scripts/build-web.sh reuses them (with the workspace, log, syn, bitflags, ... get more).
-    cargo test -p xtask
+    with_lints cargo test -p xtask
 }
 
 browser_test() {
@@ -114,7 +129,7 @@ step() {
 
 step "setup" bash scripts/setup.sh
 step "fmt" cargo fmt --all -- --check
-step "clippy native" clippy_native
+step "build native, lints" build_native
 step "clippy wasm" clippy_wasm
 step "dependency direction" dependency_direction
 step "cargo test" native_tests
