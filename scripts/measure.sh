@@ -161,7 +161,14 @@ done
 [[ -f "$BARE_DIR/build.sh" ]] || die "no bare eframe app at $BARE_DIR (set BARE_EFRAME_DIR)"
 bare_dist="$logs/bare-dist"
 log "Building the bare eframe + wgpu app ($BARE_DIR)"
-if ! bash "$BARE_DIR/build.sh" "$bare_dist" >"$logs/bare-build.log" 2>&1; then
+# With the explorer's target features (.cargo/config.toml: WebAssembly SIMD), in a target
+# directory of their own so that the bare app's default cache stays as its README leaves it.
+bare_rustflags="-C target-feature=+simd128"
+grep -qF '"target-feature=+simd128"' "$REPO_ROOT/.cargo/config.toml" ||
+    die ".cargo/config.toml no longer sets +simd128: update bare_rustflags in $0"
+if ! BARE_TARGET_DIR="${BARE_TARGET_DIR:-$HOME/.cache/bare-eframe/target-simd128}" \
+    CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="$bare_rustflags" \
+    bash "$BARE_DIR/build.sh" "$bare_dist" >"$logs/bare-build.log" 2>&1; then
     tail -n 40 "$logs/bare-build.log" >&2
     die "building the bare app failed; full log in $logs/bare-build.log"
 fi

@@ -226,6 +226,12 @@ fn apply(style: &mut egui::Style, p: &Palette) {
     v.widgets.active = widget(p.widget_active, p.strong, p.accent);
     v.widgets.open = widget(p.widget_active, p.strong, p.line);
     v.text_cursor.stroke = Stroke::new(2.0, p.accent);
+    // No TrueType hinting: running each font's hinting program was about a third of the first
+    // frame's glyph rasterization in the browser (skrifa's bytecode interpreter, again for every
+    // size), and at these sizes the glyphs look the same either way (compared side by side in
+    // headless Chromium at 100 %). Sub-pixel binning stays: without it spacing turns uneven
+    // ("valu es").
+    v.text_options.font_hinting = false;
     style.visuals = v;
 }
 

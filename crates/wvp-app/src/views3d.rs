@@ -206,6 +206,12 @@ impl Gpu {
         self.slots.values().any(|s| s.drawn.is_some())
     }
 
+    /// Whether views can be drawn in this pass: not in the first frame (the page shows before
+    /// the shaders are built) and not in a pass that egui will discard.
+    fn can_draw(ctx: &egui::Context) -> bool {
+        ctx.cumulative_frame_nr() > 0 && !ctx.will_discard()
+    }
+
     /// The texture showing `list` at `size_px`, drawn again only if the list, the clear colour
     /// or the size changed since the last frame; `None` before the first frame is painted and
     /// in a pass that will be discarded.
@@ -217,7 +223,7 @@ impl Gpu {
         list: &DrawList,
         clear: [f32; 4],
     ) -> Option<egui::TextureId> {
-        if ctx.cumulative_frame_nr() == 0 || ctx.will_discard() {
+        if !Self::can_draw(ctx) {
             return None;
         }
         if self.pipelines.is_none() {
@@ -406,6 +412,9 @@ pub struct Shown {
     pub rect: Rect,
     /// The texture's size in physical pixels.
     pub size_px: [u32; 2],
+    /// The picture follows in the next frame (the first frame, or a pass egui discards): the
+    /// rect shows only its background, and the caller's overlays can wait too.
+    pub pending: bool,
 }
 
 /// Size in physical pixels of a rect of `size` points.
@@ -454,11 +463,19 @@ pub fn show(
     let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
     let size_px = pixels(ui, size);
     let ppp = ui.ctx().pixels_per_point();
-    let mut list = DrawList::from_matrix(scene.clip_from_world);
-    list.add_figure(scene.figure, |prim| style(p, prim, ppp));
-    let clear = theme::rgba(p.plot_bg);
-    match gpu.map(|gpu| gpu.texture(ui.ctx(), id, size_px, &list, clear)) {
-        Some(Some(texture)) => {
+    let pending = gpu.is_some() && !Gpu::can_draw(ui.ctx());
+    let drawn = match gpu {
+        // Neither the draw list nor the labels are built for a picture that is not drawn.
+        _ if pending => None,
+        Some(gpu) => {
+            let mut list = DrawList::from_matrix(scene.clip_from_world);
+            list.add_figure(scene.figure, |prim| style(p, prim, ppp));
+            Some(gpu.texture(ui.ctx(), id, size_px, &list, theme::rgba(p.plot_bg)))
+        }
+        None => None,
+    };
+    match (pending, drawn) {
+        (_, Some(Some(texture))) => {
             ui.painter().image(
                 texture,
                 rect,
@@ -466,12 +483,12 @@ pub fn show(
                 Color32::WHITE,
             );
         }
-        Some(None) => {
+        (true, _) | (false, Some(None)) => {
             // The first frame: the view follows in the next one.
             ui.painter().rect_filled(rect, 0.0, p.plot_bg);
             ui.ctx().request_repaint();
         }
-        None => {
+        (false, None) => {
             ui.painter().rect_filled(rect, 0.0, p.plot_bg);
             ui.painter().text(
                 rect.center(),
@@ -482,10 +499,16 @@ pub fn show(
             );
         }
     }
-    // Labels at the pixels the core projects their anchors to.
-    let font = egui::FontId::proportional(13.0);
+    // Labels at the pixels the core projects their anchors to, in the small text size (one
+    // size fewer whose glyphs the first frames rasterize).
+    let font = egui::TextStyle::Small.resolve(ui.style());
     let painter = ui.painter_at(rect);
-    for label in &scene.figure.labels {
+    let labels = if pending {
+        &[][..]
+    } else {
+        &scene.figure.labels[..]
+    };
+    for label in labels {
         if let Ok(s) = screen::project_to_pixels(scene.clip_from_world, label.at, size_px)
             && (0.0..=1.0).contains(&s.depth)
         {
@@ -517,6 +540,7 @@ pub fn show(
         response,
         rect,
         size_px,
+        pending,
     }
 }
 

@@ -59,8 +59,9 @@ impl Default for State {
 }
 
 fn quat_input(ui: &mut Ui, label: &str, q: &mut Quaternion) {
-    // A labelled input is a row of its own, which a wrapping row cannot break: on a phone the
-    // four go in two rows of two.
+    // Each field says whose part it is ("q1 a"), so the row needs no label of its own (that read
+    // "q1 q1 a"). A labelled input is a row of its own, which a wrapping row cannot break: on a
+    // phone the four go in two rows of two.
     let per_row = if ui.available_width() >= 500.0 { 4 } else { 2 };
     let mut fields = [
         ("a", &mut q.a),
@@ -68,15 +69,8 @@ fn quat_input(ui: &mut Ui, label: &str, q: &mut Quaternion) {
         ("c", &mut q.c),
         ("d", &mut q.d),
     ];
-    let mut indent = 0.0;
-    for (i, chunk) in fields.chunks_mut(per_row).enumerate() {
+    for chunk in fields.chunks_mut(per_row) {
         ui.horizontal(|ui| {
-            if i == 0 {
-                indent = ui.label(RichText::new(label).strong()).rect.width();
-            } else {
-                // Under the first row's inputs.
-                ui.add_space(indent);
-            }
             for (name, v) in chunk.iter_mut() {
                 number(ui, &format!("{label} {name}"), v, 0.01, "");
             }
