@@ -199,6 +199,9 @@ fn apply(style: &mut egui::Style, p: &Palette) {
     // Solid scroll bars: a floating bar that only shows on hover is easy to miss, and a
     // student has to see that a table goes on.
     style.spacing.scroll = egui::style::ScrollStyle::solid();
+    // The handle in the widgets' text colour: in their fill it was 1.3:1 on the dark panel, and
+    // a phone user did not see that a table scrolls sideways.
+    style.spacing.scroll.foreground_color = true;
     style.spacing.interact_size.y = 22.0;
     let mut v = if p.dark {
         egui::Visuals::dark()
@@ -369,6 +372,26 @@ mod tests {
             }
         }
         assert!(failures.is_empty(), "below 4.5:1:\n{}", failures.join("\n"));
+    }
+
+    #[test]
+    fn scroll_bar_handles_stand_out_from_their_track() {
+        for p in [&DARK, &LIGHT] {
+            let mut style = egui::Style::default();
+            apply(&mut style, p);
+            assert!(style.spacing.scroll.foreground_color);
+            let handle = style.visuals.widgets.inactive.fg_stroke.color;
+            let track = style.visuals.extreme_bg_color;
+            // WCAG's 3:1 for the parts of a control, against the track and the panel.
+            for bg in [track, p.panel] {
+                let ratio = contrast(handle, bg);
+                assert!(
+                    ratio >= 3.0,
+                    "dark {}: handle {handle:?} on {bg:?} is {ratio:.2}:1",
+                    p.dark
+                );
+            }
+        }
     }
 
     #[test]
