@@ -454,6 +454,8 @@ impl ExplorerApp {
             self.hooks.request.is_some(),
         );
         self.perform(&ctx, actions);
+        // Set again below if the camera image is shown, whole, in this frame.
+        self.ui_state.plot_rect = None;
 
         self.refresh();
         let editable = !self.state.display.readonly;
@@ -581,7 +583,18 @@ impl ExplorerApp {
                         }
                     }
                 }
-                toolbar::Action::SavePlot => self.ui_state.screenshot_requested = true,
+                // Only what is on screen can be cut from the page: say so at once when the
+                // image was not wholly in view in the last frame (another tab, scrolled away).
+                toolbar::Action::SavePlot => {
+                    if self.ui_state.plot_rect.is_some() {
+                        self.ui_state.screenshot_requested = true;
+                    } else {
+                        self.notice = Some(Notice {
+                            text: panels::export::NOT_IN_VIEW.into(),
+                            problem: true,
+                        });
+                    }
+                }
                 toolbar::Action::TextView => {
                     self.request(PageRequest::ShowTextView);
                 }
@@ -595,8 +608,17 @@ impl ExplorerApp {
                 }
             }
         }
-        if let Some(image) = panels::export::take_screenshot(ctx, &mut self.ui_state) {
-            self.request(image);
+        match panels::export::take_screenshot(ctx, &mut self.ui_state) {
+            Some(Ok(image)) => {
+                self.request(image);
+            }
+            Some(Err(why)) => {
+                self.notice = Some(Notice {
+                    text: why.into(),
+                    problem: true,
+                });
+            }
+            None => {}
         }
     }
 }

@@ -420,3 +420,55 @@ fn the_frame_of_an_edit_shows_its_trace() {
     );
     assert!(h.query_by_label("A (343, 275)").is_none());
 }
+
+/// A harness whose page takes the app's requests (so the File menu has its page items).
+fn harness_with_page(size: egui::Vec2, fragment: &str) -> Harness<'static, ExplorerApp> {
+    let start = StartOptions {
+        query: String::new(),
+        fragment: fragment.into(),
+    };
+    Harness::builder()
+        .with_size(size)
+        .wgpu()
+        .build_eframe(move |cc| {
+            let hooks = Hooks {
+                request: Some(Box::new(|_| {})),
+                ..Hooks::default()
+            };
+            ExplorerApp::new(cc, hooks, &start)
+        })
+}
+
+fn choose_save_camera_image(h: &mut Harness<'_, ExplorerApp>) {
+    h.get_by_label("File").click();
+    h.run();
+    h.get_by_label("Save camera image (PNG)").click();
+    h.run();
+}
+
+#[test]
+fn saving_the_camera_image_when_it_is_not_in_view_says_so() {
+    let not_in_view = wvp_app::panels::export::NOT_IN_VIEW;
+    // Another tab: there is no camera image to cut from the page.
+    let mut h = harness_with_page(egui::Vec2::new(1500.0, 1300.0), "tab=quaternions");
+    h.run();
+    choose_save_camera_image(&mut h);
+    let notice = h.state().notice().map(|n| (n.text.clone(), n.problem));
+    assert_eq!(notice, Some((not_in_view.to_owned(), true)));
+
+    // Scrolled out of sight on a short window (the image is below the fold): the same message,
+    // not a crop of whatever is painted where it last was.
+    let mut h = harness_with_page(egui::Vec2::new(800.0, 600.0), "");
+    h.run();
+    choose_save_camera_image(&mut h);
+    let notice = h.state().notice().map(|n| n.text.clone());
+    assert_eq!(notice.as_deref(), Some(not_in_view));
+
+    // In view: no such message.
+    let mut h = harness_with_page(egui::Vec2::new(1500.0, 1300.0), "");
+    h.run();
+    choose_save_camera_image(&mut h);
+    h.run();
+    let notice = h.state().notice().map(|n| n.text.clone());
+    assert_ne!(notice.as_deref(), Some(not_in_view));
+}

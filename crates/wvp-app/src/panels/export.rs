@@ -23,9 +23,18 @@ pub fn trace_csv(trace: &Trace) -> String {
 /// A screenshot on its way from the painter.
 pub type PendingShot = std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>;
 
+/// What to tell the user when the camera image cannot be saved: it is cut from the page as
+/// painted, so it must be on screen, whole.
+pub const NOT_IN_VIEW: &str = "Save camera image: the image is saved as the page shows it. Open the \
+     Starship pipeline tab and scroll until the whole camera image is in view, then save again";
+
 /// Drives "Save camera image": asks eframe for a screenshot when one was requested, and when it
-/// arrives returns the camera image's part of it as a download.
-pub fn take_screenshot(ctx: &egui::Context, s: &mut UiState) -> Option<PageRequest> {
+/// arrives returns the camera image's part of it as a download, or [`NOT_IN_VIEW`] when the
+/// image is no longer wholly on screen by then.
+pub fn take_screenshot(
+    ctx: &egui::Context,
+    s: &mut UiState,
+) -> Option<Result<PageRequest, &'static str>> {
     if s.screenshot_requested && s.screenshot.is_none() {
         s.screenshot_requested = false;
         let slot = PendingShot::default();
@@ -41,14 +50,16 @@ pub fn take_screenshot(ctx: &egui::Context, s: &mut UiState) -> Option<PageReque
     }
     let image = s.screenshot.as_ref()?.lock().ok()?.take()?;
     s.screenshot = None;
-    let rect = s.plot_rect?;
+    let Some(rect) = s.plot_rect else {
+        return Some(Err(NOT_IN_VIEW));
+    };
     let ppp = ctx.pixels_per_point();
     let [w, h] = image.size;
     let clamp = |v: f32, max: usize| (v * ppp).round().clamp(0.0, max as f32) as usize;
     let (x0, y0) = (clamp(rect.min.x, w), clamp(rect.min.y, h));
     let (x1, y1) = (clamp(rect.max.x, w), clamp(rect.max.y, h));
     if x1 <= x0 || y1 <= y0 {
-        return None;
+        return Some(Err(NOT_IN_VIEW));
     }
     let mut rgba = Vec::with_capacity((x1 - x0) * (y1 - y0) * 4);
     for y in y0..y1 {
@@ -56,12 +67,12 @@ pub fn take_screenshot(ctx: &egui::Context, s: &mut UiState) -> Option<PageReque
             rgba.extend_from_slice(&px.to_srgba_unmultiplied());
         }
     }
-    Some(PageRequest::DownloadImage {
+    Some(Ok(PageRequest::DownloadImage {
         file_name: "camera-image.png".into(),
         width: x1 - x0,
         height: y1 - y0,
         rgba,
-    })
+    }))
 }
 
 #[cfg(test)]

@@ -19,7 +19,8 @@ pub mod stages;
 pub struct UiState {
     /// Whether the inputs' side panel is closed (medium layout).
     pub inputs_closed: bool,
-    /// The camera image's rect on the last frame, in points (for "Save camera image").
+    /// The camera image's rect in this frame, in points, when it is wholly on screen (for "Save
+    /// camera image"); `None` when it is not.
     pub plot_rect: Option<egui::Rect>,
     /// "Save camera image" was chosen.
     pub screenshot_requested: bool,

@@ -321,9 +321,9 @@ fn views(ui: &mut Ui, cx: &mut Cx<'_>) {
         matrix(ui, &t.gpu.conversion, cx.display.decimals, &[]);
         plot
     });
-    if let Some(plot) = camera {
-        cx.ui_state.plot_rect = plot;
-    }
+    // Saved from the painted page, so only when it is wholly in sight.
+    let visible = ui.clip_rect();
+    cx.ui_state.plot_rect = camera.flatten().filter(|r| visible.contains_rect(*r));
 }
 
 /// Whether an error concerns the field at `path` (the near/far pair is shown on both fields).
