@@ -9,6 +9,11 @@ use wvp_app::{ExplorerApp, Hooks, StartOptions};
 use wvp_core::scene::{PixelY, Projection};
 
 fn harness_at(size: egui::Vec2, fragment: &str) -> Harness<'static, ExplorerApp> {
+    harness_with(size, fragment, false)
+}
+
+/// With `page`, a page takes the app's requests (so the File menu has its page items).
+fn harness_with(size: egui::Vec2, fragment: &str, page: bool) -> Harness<'static, ExplorerApp> {
     let start = StartOptions {
         query: String::new(),
         fragment: fragment.into(),
@@ -16,7 +21,13 @@ fn harness_at(size: egui::Vec2, fragment: &str) -> Harness<'static, ExplorerApp>
     Harness::builder()
         .with_size(size)
         .wgpu()
-        .build_eframe(move |cc| ExplorerApp::new(cc, Hooks::default(), &start))
+        .build_eframe(move |cc| {
+            let hooks = Hooks {
+                request: page.then(|| Box::new(|_| {}) as Box<dyn FnMut(wvp_app::PageRequest)>),
+                ..Hooks::default()
+            };
+            ExplorerApp::new(cc, hooks, &start)
+        })
 }
 
 fn harness() -> Harness<'static, ExplorerApp> {
@@ -421,24 +432,6 @@ fn the_frame_of_an_edit_shows_its_trace() {
     assert!(h.query_by_label("A (343, 275)").is_none());
 }
 
-/// A harness whose page takes the app's requests (so the File menu has its page items).
-fn harness_with_page(size: egui::Vec2, fragment: &str) -> Harness<'static, ExplorerApp> {
-    let start = StartOptions {
-        query: String::new(),
-        fragment: fragment.into(),
-    };
-    Harness::builder()
-        .with_size(size)
-        .wgpu()
-        .build_eframe(move |cc| {
-            let hooks = Hooks {
-                request: Some(Box::new(|_| {})),
-                ..Hooks::default()
-            };
-            ExplorerApp::new(cc, hooks, &start)
-        })
-}
-
 fn choose_save_camera_image(h: &mut Harness<'_, ExplorerApp>) {
     h.get_by_label("File").click();
     h.run();
@@ -450,7 +443,7 @@ fn choose_save_camera_image(h: &mut Harness<'_, ExplorerApp>) {
 fn saving_the_camera_image_when_it_is_not_in_view_says_so() {
     let not_in_view = wvp_app::panels::export::NOT_IN_VIEW;
     // Another tab: there is no camera image to cut from the page.
-    let mut h = harness_with_page(egui::Vec2::new(1500.0, 1300.0), "tab=quaternions");
+    let mut h = harness_with(egui::Vec2::new(1500.0, 1300.0), "tab=quaternions", true);
     h.run();
     choose_save_camera_image(&mut h);
     let notice = h.state().notice().map(|n| (n.text.clone(), n.problem));
@@ -458,14 +451,14 @@ fn saving_the_camera_image_when_it_is_not_in_view_says_so() {
 
     // Scrolled out of sight on a short window (the image is below the fold): the same message,
     // not a crop of whatever is painted where it last was.
-    let mut h = harness_with_page(egui::Vec2::new(800.0, 600.0), "");
+    let mut h = harness_with(egui::Vec2::new(800.0, 600.0), "", true);
     h.run();
     choose_save_camera_image(&mut h);
     let notice = h.state().notice().map(|n| n.text.clone());
     assert_eq!(notice.as_deref(), Some(not_in_view));
 
     // In view: no such message.
-    let mut h = harness_with_page(egui::Vec2::new(1500.0, 1300.0), "");
+    let mut h = harness_with(egui::Vec2::new(1500.0, 1300.0), "", true);
     h.run();
     choose_save_camera_image(&mut h);
     h.run();
