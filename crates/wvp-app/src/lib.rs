@@ -195,11 +195,20 @@ pub fn native_options() -> eframe::NativeOptions {
 
 /// egui's proportional font lacks maths symbols the notes use (∈, ⇔, ‖, ∓, ⁻¹); the monospace
 /// Hack, already bundled, has them, so it becomes the proportional fallback at no extra size.
+/// Hack is drawn without sub-pixel binning.
 fn install_fonts(ctx: &egui::Context) {
     let mut fonts = egui::FontDefinitions::default();
     if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional) {
         let at = family.len().min(1);
         family.insert(at, "Hack".to_owned());
+    }
+    // No sub-pixel binning for the monospace font: every glyph has the same advance, so whole
+    // pixels keep the matrices' columns even (compared side by side in headless Chromium), and
+    // each digit is rasterized once per size instead of at up to four offsets.
+    if let Some(data) = fonts.font_data.get_mut("Hack") {
+        let mut hack = (**data).clone();
+        hack.tweak.subpixel_binning = Some(false);
+        *data = std::sync::Arc::new(hack);
     }
     ctx.set_fonts(fonts);
 }
