@@ -464,31 +464,30 @@ pub fn show(
     let size_px = pixels(ui, size);
     let ppp = ui.ctx().pixels_per_point();
     let pending = gpu.is_some() && !Gpu::can_draw(ui.ctx());
-    let drawn = match gpu {
-        // Neither the draw list nor the labels are built for a picture that is not drawn.
-        _ if pending => None,
+    match gpu {
         Some(gpu) => {
-            let mut list = DrawList::from_matrix(scene.clip_from_world);
-            list.add_figure(scene.figure, |prim| style(p, prim, ppp));
-            Some(gpu.texture(ui.ctx(), id, size_px, &list, theme::rgba(p.plot_bg)))
+            // Neither the draw list nor the labels are built for a picture that is not drawn.
+            let texture = (!pending)
+                .then(|| {
+                    let mut list = DrawList::from_matrix(scene.clip_from_world);
+                    list.add_figure(scene.figure, |prim| style(p, prim, ppp));
+                    gpu.texture(ui.ctx(), id, size_px, &list, theme::rgba(p.plot_bg))
+                })
+                .flatten();
+            if let Some(texture) = texture {
+                ui.painter().image(
+                    texture,
+                    rect,
+                    Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
+                    Color32::WHITE,
+                );
+            } else {
+                // The first frame: the view follows in the next one.
+                ui.painter().rect_filled(rect, 0.0, p.plot_bg);
+                ui.ctx().request_repaint();
+            }
         }
-        None => None,
-    };
-    match (pending, drawn) {
-        (_, Some(Some(texture))) => {
-            ui.painter().image(
-                texture,
-                rect,
-                Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
-                Color32::WHITE,
-            );
-        }
-        (true, _) | (false, Some(None)) => {
-            // The first frame: the view follows in the next one.
-            ui.painter().rect_filled(rect, 0.0, p.plot_bg);
-            ui.ctx().request_repaint();
-        }
-        (false, None) => {
+        None => {
             ui.painter().rect_filled(rect, 0.0, p.plot_bg);
             ui.painter().text(
                 rect.center(),
