@@ -67,109 +67,11 @@ pub fn ui(
         None,
     );
     let rect = shown.rect;
-    let (y_up, h) = (
-        t.screen.pixel_y == PixelY::Up,
-        f64::from(t.screen.height) - 1.0,
-    );
     // The grid and the rings come with the picture (in the next frame when it is pending).
     if !shown.pending {
-        let painter = ui.painter_at(rect);
-        let to_screen = |px: DVec2| {
-            let q = image_from_step_v_in(
-                px,
-                region,
-                [f64::from(rect.width()), f64::from(rect.height())],
-            );
-            Pos2::new(rect.left() + q.x as f32, rect.top() + q.y as f32)
-        };
-        // The Step V grid: pixel boundaries (centres are on integers) when a pixel is large enough
-        // to see, else every few pixels, with the pixel numbers on the edges.
-        let per_px = f64::from(rect.width()) / size.x;
-        let step = STEPS
-            .iter()
-            .copied()
-            .find(|s| s * per_px >= 48.0)
-            .unwrap_or(500.0);
-        let boundaries = per_px >= 10.0;
-        let font = FontId::monospace(theme::MIN_TEXT_SIZE);
-        let grid = Stroke::new(1.0, p.plot_grid);
-        let mut x = (region.min.x / step).floor() * step;
-        while x <= region.max.x {
-            let at = if boundaries { x + 0.5 } else { x };
-            let a = to_screen(DVec2::new(at, region.min.y));
-            let b = to_screen(DVec2::new(at, region.max.y));
-            painter.line_segment([a, b], grid);
-            if !boundaries || (x / step).round() as i64 % 5 == 0 {
-                painter.text(
-                    a + egui::vec2(2.0, 2.0),
-                    Align2::LEFT_TOP,
-                    format!("{x}"),
-                    font.clone(),
-                    p.plot_text,
-                );
-            }
-            x += if boundaries { 1.0 } else { step };
-        }
-        let mut y = (region.min.y / step).floor() * step;
-        while y <= region.max.y {
-            let at = if boundaries { y + 0.5 } else { y };
-            let a = to_screen(DVec2::new(region.min.x, at));
-            let b = to_screen(DVec2::new(region.max.x, at));
-            painter.line_segment([a, b], grid);
-            if !boundaries || (y / step).round() as i64 % 5 == 0 {
-                // Numbered as the chosen convention counts them.
-                let shown_y = if y_up { h - y } else { y };
-                painter.text(
-                    a + egui::vec2(2.0, 2.0),
-                    Align2::LEFT_TOP,
-                    format!("{shown_y}"),
-                    font.clone(),
-                    p.plot_text,
-                );
-            }
-            y += if boundaries { 1.0 } else { step };
-        }
-        // The tables' pixels: a ring around where the GPU drew each vertex, the closest pixel's
-        // cell when pixels are large, and the coordinates in the chosen convention.
-        let shown: Vec<(Pos2, String, [i64; 2])> = vertices
-            .iter()
-            .filter_map(|v| {
-                let (Some(px), Some(shown_px), Some(rounded)) = (
-                    v.pixel,
-                    v.pixel_in(t.screen.pixel_y),
-                    v.pixel_rounded(PixelY::Down),
-                ) else {
-                    return None;
-                };
-                let text = format!("{} ({:.2}, {:.2})", v.name, shown_px.x, shown_px.y);
-                Some((to_screen(px), text, rounded))
-            })
-            .collect();
-        let rings: Vec<egui::Rect> = shown
-            .iter()
-            .map(|(at, ..)| egui::Rect::from_center_size(*at, egui::Vec2::splat(RING * 2.0)))
-            .collect();
-        let mut placed: Vec<egui::Rect> = Vec::new();
-        for (at, text, rounded) in shown {
-            if boundaries {
-                let cell = egui::Rect::from_min_max(
-                    to_screen(DVec2::new(rounded[0] as f64 - 0.5, rounded[1] as f64 - 0.5)),
-                    to_screen(DVec2::new(rounded[0] as f64 + 0.5, rounded[1] as f64 + 0.5)),
-                );
-                painter.rect_stroke(
-                    cell,
-                    0.0,
-                    Stroke::new(1.5, p.vertex),
-                    egui::StrokeKind::Inside,
-                );
-            }
-            painter.circle_stroke(at, RING, Stroke::new(1.5, p.vertex));
-            let galley = painter.layout_no_wrap(text, font.clone(), p.vertex);
-            let label = label_place(at, galley.size(), rect, &rings, &placed);
-            placed.push(label);
-            painter.galley(label.min, galley, p.vertex);
-        }
+        overlay(ui, p, t, vertices, region, rect);
     }
+    let y_up = t.screen.pixel_y == PixelY::Up;
     let off: Vec<String> = vertices
         .iter()
         .filter(|v| v.pixel.is_none())
@@ -198,6 +100,119 @@ pub fn ui(
         .color(p.weak),
     );
     Some(rect)
+}
+
+/// The Step V grid, the tables' pixels as rings and their coordinates, over the picture of
+/// `region` shown in `rect`.
+fn overlay(
+    ui: &Ui,
+    p: &theme::Palette,
+    t: &Trace,
+    vertices: &[VertexTrace],
+    region: Region,
+    rect: egui::Rect,
+) {
+    let size = region.size();
+    let (y_up, h) = (
+        t.screen.pixel_y == PixelY::Up,
+        f64::from(t.screen.height) - 1.0,
+    );
+    let painter = ui.painter_at(rect);
+    let to_screen = |px: DVec2| {
+        let q = image_from_step_v_in(
+            px,
+            region,
+            [f64::from(rect.width()), f64::from(rect.height())],
+        );
+        Pos2::new(rect.left() + q.x as f32, rect.top() + q.y as f32)
+    };
+    // The Step V grid: pixel boundaries (centres are on integers) when a pixel is large enough
+    // to see, else every few pixels, with the pixel numbers on the edges.
+    let per_px = f64::from(rect.width()) / size.x;
+    let step = STEPS
+        .iter()
+        .copied()
+        .find(|s| s * per_px >= 48.0)
+        .unwrap_or(500.0);
+    let boundaries = per_px >= 10.0;
+    let font = FontId::monospace(theme::MIN_TEXT_SIZE);
+    let grid = Stroke::new(1.0, p.plot_grid);
+    let mut x = (region.min.x / step).floor() * step;
+    while x <= region.max.x {
+        let at = if boundaries { x + 0.5 } else { x };
+        let a = to_screen(DVec2::new(at, region.min.y));
+        let b = to_screen(DVec2::new(at, region.max.y));
+        painter.line_segment([a, b], grid);
+        if !boundaries || (x / step).round() as i64 % 5 == 0 {
+            painter.text(
+                a + egui::vec2(2.0, 2.0),
+                Align2::LEFT_TOP,
+                format!("{x}"),
+                font.clone(),
+                p.plot_text,
+            );
+        }
+        x += if boundaries { 1.0 } else { step };
+    }
+    let mut y = (region.min.y / step).floor() * step;
+    while y <= region.max.y {
+        let at = if boundaries { y + 0.5 } else { y };
+        let a = to_screen(DVec2::new(region.min.x, at));
+        let b = to_screen(DVec2::new(region.max.x, at));
+        painter.line_segment([a, b], grid);
+        if !boundaries || (y / step).round() as i64 % 5 == 0 {
+            // Numbered as the chosen convention counts them.
+            let shown_y = if y_up { h - y } else { y };
+            painter.text(
+                a + egui::vec2(2.0, 2.0),
+                Align2::LEFT_TOP,
+                format!("{shown_y}"),
+                font.clone(),
+                p.plot_text,
+            );
+        }
+        y += if boundaries { 1.0 } else { step };
+    }
+    // The tables' pixels: a ring around where the GPU drew each vertex, the closest pixel's
+    // cell when pixels are large, and the coordinates in the chosen convention.
+    let shown: Vec<(Pos2, String, [i64; 2])> = vertices
+        .iter()
+        .filter_map(|v| {
+            let (Some(px), Some(shown_px), Some(rounded)) = (
+                v.pixel,
+                v.pixel_in(t.screen.pixel_y),
+                v.pixel_rounded(PixelY::Down),
+            ) else {
+                return None;
+            };
+            let text = format!("{} ({:.2}, {:.2})", v.name, shown_px.x, shown_px.y);
+            Some((to_screen(px), text, rounded))
+        })
+        .collect();
+    let rings: Vec<egui::Rect> = shown
+        .iter()
+        .map(|(at, ..)| egui::Rect::from_center_size(*at, egui::Vec2::splat(RING * 2.0)))
+        .collect();
+    let mut placed: Vec<egui::Rect> = Vec::new();
+    for (at, text, rounded) in shown {
+        if boundaries {
+            let cell = egui::Rect::from_min_max(
+                to_screen(DVec2::new(rounded[0] as f64 - 0.5, rounded[1] as f64 - 0.5)),
+                to_screen(DVec2::new(rounded[0] as f64 + 0.5, rounded[1] as f64 + 0.5)),
+            );
+            painter.rect_stroke(
+                cell,
+                0.0,
+                Stroke::new(1.5, p.vertex),
+                egui::StrokeKind::Inside,
+            );
+        }
+        painter.circle_stroke(at, RING, Stroke::new(1.5, p.vertex));
+        let galley = painter.layout_no_wrap(text, font.clone(), p.vertex);
+        let label = label_place(at, galley.size(), rect, &rings, &placed);
+        placed.push(label);
+        painter.galley(label.min, galley, p.vertex);
+    }
 }
 
 /// The radius of the ring around a vertex, in points.
