@@ -10,9 +10,14 @@
 (function () {
     var canvas = document.getElementById("wvp-canvas");
     var statusBox = document.getElementById("wvp-status");
+    // See .slow in web/style.css: the spinner turns only after a second without a start.
+    var slowStart = setTimeout(function () {
+        statusBox.classList.add("slow");
+    }, 1000);
 
     // Replace the canvas with a short message; `detail` is shown as plain text.
     function fail(title, hint, detail) {
+        clearTimeout(slowStart);
         if (canvas.parentNode) {
             canvas.parentNode.removeChild(canvas);
         }
@@ -102,6 +107,7 @@
 
         return handle.start(canvas).then(function () {
             performance.mark("wvp-started");
+            clearTimeout(slowStart);
             statusBox.textContent = "";
             statusBox.className = "status";
             bridge.started();

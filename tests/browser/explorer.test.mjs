@@ -353,6 +353,52 @@ describe('page without what the explorer needs', () => {
     assert.equal(canvas, 0);
   });
 
+  it('turns its spinner only when the start takes long', async () => {
+    ready();
+    // An animation makes the browser draw the page at every display frame, which takes
+    // processor time from the start on a machine without graphics acceleration.
+    const running = () => document.getAnimations().filter((a) => a.playState === 'running').length;
+
+    const fast = await browser.context.newPage();
+    try {
+      await fast.addInitScript(() => {
+        window.__animationsSeen = 0;
+        const poll = () => {
+          window.__animationsSeen = Math.max(window.__animationsSeen, document.getAnimations().length);
+          if (!performance.getEntriesByName('wvp-started').length) {
+            requestAnimationFrame(poll);
+          }
+        };
+        requestAnimationFrame(poll);
+      });
+      await fast.goto(server.url);
+      await waitForFirstFrame(fast);
+      assert.equal(await fast.evaluate(() => window.__animationsSeen), 0, 'an animation ran during a quick start');
+    } finally {
+      await fast.close();
+    }
+
+    // A slow connection: the wasm arrives after 2.5 s.
+    const slow = await browser.context.newPage();
+    try {
+      await slow.route('**/wvp_web_bg.wasm', async (route) => {
+        await new Promise((ok) => setTimeout(ok, 2500));
+        await route.continue();
+      });
+      await slow.goto(server.url);
+      await slow.waitForTimeout(1500);
+      assert.ok(
+        await slow.evaluate(() => document.getElementById('wvp-status').classList.contains('slow')),
+        'no spinner after 1.5 s of loading',
+      );
+      assert.equal(await slow.evaluate(running), 1, 'the spinner should turn');
+      await waitForFirstFrame(slow);
+      assert.equal(await slow.evaluate(running), 0, 'an animation still runs after the start');
+    } finally {
+      await slow.close();
+    }
+  });
+
   it('runs inside an iframe, as on a course site', async () => {
     ready();
     const page = await browser.context.newPage();
