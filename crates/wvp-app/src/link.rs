@@ -45,6 +45,11 @@ const DISPLAY_FIELDS: [&str; 6] = [
 /// The default state gives an empty string.
 #[must_use]
 pub fn encode(state: &AppState) -> String {
+    // The page opened without a link: nothing to write, and no JSON trees to build for it
+    // before the first frame.
+    if *state == AppState::default() {
+        return String::new();
+    }
     let (Ok(current), Ok(defaults)) = (
         serde_json::to_value(state),
         serde_json::to_value(AppState::default()),
@@ -65,13 +70,20 @@ pub fn encode(state: &AppState) -> String {
 /// come after, and so win over, those of the query.
 #[must_use]
 pub fn decode(query: &str, fragment: &str) -> Decoded {
-    let mut tree = serde_json::to_value(AppState::default()).unwrap_or(Value::Null);
-    let mut ignored = Vec::new();
-    let mut state = AppState::default();
     let text = [
         query.strip_prefix('?').unwrap_or(query),
         fragment.strip_prefix('#').unwrap_or(fragment),
     ];
+    let mut state = AppState::default();
+    if text.iter().all(|t| t.split('&').all(str::is_empty)) {
+        // No pairs (the page opened without a link): the defaults, without a JSON tree.
+        return Decoded {
+            state,
+            ignored: Vec::new(),
+        };
+    }
+    let mut tree = serde_json::to_value(&state).unwrap_or(Value::Null);
+    let mut ignored = Vec::new();
     // A variant switch (e.g. Euler angles to a quaternion) needs several pairs before the state
     // is whole again: those pairs are applied as one group.
     let mut pending: Option<Pending> = None;
@@ -533,6 +545,18 @@ mod tests {
         let d = decode("", "");
         assert_eq!(d.state, AppState::default());
         assert!(d.ignored.is_empty());
+        // Only separators: the defaults too, and nothing to report.
+        for (query, fragment) in [("?", "#"), ("?&", "#&&"), ("", "&")] {
+            let d = decode(query, fragment);
+            assert_eq!(d.state, AppState::default(), "{query} {fragment}");
+            assert!(d.ignored.is_empty(), "{query} {fragment}: {:?}", d.ignored);
+        }
+        // A changed value gives its pair; changed back, none.
+        let mut s = AppState::default();
+        s.scene.ship.position[0] = 4.0;
+        assert_eq!(encode(&s), "ship.position=4,-1,-5");
+        s.scene.ship.position[0] = AppState::default().scene.ship.position[0];
+        assert_eq!(encode(&s), "");
     }
 
     #[test]
