@@ -48,7 +48,13 @@ pub fn take_screenshot(
         s.screenshot = Some(slot);
         return None;
     }
-    let image = s.screenshot.as_ref()?.lock().ok()?.take()?;
+    let slot = s.screenshot.as_ref()?;
+    let Some(image) = slot.lock().ok()?.take() else {
+        // The painter reads the image back when a later frame is submitted (WebGL maps the
+        // buffer then): keep frames coming until it arrives, or nothing may come at all.
+        ctx.request_repaint();
+        return None;
+    };
     s.screenshot = None;
     let Some(rect) = s.plot_rect else {
         return Some(Err(NOT_IN_VIEW));
@@ -80,6 +86,64 @@ mod tests {
     #![allow(clippy::unwrap_used)]
 
     use super::*;
+
+    /// One pass of `ctx` running `f` (its font texture is not painted anywhere).
+    fn run(ctx: &egui::Context, mut f: impl FnMut(&egui::Context)) {
+        let mut out = ctx.run_ui(egui::RawInput::default(), |ui| f(ui.ctx()));
+        out.textures_delta.clear();
+    }
+
+    /// Runs one pass in which the app drives the screenshot; whether a frame was asked for.
+    fn pass_asks_for_a_frame(ctx: &egui::Context, s: &mut UiState) -> bool {
+        run(ctx, |c| {
+            assert!(take_screenshot(c, s).is_none(), "nothing to save yet")
+        });
+        ctx.has_requested_repaint()
+    }
+
+    #[test]
+    fn a_screenshot_on_its_way_keeps_frames_coming_until_it_arrives() {
+        let ctx = egui::Context::default();
+        // Settle the context's own first frames.
+        for _ in 0..3 {
+            run(&ctx, |_| {});
+        }
+        assert!(
+            !ctx.has_requested_repaint(),
+            "an idle context asks for frames"
+        );
+        let mut s = UiState {
+            screenshot_requested: true,
+            plot_rect: Some(egui::Rect::from_min_size(
+                egui::Pos2::ZERO,
+                egui::vec2(4.0, 4.0),
+            )),
+            ..UiState::default()
+        };
+        assert!(pass_asks_for_a_frame(&ctx, &mut s), "the request's frame");
+        assert!(s.screenshot.is_some());
+        // The painter has not delivered: every pass asks for the next one.
+        for _ in 0..3 {
+            assert!(pass_asks_for_a_frame(&ctx, &mut s), "a frame while waiting");
+        }
+        // Delivered: the next pass cuts the image and asks for nothing more.
+        let image = egui::ColorImage::new([8, 8], vec![egui::Color32::RED; 64]);
+        *s.screenshot.as_ref().unwrap().lock().unwrap() = Some(std::sync::Arc::new(image));
+        let mut saved = None;
+        run(&ctx, |c| saved = take_screenshot(c, &mut s));
+        match saved {
+            Some(Ok(PageRequest::DownloadImage { width, height, .. })) => {
+                assert_eq!((width, height), (4, 4));
+            }
+            _ => panic!("no image to save"),
+        }
+        assert!(s.screenshot.is_none());
+        run(&ctx, |c| assert!(take_screenshot(c, &mut s).is_none()));
+        assert!(
+            !ctx.has_requested_repaint(),
+            "frames asked for after the save"
+        );
+    }
 
     #[test]
     fn the_csv_reads_back_as_the_trace() {
