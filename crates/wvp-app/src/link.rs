@@ -74,9 +74,14 @@ pub fn decode(query: &str, fragment: &str) -> Decoded {
         query.strip_prefix('?').unwrap_or(query),
         fragment.strip_prefix('#').unwrap_or(fragment),
     ];
+    let pairs: Vec<&str> = text
+        .iter()
+        .flat_map(|t| t.split('&'))
+        .filter(|p| !p.is_empty())
+        .collect();
     let mut state = AppState::default();
-    if text.iter().all(|t| t.split('&').all(str::is_empty)) {
-        // No pairs (the page opened without a link): the defaults, without a JSON tree.
+    if pairs.is_empty() {
+        // The page opened without a link: the defaults, without a JSON tree.
         return Decoded {
             state,
             ignored: Vec::new(),
@@ -87,11 +92,7 @@ pub fn decode(query: &str, fragment: &str) -> Decoded {
     // A variant switch (e.g. Euler angles to a quaternion) needs several pairs before the state
     // is whole again: those pairs are applied as one group.
     let mut pending: Option<Pending> = None;
-    for pair in text
-        .iter()
-        .flat_map(|t| t.split('&'))
-        .filter(|p| !p.is_empty())
-    {
+    for pair in pairs {
         let shown = sanitize(&unescape(pair));
         if let Some(group) = pending.as_mut() {
             if pair_path(pair).is_some_and(|p| p.starts_with(&group.prefix)) {
