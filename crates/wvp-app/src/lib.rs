@@ -71,7 +71,8 @@ pub enum PageRequest {
 pub struct Hooks {
     /// Called with the link fragment of the state whenever the state changes (and once at start).
     pub state_changed: Option<TextCallback>,
-    /// Called with the scene JSON whenever the scene changes (and once at start).
+    /// Called with the scene JSON whenever the scene changes; not at start (the page asks for
+    /// the start's scene when it wants it: its JSON is work the first frame need not wait for).
     pub scene_changed: Option<TextCallback>,
     /// Called once, after the first frame has been rendered.
     pub first_frame: Option<Box<dyn FnOnce()>>,
@@ -202,13 +203,18 @@ fn install_fonts(ctx: &egui::Context) {
         let at = family.len().min(1);
         family.insert(at, "Hack".to_owned());
     }
-    // No sub-pixel binning for the monospace font: every glyph has the same advance, so whole
-    // pixels keep the matrices' columns even (compared side by side in headless Chromium), and
-    // each digit is rasterized once per size instead of at up to four offsets.
-    if let Some(data) = fonts.font_data.get_mut("Hack") {
-        let mut hack = (**data).clone();
-        hack.tweak.subpixel_binning = Some(false);
-        *data = std::sync::Arc::new(hack);
+    // No sub-pixel binning: each glyph is rasterized once per size instead of at up to four
+    // horizontal offsets. For the monospace font, whose glyphs all have one advance, whole
+    // pixels keep the matrices' columns even (compared side by side in headless Chromium); for
+    // the proportional one, the difference is hard to see beside the page with it (screenshots
+    // at 1280 × 800), and the first frame rasterizes half the glyph area (the atlas fill) and
+    // takes a sixth less processor time natively, less in V8 (README, "Performance").
+    for name in ["Hack", "Ubuntu-Light"] {
+        if let Some(data) = fonts.font_data.get_mut(name) {
+            let mut font = (**data).clone();
+            font.tweak.subpixel_binning = Some(false);
+            *data = std::sync::Arc::new(font);
+        }
     }
     ctx.set_fonts(fonts);
 }
@@ -353,10 +359,11 @@ impl ExplorerApp {
         if self.reported.as_ref() == Some(&self.state) {
             return;
         }
+        // The start is not a change of scene.
         let scene_changed = self
             .reported
             .as_ref()
-            .is_none_or(|r| r.scene != self.state.scene);
+            .is_some_and(|r| r.scene != self.state.scene);
         self.reported = Some(self.state.clone());
         if scene_changed && let Some(cb) = self.hooks.scene_changed.as_mut() {
             cb(&self.state.scene.to_json());

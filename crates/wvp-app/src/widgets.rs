@@ -35,18 +35,21 @@ pub fn marks(cmp: &[Comparison], key: &str, rows: usize, cols: usize) -> Vec<Vec
 /// The width of the widest number of `rows` as shown, at least [`GRID_MIN_COL`].
 fn cell_width(ui: &Ui, rows: &[Vec<f64>], precision: usize) -> f32 {
     let font = egui::TextStyle::Monospace.resolve(ui.style());
+    // In the colour [`grid`] paints them in: the same text laid out once, not twice (a
+    // galley's colour is part of what egui caches it by).
+    let colour = theme::of(ui).text;
     // At least as wide as a one-digit negative number, so that matrices with and without
     // minus signs line up alike.
     let narrowest = ui
         .painter()
-        .layout_no_wrap(num(-1.0, precision), font.clone(), Color32::WHITE)
+        .layout_no_wrap(num(-1.0, precision), font.clone(), colour)
         .size()
         .x;
     rows.iter()
         .flatten()
         .map(|v| {
             ui.painter()
-                .layout_no_wrap(num(*v, precision), font.clone(), Color32::WHITE)
+                .layout_no_wrap(num(*v, precision), font.clone(), colour)
                 .size()
                 .x
         })

@@ -153,8 +153,6 @@ struct Reported {
     trace: String,
     scene: String,
     fragment: String,
-    /// How many times the scene was reported: the first report is the start, not a change.
-    scenes: u64,
     /// Whether the state was reported once (the start), so later reports may be changes.
     state_seen: bool,
 }
@@ -307,7 +305,7 @@ impl Shared {
         }
     }
 
-    fn first_frame(&self) {
+    fn first_frame(self: &Rc<Self>) {
         // The app calls this as its first `ui` returns; eframe then paints in the same task. A
         // microtask runs once that task is over, so the time includes the paint.
         if let Some(p) = self.window.performance() {
@@ -322,6 +320,25 @@ impl Shared {
                 log::warn!("could not set window.{GLOBAL_NAME}.firstFrameMs: {err:?}");
             }
         });
+        // The app reports no scene at start (its JSON is not needed for the first frame): the
+        // answer for calls while the app is busy is made in a task of its own, after the frame.
+        let w = Rc::downgrade(self);
+        let fill = Closure::once_into_js(move || {
+            if let Some(s) = w.upgrade()
+                && let Some(json) = s.read_app(|a| a.scene_json())
+            {
+                let mut r = s.reported.borrow_mut();
+                if r.scene.is_empty() {
+                    r.scene = json;
+                }
+            }
+        });
+        if let Err(err) = self
+            .window
+            .set_timeout_with_callback_and_timeout_and_arguments_0(fill.unchecked_ref(), 0)
+        {
+            log::warn!("could not schedule the start's scene: {err:?}");
+        }
     }
 
     fn state_changed(self: &Rc<Self>, fragment: &str) {
@@ -342,14 +359,10 @@ impl Shared {
         }
     }
 
+    /// The app reports changes only, not the start (see [`Hooks::scene_changed`]).
     fn scene_changed(self: &Rc<Self>, json: &str) {
-        let scenes = {
-            let mut r = self.reported.borrow_mut();
-            json.clone_into(&mut r.scene);
-            r.scenes += 1;
-            r.scenes
-        };
-        if scenes > 1 && !self.subscribers.borrow().is_empty() {
+        json.clone_into(&mut self.reported.borrow_mut().scene);
+        if !self.subscribers.borrow().is_empty() {
             let s = Rc::clone(self);
             // After the frame: a callback may call back into the app (`wvp.setScene`).
             wasm_bindgen_futures::spawn_local(async move { s.tell_subscribers() });
