@@ -40,8 +40,9 @@ FIRST_FRAME_RATIO_BUDGET=1.10
 LATENCY_RATIO_BUDGET=1.25
 COLD_SERVE_BUDGET_S=210
 COLD_TEST_BUDGET_S=600
-# At least 7 (the issue); with 7 the first-frame ratio moved by a tenth between runs here.
-LOADS=11
+# At least 7 (the issue); with 7 the first-frame ratio moved by a tenth between runs here, with
+# 11 by about ±0.05.
+LOADS=15
 STEPS=30
 BARE_DIR="${BARE_EFRAME_DIR:-$REPO_ROOT/../shared/bench/bare-eframe}"
 

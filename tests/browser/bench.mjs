@@ -9,7 +9,8 @@
 // and a capturing listener records when each pointer event reaches the page.
 // - first frame: navigation start to the end of the first frame that ends after the app's first
 //   UI pass (`performance.mark('wvp-first-ui')` in the explorer, `__spike_first_ui_ms` in the
-//   bare app); loads alternate between the two, each in a new browser with an empty profile.
+//   bare app); loads alternate between the two, each in a new browser with an empty profile,
+//   after one load of each that is not counted.
 // - input to frame: a drag, one pointer move at a time, on the explorer's ship yaw (Starship
 //   pipeline tab, 1280 × 800) and on the bare app's cube; from the move reaching the page to the
 //   end of the next frame (in the explorer, the next frame that shows the new trace), with the
@@ -170,6 +171,15 @@ const fmt = (x) => x.toFixed(0);
 
 const first = { explorer: [], bare: [] };
 const firstViews = [];
+// One load of each first, not counted: the first browser started in a run finds the machine's
+// caches cold (Chromium's files, the fonts it reads), and the app loaded first would pay for
+// it (here the first load was often the slowest of a run). Each load still has a fresh profile,
+// so nothing of the page is cached.
+for (const app of ['bare', 'explorer']) {
+  const { browser, firstFrame } = await open(app);
+  await browser.close();
+  console.log(`first frame, warm-up load (not counted), ${app}: ${fmt(firstFrame)} ms`);
+}
 for (let i = 0; i < LOADS; i++) {
   const order = i % 2 === 0 ? ['explorer', 'bare'] : ['bare', 'explorer'];
   for (const app of order) {
