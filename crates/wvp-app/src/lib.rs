@@ -11,6 +11,7 @@
 pub mod format;
 pub mod layout;
 pub mod link;
+pub mod notes;
 pub mod page;
 pub mod panels;
 pub mod state;
@@ -22,7 +23,6 @@ pub mod widgets;
 use std::cell::RefCell;
 use std::rc::Rc;
 
-use wvp_core::notes::SeedNote;
 use wvp_core::pipeline::{Trace, VertexTrace};
 use wvp_core::seed::{self, Comparison};
 use wvp_core::{Scene, SceneError};
@@ -164,7 +164,7 @@ pub struct ExplorerApp {
     /// Everything the user chose.
     pub state: AppState,
     computed: Computed,
-    notes: Vec<SeedNote>,
+    notes: notes::Notes,
     notice: Option<Notice>,
     conversion_problem: Option<String>,
     hooks: Hooks,
@@ -196,7 +196,7 @@ pub fn native_options() -> eframe::NativeOptions {
 
 /// egui's proportional font lacks maths symbols the notes use (∈, ⇔, ‖, ∓, ⁻¹); the monospace
 /// Hack, already bundled, has them, so it becomes the proportional fallback at no extra size.
-/// Hack is drawn without sub-pixel binning.
+/// Both fonts are drawn without sub-pixel binning.
 fn install_fonts(ctx: &egui::Context) {
     let mut fonts = egui::FontDefinitions::default();
     if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional) {
@@ -260,7 +260,7 @@ impl ExplorerApp {
         Self {
             computed: Computed::of(&state.scene),
             state,
-            notes: wvp_core::notes::all(),
+            notes: notes::Notes::default(),
             notice: None,
             conversion_problem: None,
             hooks,
@@ -519,7 +519,7 @@ impl ExplorerApp {
                             computed: &self.computed,
                         },
                     ),
-                    Tab::Notes => panels::notes::ui(ui, &self.notes),
+                    Tab::Notes => panels::notes::ui(ui, self.notes.all()),
                 }
             });
         self.state.display = self.state.display.clamped();

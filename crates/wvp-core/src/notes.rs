@@ -463,26 +463,81 @@ fn notation_notes() -> Vec<SeedNote> {
     ]
 }
 
+/// Makes notes, computing their evidence.
+type Maker = fn() -> Vec<SeedNote>;
+
+/// Every note's maker with the topic of the notes it makes, in the order of the slides: the
+/// notes of one topic can be made without computing the others' evidence.
+const MAKERS: [(Topic, Maker); 11] = [
+    (Topic::Algebra, notation_notes),
+    (Topic::QuaternionMatrix, || vec![rq_note()]),
+    (Topic::Euler, || vec![euler_quat_note()]),
+    (Topic::Euler, || vec![extraction_note()]),
+    (Topic::Glm, || vec![glm_euler_note()]),
+    (Topic::Projection, || vec![depth_note()]),
+    (Topic::WorldMatrix, || vec![world_typo_note()]),
+    (Topic::Pixels, || vec![viewport_note()]),
+    (Topic::Screen, || vec![aspect_note()]),
+    (Topic::Wvp, || vec![product_order_note()]),
+    (Topic::Pixels, || vec![pixel_note()]),
+];
+
 /// Every note, in the order of the slides.
 #[must_use]
 pub fn all() -> Vec<SeedNote> {
-    let mut v = vec![];
-    v.extend(notation_notes());
-    v.push(rq_note());
-    v.push(euler_quat_note());
-    v.push(extraction_note());
-    v.push(glm_euler_note());
-    v.push(depth_note());
-    v.push(world_typo_note());
-    v.push(viewport_note());
-    v.push(aspect_note());
-    v.push(product_order_note());
-    v.push(pixel_note());
-    v
+    MAKERS.iter().flat_map(|(_, make)| make()).collect()
 }
 
-/// The notes about one topic.
+/// The notes about one topic, in the order of [`all`]; only their evidence is computed.
 #[must_use]
 pub fn about(topic: Topic) -> Vec<SeedNote> {
-    all().into_iter().filter(|n| n.topic == topic).collect()
+    MAKERS
+        .iter()
+        .filter(|(t, _)| *t == topic)
+        .flat_map(|(_, make)| make())
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_maker_makes_notes_of_its_topic() {
+        for (topic, make) in MAKERS {
+            let notes = make();
+            assert!(!notes.is_empty());
+            for n in notes {
+                assert_eq!(n.topic, topic, "{}", n.id);
+            }
+        }
+    }
+
+    #[test]
+    fn the_notes_of_every_topic_are_all_the_notes_in_their_order() {
+        let all_ids: Vec<&str> = all().iter().map(|n| n.id).collect();
+        let mut seen = 0;
+        for topic in [
+            Topic::Algebra,
+            Topic::QuaternionMatrix,
+            Topic::Euler,
+            Topic::Glm,
+            Topic::WorldMatrix,
+            Topic::Projection,
+            Topic::Wvp,
+            Topic::Pixels,
+            Topic::Screen,
+        ] {
+            let ids: Vec<&str> = about(topic).iter().map(|n| n.id).collect();
+            let in_all: Vec<&str> = all()
+                .iter()
+                .filter(|n| n.topic == topic)
+                .map(|n| n.id)
+                .collect();
+            assert_eq!(ids, in_all, "{topic:?}");
+            seen += ids.len();
+        }
+        assert_eq!(seen, all_ids.len());
+        assert!(about(Topic::Pixels).len() >= 2);
+    }
 }

@@ -6,7 +6,7 @@ use egui::{RichText, Ui};
 use serde::{Deserialize, Serialize};
 use wvp_core::euler::{EulerExtraction, ZyxExtraction, extract_course_order, extract_slide_zyx};
 use wvp_core::glam::DVec3;
-use wvp_core::notes::{SeedNote, Topic};
+use wvp_core::notes::Topic;
 use wvp_core::{EulerAngles, Quaternion, glm};
 
 use super::UiState;
@@ -72,7 +72,7 @@ pub struct Cx<'a> {
     /// How things are shown.
     pub display: Display,
     /// The seed notes, shown beside what they concern.
-    pub notes: &'a [SeedNote],
+    pub notes: &'a crate::notes::Notes,
     /// Whether the inputs can be edited (not in a read-only embed).
     pub editable: bool,
     /// The 3D views' state (orbits, ring sets).
@@ -203,7 +203,7 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
 }
 
 /// R, q and GLM's quaternion; the angles back from the matrix.
-fn numbers(ui: &mut Ui, e: EulerAngles, p: usize, notes: &[SeedNote]) {
+fn numbers(ui: &mut Ui, e: EulerAngles, p: usize, notes: &crate::notes::Notes) {
     let q = e.to_quaternion();
     let pal = theme::of(ui);
     let printed = e.to_quaternion_as_printed();
@@ -268,7 +268,7 @@ fn numbers(ui: &mut Ui, e: EulerAngles, p: usize, notes: &[SeedNote]) {
         }
     }
     for topic in [Topic::Euler, Topic::Glm] {
-        for n in notes.iter().filter(|n| n.topic == topic) {
+        for n in notes.about(topic) {
             widgets::note(ui, n);
         }
     }

@@ -5,7 +5,7 @@
 //! medium, one column (inputs, views, tables) when narrow.
 
 use egui::{RichText, Ui};
-use wvp_core::notes::{SeedNote, Topic};
+use wvp_core::notes::Topic;
 use wvp_core::pipeline::{MatrixInfo, Trace};
 use wvp_core::seed::Comparison;
 use wvp_core::{Scene, SceneError};
@@ -27,7 +27,7 @@ pub struct Cx<'a> {
     /// inputs, so that the frame in which an input changes shows its trace.
     pub computed: &'a mut Computed,
     /// The seed notes, shown beside the tables they concern.
-    pub notes: &'a [SeedNote],
+    pub notes: &'a crate::notes::Notes,
     /// A failed conversion between representations (e.g. quaternion to Euler angles).
     pub conversion_problem: &'a mut Option<String>,
     /// Whether the inputs can be edited (not in a read-only embed).
@@ -155,8 +155,8 @@ fn edit_inputs(ui: &mut Ui, cx: &mut Cx<'_>, compact: bool) {
     });
 }
 
-fn notes_about(ui: &mut Ui, notes: &[SeedNote], topic: Topic) {
-    for n in notes.iter().filter(|n| n.topic == topic) {
+fn notes_about(ui: &mut Ui, notes: &crate::notes::Notes, topic: Topic) {
+    for n in notes.about(topic) {
         widgets::note(ui, n);
     }
 }

@@ -5,7 +5,7 @@ use egui::{RichText, Ui};
 use serde::{Deserialize, Serialize};
 use wvp_core::Quaternion;
 use wvp_core::glam::{DMat3, DVec3};
-use wvp_core::notes::{SeedNote, Topic};
+use wvp_core::notes::Topic;
 use wvp_core::quaternion::Basis;
 use wvp_core::steps;
 
@@ -111,7 +111,7 @@ pub struct Cx<'a> {
     /// How things are shown.
     pub display: Display,
     /// The seed notes, shown beside what they concern.
-    pub notes: &'a [SeedNote],
+    pub notes: &'a crate::notes::Notes,
     /// Whether the inputs can be edited (not in a read-only embed).
     pub editable: bool,
     /// The 3D views' state (orbits, t).
@@ -390,8 +390,8 @@ fn axis_angle(ui: &mut Ui, aa: &steps::AxisAngle, v: DVec3, p: usize) {
     }
 }
 
-fn notes_for(ui: &mut Ui, notes: &[SeedNote], topic: Topic) {
-    for n in notes.iter().filter(|n| n.topic == topic) {
+fn notes_for(ui: &mut Ui, notes: &crate::notes::Notes, topic: Topic) {
+    for n in notes.about(topic) {
         widgets::note(ui, n);
     }
 }
