@@ -208,6 +208,13 @@ pub fn collapsing(
         .body(body);
 }
 
+/// The seed notes about `topic`, each collapsed to its title (see [`note`]).
+pub fn notes_about(ui: &mut Ui, notes: &crate::notes::Notes, topic: wvp_core::notes::Topic) {
+    for n in notes.about(topic) {
+        note(ui, n);
+    }
+}
+
 /// A seed note, collapsed to its title.
 pub fn note(ui: &mut Ui, n: &SeedNote) {
     let p = theme::of(ui);

@@ -268,9 +268,7 @@ fn numbers(ui: &mut Ui, e: EulerAngles, p: usize, notes: &crate::notes::Notes) {
         }
     }
     for topic in [Topic::Euler, Topic::Glm] {
-        for n in notes.about(topic) {
-            widgets::note(ui, n);
-        }
+        widgets::notes_about(ui, notes, topic);
     }
 
     ui.separator();

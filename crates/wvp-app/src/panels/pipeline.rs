@@ -155,12 +155,6 @@ fn edit_inputs(ui: &mut Ui, cx: &mut Cx<'_>, compact: bool) {
     });
 }
 
-fn notes_about(ui: &mut Ui, notes: &crate::notes::Notes, topic: Topic) {
-    for n in notes.about(topic) {
-        widgets::note(ui, n);
-    }
-}
-
 /// A product of matrices, `A · B · … = M`, in rows of whole blocks: a block that does not fit
 /// moves to the next row instead of being squeezed or cut.
 fn product_row(
@@ -229,7 +223,7 @@ fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
         widgets::heading(ui, "Step I · World matrix");
         let world: Vec<&MatrixInfo> = m.world_factors.iter().collect();
         product_row(ui, &world, &m.world_from_object, p, cmp);
-        notes_about(ui, notes, Topic::WorldMatrix);
+        widgets::notes_about(ui, notes, Topic::WorldMatrix);
     });
     ui.separator();
     page::section(ui, "step 2", |ui| {
@@ -241,7 +235,7 @@ fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
     page::section(ui, "step 3", |ui| {
         widgets::heading(ui, "Step III · Projection");
         matrix(ui, &m.clip_from_view, p, cmp);
-        notes_about(ui, notes, Topic::Projection);
+        widgets::notes_about(ui, notes, Topic::Projection);
     });
     ui.separator();
     page::section(ui, "wvp", |ui| {
@@ -253,7 +247,7 @@ fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
             p,
             cmp,
         );
-        notes_about(ui, notes, Topic::Wvp);
+        widgets::notes_about(ui, notes, Topic::Wvp);
     });
     ui.separator();
     let highlight = super::observer::SPACES
@@ -268,7 +262,7 @@ fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
         for key in ["clip", "ndc"] {
             widgets::comparison(ui, cmp, key, &format!("{key} values"));
         }
-        notes_about(ui, notes, Topic::Pixels);
+        widgets::notes_about(ui, notes, Topic::Pixels);
         clicked
     })
     .flatten();
@@ -310,7 +304,7 @@ fn views(ui: &mut Ui, cx: &mut Cx<'_>) {
             cx.views,
             cx.gpu.as_deref_mut(),
         );
-        notes_about(ui, cx.notes, Topic::Screen);
+        widgets::notes_about(ui, cx.notes, Topic::Screen);
         widgets::caption(
             ui,
             &format!(

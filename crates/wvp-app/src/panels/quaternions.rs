@@ -186,7 +186,7 @@ fn algebra(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
         row(ui, "normalize(q1)", q_text(q1.try_normalize(), p));
         row(ui, "dot(q1, q2)", num(q1.dot(q2), p));
     });
-    notes_for(ui, notes, Topic::Algebra);
+    widgets::notes_about(ui, notes, Topic::Algebra);
 
     ui.separator();
     widgets::heading(ui, "Products of the basis");
@@ -263,7 +263,7 @@ fn rotations(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
             }
         }
     }
-    notes_for(ui, notes, Topic::QuaternionMatrix);
+    widgets::notes_about(ui, notes, Topic::QuaternionMatrix);
     let (q1n, q2n) = (s.q1.try_normalize(), s.q2.try_normalize());
     if let (Ok(a), Ok(b)) = (q1n, q2n) {
         let diff = a.composition_error(b);
@@ -387,11 +387,5 @@ fn axis_angle(ui: &mut Ui, aa: &steps::AxisAngle, v: DVec3, p: usize) {
     } else {
         correct(ui);
         printed(ui);
-    }
-}
-
-fn notes_for(ui: &mut Ui, notes: &crate::notes::Notes, topic: Topic) {
-    for n in notes.about(topic) {
-        widgets::note(ui, n);
     }
 }
