@@ -208,7 +208,7 @@ fn install_fonts(ctx: &egui::Context) {
     // pixels keep the matrices' columns even (compared side by side in headless Chromium); for
     // the proportional one, the difference is hard to see beside the page with it (screenshots
     // at 1280 × 800), and the first frame rasterizes half the glyph area (the atlas fill) and
-    // takes a sixth less processor time natively, less in V8 (README, "Performance").
+    // takes about an eighth less processor time natively (README, "Performance").
     for name in ["Hack", "Ubuntu-Light"] {
         if let Some(data) = fonts.font_data.get_mut(name) {
             let mut font = (**data).clone();
