@@ -137,41 +137,30 @@ fn overlay(
     let boundaries = per_px >= 10.0;
     let font = FontId::monospace(theme::MIN_TEXT_SIZE);
     let grid = Stroke::new(1.0, p.plot_grid);
-    let mut x = (region.min.x / step).floor() * step;
-    while x <= region.max.x {
-        let at = if boundaries { x + 0.5 } else { x };
-        let a = to_screen(DVec2::new(at, region.min.y));
-        let b = to_screen(DVec2::new(at, region.max.y));
-        painter.line_segment([a, b], grid);
-        if !boundaries || (x / step).round() as i64 % 5 == 0 {
-            painter.text(
-                a + egui::vec2(2.0, 2.0),
-                Align2::LEFT_TOP,
-                format!("{x}"),
-                font.clone(),
-                p.plot_text,
-            );
+    // One family of lines per axis: lines of constant x run down the picture, of constant y
+    // across it.
+    for axis in [0, 1] {
+        let mut v = (region.min[axis] / step).floor() * step;
+        while v <= region.max[axis] {
+            let at = if boundaries { v + 0.5 } else { v };
+            let (mut from, mut to) = (region.min, region.max);
+            from[axis] = at;
+            to[axis] = at;
+            let a = to_screen(from);
+            painter.line_segment([a, to_screen(to)], grid);
+            if !boundaries || (v / step).round() as i64 % 5 == 0 {
+                // y numbered as the chosen convention counts it.
+                let shown = if axis == 1 && y_up { h - v } else { v };
+                painter.text(
+                    a + egui::vec2(2.0, 2.0),
+                    Align2::LEFT_TOP,
+                    format!("{shown}"),
+                    font.clone(),
+                    p.plot_text,
+                );
+            }
+            v += if boundaries { 1.0 } else { step };
         }
-        x += if boundaries { 1.0 } else { step };
-    }
-    let mut y = (region.min.y / step).floor() * step;
-    while y <= region.max.y {
-        let at = if boundaries { y + 0.5 } else { y };
-        let a = to_screen(DVec2::new(region.min.x, at));
-        let b = to_screen(DVec2::new(region.max.x, at));
-        painter.line_segment([a, b], grid);
-        if !boundaries || (y / step).round() as i64 % 5 == 0 {
-            // Numbered as the chosen convention counts them.
-            let shown_y = if y_up { h - y } else { y };
-            painter.text(
-                a + egui::vec2(2.0, 2.0),
-                Align2::LEFT_TOP,
-                format!("{shown_y}"),
-                font.clone(),
-                p.plot_text,
-            );
-        }
-        y += if boundaries { 1.0 } else { step };
     }
     // The tables' pixels: a ring around where the GPU drew each vertex, the closest pixel's
     // cell when pixels are large, and the coordinates in the chosen convention.
