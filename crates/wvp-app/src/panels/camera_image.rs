@@ -2,7 +2,7 @@
 //! `gpu.clip_from_object`, and over that picture go the Step V pixel grid, the pixels the
 //! tables computed and their coordinates, so the agreement of GPU and tables shows.
 
-use egui::{Align2, FontId, Pos2, RichText, Stroke, Ui};
+use egui::{FontId, Pos2, RichText, Stroke, Ui};
 use wvp_core::glam::DVec2;
 use wvp_core::pipeline::{Trace, VertexTrace};
 use wvp_core::scene::PixelY;
@@ -137,6 +137,8 @@ fn overlay(
     let boundaries = per_px >= 10.0;
     let font = FontId::monospace(theme::MIN_TEXT_SIZE);
     let grid = Stroke::new(1.0, p.plot_grid);
+    // What the vertices' labels must not cover: the grid's numbers, then the labels placed.
+    let mut placed: Vec<egui::Rect> = Vec::new();
     // One family of lines per axis: lines of constant x run down the picture, of constant y
     // across it.
     for axis in [0, 1] {
@@ -151,13 +153,15 @@ fn overlay(
             if !boundaries || (v / step).round() as i64 % 5 == 0 {
                 // y numbered as the chosen convention counts it.
                 let shown = if axis == 1 && y_up { h - v } else { v };
-                painter.text(
-                    a + egui::vec2(2.0, 2.0),
-                    Align2::LEFT_TOP,
-                    format!("{shown}"),
-                    font.clone(),
-                    p.plot_text,
-                );
+                let galley = painter.layout_no_wrap(format!("{shown}"), font.clone(), p.plot_text);
+                let at = a + egui::vec2(2.0, 2.0);
+                // Only whole numbers: one cut at the picture's edge would read as another
+                // (500 as 50).
+                let number = egui::Rect::from_min_size(at, galley.size());
+                if rect.contains_rect(number) {
+                    placed.push(number);
+                    painter.galley(at, galley, p.plot_text);
+                }
             }
             v += if boundaries { 1.0 } else { step };
         }
@@ -178,11 +182,7 @@ fn overlay(
             Some((to_screen(px), text, rounded))
         })
         .collect();
-    let rings: Vec<egui::Rect> = shown
-        .iter()
-        .map(|(at, ..)| egui::Rect::from_center_size(*at, egui::Vec2::splat(RING * 2.0)))
-        .collect();
-    let mut placed: Vec<egui::Rect> = Vec::new();
+    let rings: Vec<egui::Rect> = shown.iter().map(|(at, ..)| ring_around(*at)).collect();
     for (at, text, rounded) in shown {
         if boundaries {
             let cell = egui::Rect::from_min_max(
@@ -207,10 +207,15 @@ fn overlay(
 /// The radius of the ring around a vertex, in points.
 const RING: f32 = 9.0;
 
+/// The square the ring around a vertex at `at` takes.
+fn ring_around(at: Pos2) -> egui::Rect {
+    egui::Rect::from_center_size(at, egui::Vec2::splat(RING * 2.0))
+}
+
 /// Where a label of `size` beside the ring at `at` goes: the first of the places around it
-/// (right-above, right-below, left-above, left-below, beside, then further out) that lies
-/// inside `image` and overlaps neither another ring nor a label already placed; if none does,
-/// the first that lies inside (and if none does, the first).
+/// (right-above, right-below, left-above, left-below, beside, then further out above and
+/// below), each moved inside `image` where it sticks out, that overlaps neither another ring
+/// nor a label already placed; if every place overlaps something, the one that overlaps least.
 fn label_place(
     at: Pos2,
     size: egui::Vec2,
@@ -229,29 +234,58 @@ fn label_place(
         Pos2::new(at.x - gap - w, at.y - h / 2.0),
     ];
     for out in [h + 2.0, 2.0 * (h + 2.0)] {
-        candidates.extend([
-            Pos2::new(at.x - w / 2.0, at.y - gap - h - out),
-            Pos2::new(at.x - w / 2.0, at.y + gap + out),
-        ]);
+        for x in [at.x - w / 2.0, at.x + gap, at.x - gap - w] {
+            candidates.extend([
+                Pos2::new(x, at.y - gap - h - out),
+                Pos2::new(x, at.y + gap + out),
+            ]);
+        }
     }
-    let boxes: Vec<egui::Rect> = candidates
-        .iter()
-        .map(|min| egui::Rect::from_min_size(*min, size))
-        .collect();
-    let ring = egui::Rect::from_center_size(at, egui::Vec2::splat(RING * 2.0));
-    let inside = |r: &&egui::Rect| image.contains_rect(**r);
-    let free = |r: &&egui::Rect| {
-        !placed.iter().any(|p| p.intersects(**r))
-            && !rings.iter().any(|o| *o != ring && o.intersects(**r))
+    let ring = ring_around(at);
+    // How much of a place is covered by what it must not hide; its own ring counts too (a place
+    // moved inside the image may come back over it).
+    let covered = |r: egui::Rect| -> f32 {
+        placed
+            .iter()
+            .chain(rings.iter().filter(|o| **o != ring))
+            .chain(std::iter::once(&ring))
+            .map(|o| {
+                let i = o.intersect(r);
+                if i.is_positive() { i.area() } else { 0.0 }
+            })
+            .sum()
     };
-    boxes
-        .iter()
-        .filter(inside)
-        .find(free)
-        .or_else(|| boxes.iter().find(inside))
-        .or_else(|| boxes.first())
-        .copied()
-        .unwrap_or_else(|| egui::Rect::from_min_size(at, size))
+    let mut best: Option<(f32, egui::Rect)> = None;
+    for min in candidates {
+        let r = inside(egui::Rect::from_min_size(min, size), image);
+        let c = covered(r);
+        if c <= 0.0 {
+            return r;
+        }
+        if best.is_none_or(|(b, _)| c < b) {
+            best = Some((c, r));
+        }
+    }
+    best.map_or_else(|| egui::Rect::from_min_size(at, size), |(_, r)| r)
+}
+
+/// `r` moved the least distance that puts it inside `image` (its top left corner inside when
+/// it is larger than the image).
+fn inside(r: egui::Rect, image: egui::Rect) -> egui::Rect {
+    // The shift along one axis that brings lo..hi inside min..max, or min to lo when it is longer.
+    let shift = |lo: f32, hi: f32, min: f32, max: f32| {
+        if lo < min {
+            min - lo
+        } else if hi > max {
+            (max - hi).max(min - lo)
+        } else {
+            0.0
+        }
+    };
+    r.translate(egui::vec2(
+        shift(r.left(), r.right(), image.left(), image.right()),
+        shift(r.top(), r.bottom(), image.top(), image.bottom()),
+    ))
 }
 
 #[cfg(test)]
@@ -267,10 +301,7 @@ mod label_tests {
             Pos2::new(130.0, 108.0),
             Pos2::new(110.0, 125.0),
         ];
-        let rings: Vec<egui::Rect> = at
-            .iter()
-            .map(|p| egui::Rect::from_center_size(*p, egui::Vec2::splat(RING * 2.0)))
-            .collect();
+        let rings: Vec<egui::Rect> = at.iter().map(|p| ring_around(*p)).collect();
         let mut placed = Vec::new();
         for p in at {
             let r = label_place(p, size, image, &rings, &placed);
@@ -281,6 +312,52 @@ mod label_tests {
             );
             placed.push(r);
         }
+    }
+
+    /// The slide's four vertices as the camera image shows them by default at 1280 × 800
+    /// (zoomed to the ship): before, A's label found no free place inside the image and lay
+    /// over C's ring.
+    #[test]
+    fn the_slides_labels_hide_no_ring_and_no_label() {
+        let image = egui::Rect::from_min_max(Pos2::new(927.0, 565.0), Pos2::new(1255.0, 748.0));
+        let size = egui::vec2(136.0, 15.0);
+        let at = [
+            Pos2::new(993.0, 635.0),
+            Pos2::new(1044.0, 667.0),
+            Pos2::new(1129.0, 625.0),
+            Pos2::new(1186.0, 685.0),
+        ];
+        let rings: Vec<egui::Rect> = at.iter().map(|p| ring_around(*p)).collect();
+        let mut placed: Vec<egui::Rect> = Vec::new();
+        for p in at {
+            let r = label_place(p, size, image, &rings, &placed);
+            assert!(image.contains_rect(r), "{r:?}");
+            let hides = |o: &egui::Rect| o.intersect(r).is_positive();
+            assert!(!placed.iter().any(hides), "{r:?} over a label: {placed:?}");
+            assert!(!rings.iter().any(hides), "{r:?} over a ring");
+            placed.push(r);
+        }
+    }
+
+    #[test]
+    fn when_nothing_is_free_the_least_covered_place_wins() {
+        // A ring in a box just large enough for it and its label: every place overlaps the
+        // other ring somewhat; the chosen one is inside and overlaps it less than the first.
+        let image = egui::Rect::from_min_size(Pos2::ZERO, egui::vec2(120.0, 60.0));
+        let size = egui::vec2(60.0, 14.0);
+        let at = Pos2::new(20.0, 30.0);
+        let other = egui::Rect::from_center_size(Pos2::new(55.0, 30.0), egui::Vec2::splat(40.0));
+        let ring = ring_around(at);
+        let r = label_place(at, size, image, &[ring, other], &[]);
+        assert!(image.contains_rect(r), "{r:?}");
+        let first = inside(
+            egui::Rect::from_min_size(Pos2::new(at.x + RING + 2.0, at.y - RING - 2.0 - 14.0), size),
+            image,
+        );
+        assert!(
+            other.intersect(r).area().max(0.0) < other.intersect(first).area(),
+            "{r:?} {first:?}"
+        );
     }
 
     #[test]
