@@ -249,10 +249,7 @@ fn label_place(
             .iter()
             .chain(rings.iter().filter(|o| **o != ring))
             .chain(std::iter::once(&ring))
-            .map(|o| {
-                let i = o.intersect(r);
-                if i.is_positive() { i.area() } else { 0.0 }
-            })
+            .map(|o| overlap(*o, r))
             .sum()
     };
     let mut best: Option<(f32, egui::Rect)> = None;
@@ -267,6 +264,12 @@ fn label_place(
         }
     }
     best.map_or_else(|| egui::Rect::from_min_size(at, size), |(_, r)| r)
+}
+
+/// The area `a` and `b` share (0 when they do not overlap).
+fn overlap(a: egui::Rect, b: egui::Rect) -> f32 {
+    let i = a.intersect(b);
+    if i.is_positive() { i.area() } else { 0.0 }
 }
 
 /// `r` moved the least distance that puts it inside `image` (its top left corner inside when
@@ -354,10 +357,9 @@ mod label_tests {
             egui::Rect::from_min_size(Pos2::new(at.x + RING + 2.0, at.y - RING - 2.0 - 14.0), size),
             image,
         );
-        assert!(
-            other.intersect(r).area().max(0.0) < other.intersect(first).area(),
-            "{r:?} {first:?}"
-        );
+        // Nothing was free (the least-covered choice is what is tested), and it beats the first.
+        assert!(overlap(other, r) > 0.0, "{r:?}");
+        assert!(overlap(other, r) < overlap(other, first), "{r:?} {first:?}");
     }
 
     #[test]
