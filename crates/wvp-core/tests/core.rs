@@ -7,4 +7,5 @@ mod identities;
 mod near_lock;
 mod overflow;
 mod seed_example;
+mod trace_json;
 mod views;
