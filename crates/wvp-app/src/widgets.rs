@@ -5,7 +5,7 @@ use std::sync::Arc;
 use egui::{Color32, Galley, RichText, Ui};
 use wvp_core::notes::SeedNote;
 use wvp_core::pipeline::MatrixInfo;
-use wvp_core::seed::Comparison;
+use wvp_core::seed::{Comparison, TableKey};
 
 use crate::format::{num, short};
 use crate::theme;
@@ -24,7 +24,7 @@ pub enum Mark {
 
 /// Per-cell marks of a table of `rows` × `cols` from the comparisons of table `key`.
 #[must_use]
-pub fn marks(cmp: &[Comparison], key: &str, rows: usize, cols: usize) -> Vec<Vec<Mark>> {
+pub fn marks(cmp: &[Comparison], key: TableKey, rows: usize, cols: usize) -> Vec<Vec<Mark>> {
     let mut m = vec![vec![Mark::None; cols]; rows];
     for c in cmp.iter().filter(|c| c.table == key) {
         if let Some(cell) = m.get_mut(c.row).and_then(|r| r.get_mut(c.col)) {
@@ -163,10 +163,10 @@ pub fn matrix_of(ui: &mut Ui, m: &MatrixInfo, cells: &Cells, cmp: &[Comparison])
                     .on_hover_text(format!("{}: {}", m.name, m.formula));
                 copy_menu(ui, m);
             });
-            let marks = marks(cmp, m.key, 4, 4);
+            let marks = marks(cmp, TableKey::Matrix(m.key), 4, 4);
             grid_of(ui, cells, &marks);
             ui.add(egui::Label::new(RichText::new(&m.formula).small().weak()).wrap());
-            comparison(ui, cmp, m.key, "values");
+            comparison(ui, cmp, TableKey::Matrix(m.key), "values");
         });
     });
 }
@@ -199,7 +199,7 @@ fn copy_menu(ui: &mut Ui, m: &MatrixInfo) {
 
 /// "Matches the slide" or "N of M differ from the slide" for table `key`; nothing when the
 /// slide prints no such table or comparing is off (no comparisons).
-pub fn comparison(ui: &mut Ui, cmp: &[Comparison], key: &str, what: &str) {
+pub fn comparison(ui: &mut Ui, cmp: &[Comparison], key: TableKey, what: &str) {
     let cells: Vec<&Comparison> = cmp.iter().filter(|c| c.table == key).collect();
     if cells.is_empty() {
         return;

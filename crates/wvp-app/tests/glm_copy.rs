@@ -56,7 +56,10 @@ fn glm_reads_the_copied_code_as_the_matrix() {
         let mut parts = line.split_whitespace();
         let key = parts.next().unwrap();
         let values: Vec<f64> = parts.map(|v| v.parse().unwrap()).collect();
-        let m = t.matrices.get(key).unwrap();
+        let m = t
+            .matrices
+            .get(wvp_core::pipeline::MatrixKey::from_key(key).unwrap())
+            .unwrap();
         let ours: Vec<f64> = m.rows().into_iter().flatten().collect();
         assert_eq!(values.len(), 16, "{key}");
         for (g, o) in values.iter().zip(&ours) {

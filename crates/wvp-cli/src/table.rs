@@ -6,7 +6,7 @@
 
 use std::fmt::Write as _;
 
-use wvp_core::pipeline::{MatrixInfo, rows};
+use wvp_core::pipeline::{MatrixInfo, MatrixKey, StageKey, rows};
 use wvp_core::{PixelY, Trace};
 
 use crate::text::{Align, Grid, fixed};
@@ -75,7 +75,8 @@ fn matrix(out: &mut String, m: &MatrixInfo, rows: [[f64; 4]; 4], precision: usiz
     let _ = writeln!(out, "\n{}  {}  ({})", m.symbol, m.name, m.key);
     let _ = writeln!(out, "  formula     {}", m.formula);
     if !m.factors.is_empty() {
-        let _ = writeln!(out, "  product of  {}", m.factors.join(" · "));
+        let factors: Vec<&str> = m.factors.iter().map(|k| k.as_str()).collect();
+        let _ = writeln!(out, "  product of  {}", factors.join(" · "));
     }
     matrix_rows(out, rows, precision);
 }
@@ -121,12 +122,15 @@ fn matrices(out: &mut String, trace: &Trace, precision: usize) {
     section(out, "For the GPU: wgpu clips 0 ≤ z ≤ w");
     let conversion = &trace.gpu.conversion;
     matrix(out, conversion, conversion.rows(), precision);
+    let gpu = MatrixKey::GpuClipFromObject;
+    let _ = writeln!(out, "\n{}  {}  ({gpu})", gpu.symbol(), gpu.name());
+    let _ = writeln!(out, "  formula     {}", gpu.symbol());
     let _ = writeln!(
         out,
-        "\nC_wgpu · M_WVP  Matrix fed to wgpu  (gpu_clip_from_object)"
+        "  product of  {} · {}",
+        conversion.key,
+        MatrixKey::ClipFromObject
     );
-    let _ = writeln!(out, "  formula     C_wgpu · M_WVP");
-    let _ = writeln!(out, "  product of  {} · clip_from_object", conversion.key);
     matrix_rows(out, rows(trace.gpu.clip_from_object), precision);
 }
 
@@ -134,12 +138,12 @@ fn stages(out: &mut String, trace: &Trace, precision: usize) {
     section(out, "Vertices, stage by stage");
     let selected = trace.screen.pixel_y;
     for stage in &trace.stages {
-        let is_pixel = stage.key == "pixel" || stage.key == "pixel_y_up";
         let convention = match stage.key {
-            "pixel" => Some(PixelY::Down),
-            "pixel_y_up" => Some(PixelY::Up),
+            StageKey::Pixel => Some(PixelY::Down),
+            StageKey::PixelYUp => Some(PixelY::Up),
             _ => None,
         };
+        let is_pixel = convention.is_some();
         let mark = if convention == Some(selected) {
             format!("  [selected: --pixel-y {}]", pixel_y_name(selected))
         } else {
@@ -166,20 +170,19 @@ fn stages(out: &mut String, trace: &Trace, precision: usize) {
         for v in &trace.vertices() {
             let mut row = vec![v.name.clone()];
             match stage_values(v, stage.key) {
-                Some(Ok(values)) => {
+                Ok(values) => {
                     row.extend(values.iter().take(n).map(|x| fixed(*x, precision)));
                     if let Some([x, y]) = convention.and_then(|c| v.pixel_rounded(c)) {
                         row.push(format!("({x}, {y})"));
                     }
                 }
-                Some(Err(reason)) => {
+                Err(reason) => {
                     row.extend(std::iter::repeat_n("—".to_string(), n));
                     if is_pixel {
                         row.push("—".into());
                     }
                     row.push(reason);
                 }
-                None => row.push("(this stage is not known to this version of wvp)".into()),
             }
             g.row(row);
         }

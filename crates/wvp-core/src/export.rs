@@ -19,50 +19,44 @@
 //! Numbers are written at full precision: the shortest decimal that reads back as the same f64
 //! (Rust's `{:?}`), in exponent notation only for magnitudes below 1e-5 or from 1e16.
 
-use crate::pipeline::{Trace, VertexTrace, rows};
+use crate::pipeline::{MatrixKey, StageKey, Trace, VertexTrace, rows};
 
 /// The header record.
 pub const HEADER: [&str; 7] = ["kind", "name", "stage_or_row", "x", "y", "z", "w"];
 
 /// How many components a stage has: 3 for p_M and NDC, 2 for pixels, 4 for the homogeneous
-/// stages (and for a stage key this version does not know).
+/// stages ([`StageKey::component_count`]).
 #[must_use]
-pub fn stage_len(key: &str) -> usize {
-    match key {
-        "object" | "ndc" => 3,
-        "pixel" | "pixel_y_up" => 2,
-        _ => 4,
-    }
+pub fn stage_len(key: StageKey) -> usize {
+    key.component_count()
 }
 
-/// The coordinates of `v` at the stage with this key (`object`, `local`, … as in
-/// [`Trace::stages`]).
+/// The coordinates of `v` at stage `key`.
 ///
-/// `None` for a stage key that does not exist; `Some(Err(reason))` when the vertex has no value
-/// at this stage, such as NDC and pixels for w ≤ 0.
-#[must_use]
-pub fn stage_values(v: &VertexTrace, key: &str) -> Option<Result<Vec<f64>, String>> {
+/// # Errors
+/// The reason, in words, when the vertex has no value at this stage, such as NDC and pixels
+/// for w ≤ 0.
+pub fn stage_values(v: &VertexTrace, key: StageKey) -> Result<Vec<f64>, String> {
     let no_pixel = || {
         v.error()
             .map_or_else(|| "no pixel".to_string(), |e| format!("no pixel: {e}"))
     };
-    Some(match key {
-        "object" => Ok(v.object.to_array().to_vec()),
-        "local" => Ok(v.local.to_array().to_vec()),
-        "world" => Ok(v.world.to_array().to_vec()),
-        "view" => Ok(v.view.to_array().to_vec()),
-        "clip" => Ok(v.clip.to_array().to_vec()),
-        "ndc" => match &v.ndc {
+    match key {
+        StageKey::Object => Ok(v.object.to_array().to_vec()),
+        StageKey::Local => Ok(v.local.to_array().to_vec()),
+        StageKey::World => Ok(v.world.to_array().to_vec()),
+        StageKey::View => Ok(v.view.to_array().to_vec()),
+        StageKey::Clip => Ok(v.clip.to_array().to_vec()),
+        StageKey::Ndc => match &v.ndc {
             Ok(n) => Ok(n.to_array().to_vec()),
             Err(e) => Err(e.to_string()),
         },
-        "pixel" => v.pixel.map(|p| p.to_array().to_vec()).ok_or_else(no_pixel),
-        "pixel_y_up" => v
+        StageKey::Pixel => v.pixel.map(|p| p.to_array().to_vec()).ok_or_else(no_pixel),
+        StageKey::PixelYUp => v
             .pixel_y_up
             .map(|p| p.to_array().to_vec())
             .ok_or_else(no_pixel),
-        _ => return None,
-    })
+    }
 }
 
 fn record(kind: &str, name: &str, part: &str, values: &[f64]) -> [String; 7] {
@@ -84,23 +78,24 @@ pub fn records(trace: &Trace) -> Vec<[String; 7]> {
     let mut out = Vec::new();
     for v in &trace.vertices() {
         for stage in &trace.stages {
-            let values = stage_values(v, stage.key)
-                .and_then(Result::ok)
-                .unwrap_or_default();
-            out.push(record("vertex", &v.name, stage.key, &values));
+            let values = stage_values(v, stage.key).unwrap_or_default();
+            out.push(record("vertex", &v.name, stage.key.as_str(), &values));
         }
     }
-    let mut matrices: Vec<(&str, [[f64; 4]; 4])> = trace
+    let mut matrices: Vec<(MatrixKey, [[f64; 4]; 4])> = trace
         .matrices
         .all()
         .into_iter()
         .map(|m| (m.key, m.rows()))
         .collect();
     matrices.push((trace.gpu.conversion.key, trace.gpu.conversion.rows()));
-    matrices.push(("gpu_clip_from_object", rows(trace.gpu.clip_from_object)));
+    matrices.push((
+        MatrixKey::GpuClipFromObject,
+        rows(trace.gpu.clip_from_object),
+    ));
     for (key, rows) in matrices {
         for (r, row) in rows.iter().enumerate() {
-            out.push(record("matrix", key, &r.to_string(), row));
+            out.push(record("matrix", key.as_str(), &r.to_string(), row));
         }
     }
     out

@@ -7,14 +7,50 @@
 
 use serde::Serialize;
 
-use crate::pipeline::Trace;
+use crate::pipeline::{MatrixKey, StageKey, Trace};
 use crate::scene::PixelY;
+
+/// Which table of the seed: one of the trace's matrices or stages, or the closest pixels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum TableKey {
+    /// A matrix, keyed as the trace's.
+    Matrix(MatrixKey),
+    /// A per-vertex stage (clip and NDC are printed).
+    Stage(StageKey),
+    /// The closest integer pixels, y up as the slide's table prints them.
+    ClosestPixel,
+}
+
+impl TableKey {
+    /// The stable key: the matrix's or stage's key, or `pixel_y_up_rounded`.
+    #[must_use]
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            Self::Matrix(k) => k.as_str(),
+            Self::Stage(k) => k.as_str(),
+            Self::ClosestPixel => "pixel_y_up_rounded",
+        }
+    }
+}
+
+impl std::fmt::Display for TableKey {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl Serialize for TableKey {
+    /// As [`TableKey::as_str`].
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.serialize_str(self.as_str())
+    }
+}
 
 /// A table of the seed, as text.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct PrintedTable {
-    /// Stable key; for matrices the trace's matrix key.
-    pub key: &'static str,
+    /// Which table; for matrices the trace's matrix key.
+    pub key: TableKey,
     /// Where it is printed.
     pub location: &'static str,
     /// Rows of cells, as printed (comma decimals).
@@ -31,7 +67,7 @@ const ID: &[&[&str]] = &[
 /// The matrices the complete example prints, keyed as the trace's matrices.
 pub const MATRICES: &[PrintedTable] = &[
     PrintedTable {
-        key: "world_translation",
+        key: TableKey::Matrix(MatrixKey::WorldTranslation),
         location: "Complete example, Step I: T",
         rows: &[
             &["1", "0", "0", "3"],
@@ -41,7 +77,7 @@ pub const MATRICES: &[PrintedTable] = &[
         ],
     },
     PrintedTable {
-        key: "world_yaw",
+        key: TableKey::Matrix(MatrixKey::WorldYaw),
         location: "Complete example, Step I: Ry",
         rows: &[
             &["-0,5", "0", "0,87", "0"],
@@ -51,7 +87,7 @@ pub const MATRICES: &[PrintedTable] = &[
         ],
     },
     PrintedTable {
-        key: "world_pitch",
+        key: TableKey::Matrix(MatrixKey::WorldPitch),
         location: "Complete example, Step I: Rx",
         rows: &[
             &["1", "0", "0", "0"],
@@ -61,17 +97,17 @@ pub const MATRICES: &[PrintedTable] = &[
         ],
     },
     PrintedTable {
-        key: "world_roll",
+        key: TableKey::Matrix(MatrixKey::WorldRoll),
         location: "Complete example, Step I: Rz",
         rows: ID,
     },
     PrintedTable {
-        key: "world_scale",
+        key: TableKey::Matrix(MatrixKey::WorldScale),
         location: "Complete example, Step I: S",
         rows: ID,
     },
     PrintedTable {
-        key: "world_from_object",
+        key: TableKey::Matrix(MatrixKey::WorldFromObject),
         location: "Complete example, Step I: Mw",
         rows: &[
             &["-0,5", "0,61", "0,61", "3"],
@@ -81,12 +117,12 @@ pub const MATRICES: &[PrintedTable] = &[
         ],
     },
     PrintedTable {
-        key: "view_roll",
+        key: TableKey::Matrix(MatrixKey::ViewRoll),
         location: "Complete example, Step II: Rz",
         rows: ID,
     },
     PrintedTable {
-        key: "view_pitch",
+        key: TableKey::Matrix(MatrixKey::ViewPitch),
         location: "Complete example, Step II: Rx",
         rows: &[
             &["1", "0", "0", "0"],
@@ -96,7 +132,7 @@ pub const MATRICES: &[PrintedTable] = &[
         ],
     },
     PrintedTable {
-        key: "view_yaw",
+        key: TableKey::Matrix(MatrixKey::ViewYaw),
         location: "Complete example, Step II: Ry",
         rows: &[
             &["0,71", "0", "0,71", "0"],
@@ -106,7 +142,7 @@ pub const MATRICES: &[PrintedTable] = &[
         ],
     },
     PrintedTable {
-        key: "view_translation",
+        key: TableKey::Matrix(MatrixKey::ViewTranslation),
         location: "Complete example, Step II: T",
         rows: &[
             &["1", "0", "0", "0"],
@@ -116,7 +152,7 @@ pub const MATRICES: &[PrintedTable] = &[
         ],
     },
     PrintedTable {
-        key: "view_from_world",
+        key: TableKey::Matrix(MatrixKey::ViewFromWorld),
         location: "Complete example, Step II: Mv",
         rows: &[
             &["0,71", "0", "0,71", "0"],
@@ -126,7 +162,7 @@ pub const MATRICES: &[PrintedTable] = &[
         ],
     },
     PrintedTable {
-        key: "clip_from_view",
+        key: TableKey::Matrix(MatrixKey::ClipFromView),
         location: "Complete example, Step III: Pp",
         rows: &[
             &["0,8", "0", "0", "0"],
@@ -136,7 +172,7 @@ pub const MATRICES: &[PrintedTable] = &[
         ],
     },
     PrintedTable {
-        key: "clip_from_object",
+        key: TableKey::Matrix(MatrixKey::ClipFromObject),
         location: "Complete example, Step I-II-III: World-View-Projection",
         rows: &[
             &["-0,7727", "0,15", "0,15", "-1,13"],
@@ -149,7 +185,7 @@ pub const MATRICES: &[PrintedTable] = &[
 
 /// Clipping coordinates: one column per vertex A, B, C, D; rows x, y, z, w.
 pub const CLIP: PrintedTable = PrintedTable {
-    key: "clip",
+    key: TableKey::Stage(StageKey::Clip),
     location: "Complete example: Clipping Coordinates",
     rows: &[
         &["-1,4242", "-1,7577", "-0,84", "-0,21"],
@@ -161,7 +197,7 @@ pub const CLIP: PrintedTable = PrintedTable {
 
 /// Normalized screen coordinates: columns A–D; rows x, y, z.
 pub const NDC: PrintedTable = PrintedTable {
-    key: "ndc",
+    key: TableKey::Stage(StageKey::Ndc),
     location: "Complete example, Step IV: Normalized Screen Coordinates",
     rows: &[
         &["-0,28", "-0,22", "-0,10", "-0,03"],
@@ -172,7 +208,7 @@ pub const NDC: PrintedTable = PrintedTable {
 
 /// Pixel coordinates, closest integers: columns A–D; rows x, y (y up, see the notes).
 pub const PIXELS: PrintedTable = PrintedTable {
-    key: "pixel_y_up_rounded",
+    key: TableKey::ClosestPixel,
     location: "Complete example, Step V: Pixel Coordinates",
     rows: &[&["343", "375", "430", "466"], &["264", "244", "271", "233"]],
 };
@@ -198,8 +234,8 @@ pub fn tolerance(decimals: usize) -> f64 {
 /// One printed number next to the computed one.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Comparison {
-    /// Table key.
-    pub table: &'static str,
+    /// Which table.
+    pub table: TableKey,
     /// Where it is printed.
     pub location: &'static str,
     /// Row (0-based).
@@ -257,7 +293,10 @@ fn compare_table(
 pub fn compare(trace: &Trace, pixel_y: PixelY) -> Vec<Comparison> {
     let mut out = Vec::new();
     for table in MATRICES {
-        if let Some(m) = trace.matrices.get(table.key) {
+        let TableKey::Matrix(key) = table.key else {
+            continue;
+        };
+        if let Some(m) = trace.matrices.get(key) {
             out.extend(compare_table(table, |r, c| Some(m.at(r, c)), None));
         }
     }

@@ -4,6 +4,7 @@
 
 use glam::DVec3;
 use wvp_core::scene::PixelY;
+use wvp_core::seed::TableKey;
 use wvp_core::{Quaternion, Scene, seed, trace};
 
 fn close(a: f64, b: f64, tol: f64) -> bool {
@@ -30,7 +31,7 @@ fn the_step_v_formula_differs_from_the_table_only_in_pixel_y() {
     assert_eq!(bad.len(), 4, "{bad:#?}");
     assert!(
         bad.iter()
-            .all(|c| c.table == "pixel_y_up_rounded" && c.row == 1)
+            .all(|c| c.table == TableKey::ClosestPixel && c.row == 1)
     );
     let ys: Vec<i64> = t
         .vertices()

@@ -60,7 +60,10 @@ fn the_scenes_cover_what_they_are_meant_to() {
     let behind = scenes().remove(4).1;
     let t = trace(&behind).unwrap();
     let vs = t.vertices();
-    assert!(vs.iter().any(|v| v.behind_camera), "no vertex behind the camera");
+    assert!(
+        vs.iter().any(|v| v.behind_camera),
+        "no vertex behind the camera"
+    );
     assert!(
         vs.iter().any(|v| !v.behind_camera && !v.inside),
         "no vertex outside the planes in front of the camera"
@@ -78,6 +81,10 @@ fn the_json_export_is_byte_identical_to_the_saved_files() {
             continue;
         }
         let saved = std::fs::read_to_string(&path).unwrap();
-        assert!(json == saved, "{name}: the JSON differs from {}", path.display());
+        assert!(
+            json == saved,
+            "{name}: the JSON differs from {}",
+            path.display()
+        );
     }
 }

@@ -644,7 +644,7 @@ fn journey_inputs_that_make_no_sense_give_errors() {
 #[test]
 fn pipeline_spaces_name_the_trace_stages() {
     let t = starship();
-    let keys: Vec<&str> = t.stages.iter().map(|s| s.key).collect();
+    let keys: Vec<_> = t.stages.iter().map(|s| s.key).collect();
     for space in PipelineSpace::ALL {
         assert!(keys.contains(&space.stage_key()), "{space:?}");
         assert_eq!(PipelineSpace::nearest(space.stop()), space);

@@ -3,7 +3,7 @@
 //! NDC, with the scene carried continuously from one to the next.
 
 use egui::{RichText, Ui};
-use wvp_core::pipeline::{Trace, VertexTrace};
+use wvp_core::pipeline::{StageKey, Trace, VertexTrace};
 use wvp_core::views::morph::{Journey, PipelineSpace};
 use wvp_core::views::observer::observer;
 use wvp_core::views::{Role, screen};
@@ -52,15 +52,14 @@ fn description(space: PipelineSpace) -> &'static str {
 
 /// The key of the stage table's row for a stop, and back.
 #[must_use]
-pub fn space_of_stage(key: &str) -> Option<PipelineSpace> {
-    match key {
-        "object" | "local" => Some(PipelineSpace::Object),
-        "world" => Some(PipelineSpace::World),
-        "view" => Some(PipelineSpace::View),
-        "clip" => Some(PipelineSpace::Clip),
-        "ndc" | "pixel" | "pixel_y_up" => Some(PipelineSpace::Ndc),
-        _ => None,
-    }
+pub fn space_of_stage(key: StageKey) -> Option<PipelineSpace> {
+    Some(match key {
+        StageKey::Object | StageKey::Local => PipelineSpace::Object,
+        StageKey::World => PipelineSpace::World,
+        StageKey::View => PipelineSpace::View,
+        StageKey::Clip => PipelineSpace::Clip,
+        StageKey::Ndc | StageKey::Pixel | StageKey::PixelYUp => PipelineSpace::Ndc,
+    })
 }
 
 /// Moves the journey towards `target`, if one is set; asks for the next frame until there.

@@ -6,8 +6,8 @@
 
 use egui::{RichText, Ui};
 use wvp_core::notes::Topic;
-use wvp_core::pipeline::{MatrixInfo, Trace};
-use wvp_core::seed::Comparison;
+use wvp_core::pipeline::{MatrixInfo, StageKey, Trace};
+use wvp_core::seed::{Comparison, TableKey};
 use wvp_core::{Scene, SceneError};
 
 use super::UiState;
@@ -259,8 +259,8 @@ fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
         widgets::heading(ui, "Every vertex through every stage");
         let clicked = super::stages::ui(ui, t, vertices, p, cmp, highlight);
         super::stages::pixel_comparison(ui, t, cmp);
-        for key in ["clip", "ndc"] {
-            widgets::comparison(ui, cmp, key, &format!("{key} values"));
+        for key in [StageKey::Clip, StageKey::Ndc] {
+            widgets::comparison(ui, cmp, TableKey::Stage(key), &format!("{key} values"));
         }
         widgets::notes_about(ui, notes, Topic::Pixels);
         clicked

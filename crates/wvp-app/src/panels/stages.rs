@@ -3,9 +3,9 @@
 //! row per coordinate — so four vertices fit in about 500 points.
 
 use egui::{Color32, RichText, Ui};
-use wvp_core::pipeline::{Trace, VertexTrace};
+use wvp_core::pipeline::{StageKey, Trace, VertexTrace};
 use wvp_core::scene::PixelY;
-use wvp_core::seed::Comparison;
+use wvp_core::seed::{Comparison, TableKey};
 
 use crate::format::num;
 use crate::page;
@@ -13,18 +13,17 @@ use crate::theme;
 use crate::widgets::{self, Mark, marks, tag};
 
 /// The comparison key of the seed table a stage row is printed in, if any.
-fn seed_table(stage: &str) -> Option<&'static str> {
+fn seed_table(stage: StageKey) -> Option<TableKey> {
     match stage {
-        "clip" => Some("clip"),
-        "ndc" => Some("ndc"),
+        StageKey::Clip | StageKey::Ndc => Some(TableKey::Stage(stage)),
         _ => None,
     }
 }
 
 /// The stage's components of one vertex; `None` where it has no value (NDC and pixels for a
 /// vertex behind the camera).
-fn components(v: &VertexTrace, stage: &str) -> Option<Vec<f64>> {
-    wvp_core::export::stage_values(v, stage).and_then(Result::ok)
+fn components(v: &VertexTrace, stage: StageKey) -> Option<Vec<f64>> {
+    wvp_core::export::stage_values(v, stage).ok()
 }
 
 const COMPONENTS: [&str; 4] = ["x", "y", "z", "w"];
@@ -36,12 +35,12 @@ pub fn ui(
     vertices: &[VertexTrace],
     precision: usize,
     cmp: &[Comparison],
-    highlight: Option<&str>,
-) -> Option<&'static str> {
+    highlight: Option<StageKey>,
+) -> Option<StageKey> {
     let p = theme::of(ui);
     let selected_pixels = match t.screen.pixel_y {
-        PixelY::Down => "pixel",
-        PixelY::Up => "pixel_y_up",
+        PixelY::Down => StageKey::Pixel,
+        PixelY::Up => StageKey::PixelYUp,
     };
     let mono = egui::TextStyle::Monospace.resolve(ui.style());
     let value_width = vertices
@@ -132,7 +131,7 @@ pub fn ui(
                     }
                 }
                 // The slide's last table: the closest integer pixel.
-                let m = marks(cmp, "pixel_y_up_rounded", 2, vertices.len());
+                let m = marks(cmp, TableKey::ClosestPixel, 2, vertices.len());
                 for (c, comp) in ["x", "y"].iter().enumerate() {
                     if c == 0 {
                         ui.label(RichText::new("Step V · Closest pixel").strong());
@@ -210,7 +209,7 @@ pub fn flags(ui: &mut Ui, v: &VertexTrace) {
 pub fn pixel_comparison(ui: &mut Ui, t: &Trace, cmp: &[Comparison]) {
     let cells: Vec<&Comparison> = cmp
         .iter()
-        .filter(|c| c.table == "pixel_y_up_rounded")
+        .filter(|c| c.table == TableKey::ClosestPixel)
         .collect();
     if cells.is_empty() {
         return;

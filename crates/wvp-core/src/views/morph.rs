@@ -24,7 +24,7 @@
 use glam::{DMat4, DVec3, DVec4};
 
 use super::{Figure, Kind, Label, Primitive, ViewError, finite, inverse};
-use crate::pipeline::Trace;
+use crate::pipeline::{StageKey, Trace};
 use crate::projection::DepthRange;
 use crate::scene::Projection;
 
@@ -59,16 +59,16 @@ impl PipelineSpace {
         }
     }
 
-    /// The key of this space's stage in the trace (`Stage::key`): "object", "world", "view",
-    /// "clip", "ndc", so the stage table can highlight its row.
+    /// The key of this space's stage in the trace (`Stage::key`), so the stage table can
+    /// highlight its row.
     #[must_use]
-    pub fn stage_key(self) -> &'static str {
+    pub fn stage_key(self) -> StageKey {
         match self {
-            Self::Object => "object",
-            Self::World => "world",
-            Self::View => "view",
-            Self::Clip => "clip",
-            Self::Ndc => "ndc",
+            Self::Object => StageKey::Object,
+            Self::World => StageKey::World,
+            Self::View => StageKey::View,
+            Self::Clip => StageKey::Clip,
+            Self::Ndc => StageKey::Ndc,
         }
     }
 

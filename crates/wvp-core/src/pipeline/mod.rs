@@ -1,0 +1,58 @@
+//! The World-View-Projection pipeline as data: [`trace`] returns every matrix with its factors
+//! and every stage of every vertex, each with its name, formula and convention.
+//!
+//! | stage | step | formula |
+//! |---|---|---|
+//! | object | model | p_M = (x, y, z) |
+//! | local | Step I.a | p_L = (x, y, z, 1) |
+//! | world | Step I.b | p_W = M_W × p_L |
+//! | view | Step II | p_V = M_V × p_W |
+//! | clip | Step III | p_C = M_P × p_V = M_WVP × p_L |
+//! | ndc | Step IV | (x_n, y_n, z_n) = (x_C, y_C, z_C) / w_C |
+//! | pixel | Step V | (x_s, y_s) = ((S_w − 1)/2 · (1 + x_n), (S_h − 1)/2 · (1 − y_n)) |
+//! | pixel_y_up | Step V, as the slide's table | y_s = (S_h − 1)/2 · (1 + y_n) |
+
+mod build;
+mod factors;
+mod json;
+mod keys;
+mod matrices;
+mod overflow;
+mod planes;
+mod projector;
+mod screen;
+mod stages;
+mod trace;
+mod validate;
+
+pub use keys::{MatrixKey, StageKey};
+pub use matrices::{GpuStep, Matrices, MatrixInfo, ViewStep, WorldStep, rows};
+pub use planes::{Plane, Planes, outside_planes};
+pub use screen::{perspective_divide, pixel_from_ndc};
+pub use stages::Stage;
+pub use trace::{ProjectedVertex, Trace, VertexTrace, trace, trace_owned};
+
+/// Formats a number for formulas: up to 4 decimals, trailing zeros dropped, − for minus; from
+/// 1e9 on, a mantissa with up to 4 decimals and an exponent (`1e308`, `1.2346e9`), where fixed
+/// notation would spell out every digit.
+#[must_use]
+pub fn fmt_num(v: f64) -> String {
+    fn trim(s: &str) -> &str {
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            s
+        }
+    }
+    let s = if v.is_finite() && v.abs() >= 1e9 {
+        let e = format!("{v:.4e}");
+        match e.split_once('e') {
+            Some((mantissa, exponent)) => format!("{}e{exponent}", trim(mantissa)),
+            None => e,
+        }
+    } else {
+        trim(&format!("{v:.4}")).to_string()
+    };
+    let s = if s == "-0" { "0".to_string() } else { s };
+    s.replace('-', "−")
+}
