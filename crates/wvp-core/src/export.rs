@@ -120,11 +120,11 @@ mod tests {
         assert_eq!(a_pixel[6], "", "pixels have two components");
         let x: f64 = a_pixel[3].parse().unwrap();
         assert!((x - t.vertex("A").unwrap().pixel.unwrap().x).abs() < 1e-12);
-        let wvp_row0 = r
+        let clip_from_object_row0 = r
             .iter()
             .find(|x| x[1] == "clip_from_object" && x[2] == "0")
             .unwrap();
-        let v: f64 = wvp_row0[3].parse().unwrap();
+        let v: f64 = clip_from_object_row0[3].parse().unwrap();
         assert!((v - t.matrices.clip_from_object.at(0, 0)).abs() < 1e-15);
     }
 }

@@ -283,9 +283,9 @@ fn product_order_note() -> SeedNote {
         .as_ref()
         .and_then(|t| {
             let a = t.vertex("A")?;
-            let m = t.matrices.clip_from_object.matrix;
+            let clip_from_object = t.matrices.clip_from_object.matrix;
             // Row vector times M equals Mᵀ times the column vector.
-            Some((m.transpose() * a.local, a.clip))
+            Some((clip_from_object.transpose() * a.local, a.clip))
         })
         .map_or((String::new(), String::new()), |(l, c)| {
             (
