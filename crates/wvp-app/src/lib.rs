@@ -23,7 +23,7 @@ pub mod widgets;
 use std::cell::RefCell;
 use std::rc::Rc;
 
-use wvp_core::pipeline::{Trace, VertexTrace};
+use wvp_core::pipeline::{MatrixSteps, PartialTrace, StepError, Trace, VertexTrace};
 use wvp_core::seed::{self, Comparison};
 use wvp_core::{Scene, SceneError};
 
@@ -116,6 +116,9 @@ pub struct Computed {
     pub scene: Scene,
     /// Its trace, or why it has none.
     pub trace: Result<Trace, SceneError>,
+    /// Steps I, II and III on their own: those whose inputs are good stand when the trace
+    /// fails, and the others say why.
+    pub steps: MatrixSteps,
     /// Every stage of every vertex (empty without a trace): the trace keeps only pixels and
     /// flags per vertex, the tables and views show all stages.
     pub vertices: Vec<VertexTrace>,
@@ -143,7 +146,8 @@ impl Computed {
     }
 
     fn of(scene: &Scene) -> Self {
-        let trace = wvp_core::trace(scene);
+        let PartialTrace { steps, full } = wvp_core::pipeline::trace_partial(scene);
+        let trace = full.map_err(StepError::into_cause);
         let comparisons = trace
             .as_ref()
             .map(|t| seed::compare(t, t.screen.pixel_y))
@@ -152,6 +156,7 @@ impl Computed {
         Self {
             scene: scene.clone(),
             trace,
+            steps,
             vertices,
             comparisons,
             json: std::cell::OnceCell::new(),

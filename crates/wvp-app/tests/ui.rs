@@ -104,8 +104,42 @@ fn far_below_near_is_reported_on_both_fields() {
         .query_all_by_label_contains("must be less than far")
         .count();
     assert_eq!(
-        messages, 3,
-        "under Near, under Far, and in place of the tables"
+        messages, 4,
+        "under Near, under Far, in place of M_P, and where M_WVP and the stages are missing"
+    );
+}
+
+#[test]
+fn a_bad_projection_leaves_steps_i_and_ii_and_says_why_the_rest_is_missing() {
+    let mut h = harness();
+    h.run();
+    h.get_by_label("Near").set_value_accesskit(0.0);
+    h.run();
+    assert!(h.state().trace().is_err());
+    for heading in ["Step I · World matrix", "Step II · View matrix"] {
+        assert!(
+            h.query_by_label(heading).is_some(),
+            "{heading} stays when only the projection is bad"
+        );
+    }
+    // The matrices themselves, under their symbols, with their formulas.
+    for label in ["M_W", "T · Ry · Rx · Rz · S", "M_V", "Rz · Rx · Ry · T"] {
+        assert!(
+            h.query_all_by_label(label).next().is_some(),
+            "{label} is shown"
+        );
+    }
+    assert!(
+        h.query_all_by_label_contains("M_P cannot be built: ")
+            .next()
+            .is_some(),
+        "Step III says why it is missing"
+    );
+    assert!(
+        h.query_all_by_label_contains("needs M_P, which could not be built: ")
+            .next()
+            .is_some(),
+        "what needs M_P says so"
     );
 }
 

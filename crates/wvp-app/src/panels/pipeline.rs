@@ -206,38 +206,64 @@ fn product_row(
 fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
     let p = cx.display.decimals;
     let cmp = comparisons(cx.display, cx.computed);
-    let t = match &cx.computed.trace {
-        Err(e) => {
-            error(ui, &format!("The scene cannot be traced: {e}"));
-            ui.add(
-                egui::Label::new("Change the highlighted input, or reset to the slide's values")
-                    .wrap(),
-            );
-            return;
-        }
-        Ok(t) => t,
-    };
-    let m = &t.matrices;
+    let steps = &cx.computed.steps;
     let notes = cx.notes;
+    // Each step stands on its own inputs, so a bad projection leaves Steps I and II in place.
     page::section(ui, "step 1", |ui| {
         widgets::heading(ui, "Step I · World matrix");
-        let world: Vec<&MatrixInfo> = m.world_factors.iter().collect();
-        product_row(ui, &world, &m.world_from_object, p, cmp);
+        match &steps.world {
+            Ok(w) => {
+                let world: Vec<&MatrixInfo> = w.factors.iter().collect();
+                product_row(ui, &world, &w.world_from_object, p, cmp);
+            }
+            Err(e) => missing(ui, "M_W", e),
+        }
         widgets::notes_about(ui, notes, Topic::WorldMatrix);
     });
     ui.separator();
     page::section(ui, "step 2", |ui| {
         widgets::heading(ui, "Step II · View matrix");
-        let view: Vec<&MatrixInfo> = m.view_factors.iter().collect();
-        product_row(ui, &view, &m.view_from_world, p, cmp);
+        match &steps.view {
+            Ok(v) => {
+                let view: Vec<&MatrixInfo> = v.factors.iter().collect();
+                product_row(ui, &view, &v.view_from_world, p, cmp);
+            }
+            Err(e) => missing(ui, "M_V", e),
+        }
     });
     ui.separator();
     page::section(ui, "step 3", |ui| {
         widgets::heading(ui, "Step III · Projection");
-        matrix(ui, &m.clip_from_view, p, cmp);
+        match &steps.projection {
+            Ok(m) => matrix(ui, m, p, cmp),
+            Err(e) => missing(ui, "M_P", e),
+        }
         widgets::notes_about(ui, notes, Topic::Projection);
     });
     ui.separator();
+    let t = match &cx.computed.trace {
+        Err(e) => {
+            page::section(ui, "wvp", |ui| {
+                widgets::heading(ui, "Steps I-II-III · World-View-Projection");
+                match steps.blocker() {
+                    Some(b) => error(
+                        ui,
+                        &format!("M_WVP and the vertices' stages are missing: {b}"),
+                    ),
+                    None => error(ui, &format!("The scene cannot be traced: {e}")),
+                }
+                ui.add(
+                    egui::Label::new(
+                        "Change the highlighted input, or reset to the slide's values",
+                    )
+                    .wrap(),
+                );
+            });
+            return;
+        }
+        Ok(t) => t,
+    };
+    let m = &t.matrices;
     page::section(ui, "wvp", |ui| {
         widgets::heading(ui, "Steps I-II-III · World-View-Projection");
         product_row(
@@ -271,6 +297,11 @@ fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
     {
         cx.ui_state.journey_target = Some(space.stop());
     }
+}
+
+/// In place of a matrix that could not be built: which, and why.
+fn missing(ui: &mut Ui, symbol: &str, e: &SceneError) {
+    error(ui, &format!("{symbol} cannot be built: {e}"));
 }
 
 /// The 3D views: the observer with the journey through the spaces, and the camera image.

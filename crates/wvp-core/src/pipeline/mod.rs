@@ -18,6 +18,7 @@ mod json;
 mod keys;
 mod matrices;
 mod overflow;
+mod partial;
 mod planes;
 mod projector;
 mod screen;
@@ -27,6 +28,7 @@ mod validate;
 
 pub use keys::{MatrixKey, StageKey};
 pub use matrices::{GpuStep, Matrices, MatrixInfo, ViewStep, WorldStep, rows};
+pub use partial::{MatrixSteps, PartialTrace, StepError, trace_partial};
 pub use planes::{Plane, Planes, outside_planes};
 pub use screen::{perspective_divide, pixel_from_ndc};
 pub use stages::Stage;
