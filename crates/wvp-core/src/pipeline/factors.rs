@@ -1,5 +1,4 @@
-//! The elementary matrices of Steps I, II and III, built from the scene's inputs, with the
-//! formulas that label them.
+//! The elementary matrices of Steps I, II and III, built from the scene's inputs and labelled.
 
 use super::build::Failure;
 use super::fmt_num;

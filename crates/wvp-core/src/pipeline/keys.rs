@@ -1,5 +1,4 @@
-//! The keys of the trace's matrices and stages: types, not strings, each with its JSON key,
-//! the slides' symbol and a name.
+//! The keys of the trace's matrices and stages, with their JSON keys, symbols and names.
 
 use serde::Serialize;
 

@@ -1,5 +1,4 @@
-//! The matrices of the trace: each with its key, symbol, formula and factors, and the sets
-//! Steps I, II and III produce.
+//! The matrices of the trace, each with its key, formula and factors, and the steps' sets.
 
 use glam::DMat4;
 

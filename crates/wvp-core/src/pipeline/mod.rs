@@ -1,5 +1,7 @@
-//! The World-View-Projection pipeline as data: [`trace`] returns every matrix with its factors
-//! and every stage of every vertex, each with its name, formula and convention.
+//! The World-View-Projection pipeline as data: every matrix and every stage of every vertex.
+//!
+//! [`trace()`] returns every matrix with its factors and every stage of every vertex, each with
+//! its name, formula and convention; [`trace_partial`] goes as far as the inputs allow.
 //!
 //! | stage | step | formula |
 //! |---|---|---|

@@ -1,5 +1,6 @@
-//! The trace as far as it goes: Steps I, II and III each built from their own inputs, so that
-//! one bad input stops only the steps that depend on it.
+//! The trace as far as it goes: one bad input stops only the steps that depend on it.
+//!
+//! Steps I, II and III are each built from their own inputs:
 //!
 //! | step | depends on |
 //! |---|---|
@@ -284,6 +285,28 @@ mod tests {
                     .iter()
                     .all(|f| f.starts_with("camera.view.look_in_direction.position")),
             "{fields:?}"
+        );
+    }
+
+    #[test]
+    fn an_overflow_after_the_steps_keeps_all_three() {
+        // M_W, M_V and M_P are finite, M_WVP is not.
+        let mut scene = Scene::starship();
+        scene.ship.position = [0.0, 0.0, 1e308];
+        if let Projection::Perspective { aspect, .. } = &mut scene.camera.projection {
+            *aspect = 1e-7;
+        }
+        let p = trace_partial(&scene);
+        let world = p.steps.world.as_ref().unwrap();
+        assert!((world.world_from_object.at(2, 3) - 1e308).abs() <= 1e292);
+        assert!(p.steps.view.is_ok() && p.steps.projection.is_ok());
+        assert!(p.steps.blocker().is_none());
+        let Err(StepError::Invalid(SceneError::Overflow { inputs, .. })) = &p.full else {
+            panic!("{:?}", p.full.as_ref().map(|_| ()));
+        };
+        assert!(
+            inputs.iter().any(|i| i.field == "ship.position[2]"),
+            "{inputs:?}"
         );
     }
 

@@ -1,5 +1,6 @@
-//! The per-vertex part of the trace: M_WVP · p_L and Steps IV and V for every vertex of a
-//! model, with the bounds that keep a big model on its fast path.
+//! The per-vertex part of the trace: M_WVP · p_L and Steps IV and V for every vertex.
+//!
+//! Bounds computed once per model keep a big model on its fast path.
 
 use glam::{DMat4, DVec2, DVec3, DVec4};
 
@@ -8,7 +9,7 @@ use super::screen::{half_screen, step_v, y_sign};
 use super::trace::ProjectedVertex;
 use crate::scene::{NamedVertex, Projection, Scene};
 
-/// The per-vertex part of [`trace`]: what a big model costs per vertex.
+/// The per-vertex part of [`trace()`](super::trace()): what a big model costs per vertex.
 pub(super) struct Projector {
     world_from_object: DMat4,
     view_from_object: DMat4,
@@ -65,7 +66,8 @@ impl Projector {
     }
 
     /// Steps IV and V of a finite clip point: the per-vertex cost of a big model. The result is
-    /// the pixel [`perspective_divide`] and [`pixel_from_ndc`] give, or NaN where they give none.
+    /// the pixel [`perspective_divide`](super::perspective_divide) and
+    /// [`pixel_from_ndc`](super::pixel_from_ndc) give, or NaN where they give none.
     #[inline(always)]
     fn pixel(&self, clip: DVec4) -> ProjectedVertex {
         let w = clip.w;

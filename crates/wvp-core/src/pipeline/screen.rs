@@ -61,7 +61,8 @@ pub(super) fn y_sign(y: PixelY) -> f64 {
 /// x_s = (S_w − 1)/2 · (1 + x_n); y_s = (S_h − 1)/2 · (1 − y_n) for [`PixelY::Down`] (the
 /// formula), (1 + y_n) for [`PixelY::Up`] (the slide's table). Pixel centres sit on integers,
 /// x_n = −1 on column 0 and x_n = +1 on column S_w − 1. The formula as it stands: for |x_n|
-/// beyond about 1.8e308 / (S_w − 1) the result is ±∞, which [`trace`](super::trace) reports as no pixel.
+/// beyond about 1.8e308 / (S_w − 1) the result is ±∞, which [`trace()`](super::trace())
+/// reports as no pixel.
 #[must_use]
 pub fn pixel_from_ndc(ndc: DVec3, width: u32, height: u32, y: PixelY) -> DVec2 {
     let (hw, hh) = half_screen(width, height);

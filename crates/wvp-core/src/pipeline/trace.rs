@@ -1,5 +1,6 @@
-//! The trace of a scene: its matrices, its stages and every vertex's pixel, with every stage
-//! of a vertex computed on demand.
+//! The trace of a scene: its matrices, its stages and every vertex's pixel.
+//!
+//! Every stage of a vertex is computed on demand, from the same matrices.
 
 use glam::{DMat4, DVec2, DVec3, DVec4};
 

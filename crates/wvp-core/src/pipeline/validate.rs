@@ -1,5 +1,4 @@
-//! Checks of the scene's inputs that no matrix makes: finite numbers, the screen's size, the
-//! model's names and edges.
+//! Checks of the scene's inputs that no matrix makes: finite numbers, screen, names, edges.
 
 use std::collections::HashMap;
 
