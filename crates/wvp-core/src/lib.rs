@@ -51,7 +51,10 @@ pub mod views;
 
 pub use error::{InputValue, MathError, SceneError};
 pub use euler::EulerAngles;
-pub use pipeline::{Plane, Planes, ProjectedVertex, Trace, VertexTrace, trace, trace_owned};
+pub use pipeline::{
+    MatrixKey, Plane, Planes, ProjectedVertex, StageKey, Trace, VertexTrace, trace, trace_owned,
+    trace_partial,
+};
 pub use projection::DepthRange;
 pub use quaternion::Quaternion;
 pub use scene::{PixelY, Scene};
