@@ -28,22 +28,23 @@ fn vec_text(v: [f64; 3]) -> String {
     format!("{}, {}, {}", fmt_num(v[0]), fmt_num(v[1]), fmt_num(v[2]))
 }
 
+/// Step I's factors, T, R and S, and the ship's orientation.
 pub(super) fn world_matrices(
     scene: &Scene,
     labels: bool,
 ) -> Result<(Quaternion, Vec<MatrixInfo>), SceneError> {
     let pose = &scene.ship;
-    let p = check_vec("ship.position", pose.position)?;
-    let s = check_vec("ship.scale", pose.scale)?;
+    let position_world = check_vec("ship.position", pose.position)?;
+    let scale = check_vec("ship.scale", pose.scale)?;
     let t = MatrixInfo::new(
         MatrixKey::WorldTranslation,
         text(labels, || format!("T({})", vec_text(pose.position))),
-        translation(p),
+        translation(position_world),
     );
     let sc = MatrixInfo::new(
         MatrixKey::WorldScale,
         text(labels, || format!("S({})", vec_text(pose.scale))),
-        scaling(s),
+        scaling(scale),
     );
     match pose.rotation {
         Rotation::Euler {
@@ -87,6 +88,7 @@ pub(super) fn world_matrices(
     }
 }
 
+/// Step II's factors, from the camera's view alone.
 pub(super) fn view_matrices(view: &View, labels: bool) -> Result<Vec<MatrixInfo>, Failure> {
     match *view {
         View::LookInDirection {
@@ -167,6 +169,7 @@ pub(super) fn view_matrices(view: &View, labels: bool) -> Result<Vec<MatrixInfo>
     }
 }
 
+/// Step III's M_P, labelled with the projection's kind and parameters.
 pub(super) fn projection_matrix(
     p: &Projection,
     depth: DepthRange,

@@ -108,8 +108,8 @@ impl Serialize for Planes {
 /// Each test is written as the negation of "inside", so a NaN coordinate, which passes no
 /// comparison, is outside every plane it takes part in and never inside.
 #[must_use]
-pub fn outside_planes(clip: DVec4, depth: DepthRange) -> Planes {
-    let w = clip.w;
+pub fn outside_planes(p_clip: DVec4, depth: DepthRange) -> Planes {
+    let w = p_clip.w;
     let near_bound = match depth {
         DepthRange::NegativeOneToOne => -w,
         DepthRange::ZeroToOne => 0.0,
@@ -118,11 +118,11 @@ pub fn outside_planes(clip: DVec4, depth: DepthRange) -> Planes {
     let passes = |a: f64, b: f64| a <= b;
     let bit = |pass: bool, plane: Plane| if pass { 0 } else { plane.bit() };
     Planes(
-        bit(passes(-w, clip.x), Plane::Left)
-            | bit(passes(clip.x, w), Plane::Right)
-            | bit(passes(-w, clip.y), Plane::Bottom)
-            | bit(passes(clip.y, w), Plane::Top)
-            | bit(passes(near_bound, clip.z), Plane::Near)
-            | bit(passes(clip.z, w), Plane::Far),
+        bit(passes(-w, p_clip.x), Plane::Left)
+            | bit(passes(p_clip.x, w), Plane::Right)
+            | bit(passes(-w, p_clip.y), Plane::Bottom)
+            | bit(passes(p_clip.y, w), Plane::Top)
+            | bit(passes(near_bound, p_clip.z), Plane::Near)
+            | bit(passes(p_clip.z, w), Plane::Far),
     )
 }

@@ -69,11 +69,11 @@ impl Projector {
     /// the pixel [`perspective_divide`](super::perspective_divide) and
     /// [`pixel_from_ndc`](super::pixel_from_ndc) give, or NaN where they give none.
     #[inline(always)]
-    fn pixel(&self, clip: DVec4) -> ProjectedVertex {
-        let w = clip.w;
+    fn pixel(&self, p_clip: DVec4) -> ProjectedVertex {
+        let w = p_clip.w;
         let none = if w > 0.0 { 0.0 } else { f64::NAN };
         let p = step_v(
-            DVec3::new(clip.x / w, clip.y / w, 0.0),
+            DVec3::new(p_clip.x / w, p_clip.y / w, 0.0),
             self.hw,
             self.hh,
             self.y_sign,
@@ -89,16 +89,16 @@ impl Projector {
     /// Whether z/w might not be finite. Step V needs x_n and y_n only, but z_n must exist:
     /// |z| ≤ w · f64::MAX/16 makes |z/w| ≤ f64::MAX/16 with room for rounding, so only a vertex
     /// all but on the camera's plane needs the divide.
-    fn z_suspect(clip: DVec4) -> bool {
-        (clip.w > 0.0) & (clip.z.abs() > clip.w * Z_SAFE)
+    fn z_suspect(p_clip: DVec4) -> bool {
+        (p_clip.w > 0.0) & (p_clip.z.abs() > p_clip.w * Z_SAFE)
     }
 
     /// [`Projector::pixel`], with the exact z/w test.
-    fn pixel_exact(&self, clip: DVec4) -> ProjectedVertex {
-        if Self::z_suspect(clip) && !(clip.z / clip.w).is_finite() {
+    fn pixel_exact(&self, p_clip: DVec4) -> ProjectedVertex {
+        if Self::z_suspect(p_clip) && !(p_clip.z / p_clip.w).is_finite() {
             ProjectedVertex { pixel: DVec2::NAN }
         } else {
-            self.pixel(clip)
+            self.pixel(p_clip)
         }
     }
 

@@ -12,24 +12,24 @@ use crate::scene::PixelY;
 /// camera": it is no number at all), [`MathError::NonPositiveW`] when w_C ≤ 0 (the vertex is
 /// behind the camera or on its plane), [`MathError::NdcOverflow`] when w_C > 0 is so small
 /// that a quotient overflows (x_C = 1, w_C = 1e-310).
-pub fn perspective_divide(clip: DVec4) -> Result<DVec3, MathError> {
-    for v in clip.to_array() {
+pub fn perspective_divide(p_clip: DVec4) -> Result<DVec3, MathError> {
+    for v in p_clip.to_array() {
         finite("clip coordinate", v)?;
     }
-    divide(clip)
+    divide(p_clip)
 }
 
 /// The divide for a finite clip point.
 #[inline]
-pub(super) fn divide(clip: DVec4) -> Result<DVec3, MathError> {
-    if clip.w <= 0.0 {
-        return Err(MathError::NonPositiveW { w: clip.w });
+pub(super) fn divide(p_clip: DVec4) -> Result<DVec3, MathError> {
+    if p_clip.w <= 0.0 {
+        return Err(MathError::NonPositiveW { w: p_clip.w });
     }
-    let n = clip.truncate() / clip.w;
+    let n = p_clip.truncate() / p_clip.w;
     if n.is_finite() {
         Ok(n)
     } else {
-        Err(MathError::NdcOverflow { w: clip.w })
+        Err(MathError::NdcOverflow { w: p_clip.w })
     }
 }
 
