@@ -1,50 +1,20 @@
 //! Rounding for display only, and the texts copied to the clipboard: the core's values are
-//! never changed.
+//! never changed. The numbers come from the core's one formatter ([`wvp_core::format`]).
 
-/// `v` with `precision` decimals and a real minus sign; "−0.00" is shown as "0.00".
+use wvp_core::format::{INPUT, TABLE};
+
+/// `v` with `precision` decimals and a real minus sign ([`TABLE`]); "−0.00" is shown as "0.00",
+/// and magnitudes from 1e9 up in exponent form (`1e308`, not 309 digits).
 #[must_use]
 pub fn num(v: f64, precision: usize) -> String {
-    if v.is_nan() {
-        return "NaN".into();
-    }
-    if v.is_infinite() {
-        return if v > 0.0 {
-            "∞".into()
-        } else {
-            "−∞".into()
-        };
-    }
-    let s = format!("{v:.precision$}");
-    let negative_zero = s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.');
-    if negative_zero {
-        s[1..].to_string()
-    } else {
-        s.replace('-', "−")
-    }
+    TABLE.with_decimals(precision).format(v)
 }
 
-/// A number short enough for an input field: up to six decimals, trailing zeros dropped, and
-/// exponent notation for very large or small magnitudes (`1e308`, `2.5e-7`).
+/// A number short enough for an input field ([`INPUT`]): up to six decimals, trailing zeros
+/// dropped, and exponent notation for very large or small magnitudes (`1e308`, `2.5e-7`).
 #[must_use]
 pub fn short(v: f64) -> String {
-    if !v.is_finite() {
-        return format!("{v}");
-    }
-    let a = v.abs();
-    if a != 0.0 && !(1e-4..1e7).contains(&a) {
-        let s = format!("{v:.3e}");
-        // 1.000e308 → 1e308, 2.500e-7 → 2.5e-7
-        return match s.split_once('e') {
-            Some((m, e)) => {
-                let m = m.trim_end_matches('0').trim_end_matches('.');
-                format!("{m}e{e}")
-            }
-            None => s,
-        };
-    }
-    let s = format!("{v:.6}");
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" { "0".into() } else { s.into() }
+    INPUT.format(v)
 }
 
 /// "(x, y, z)" with each component rounded.
@@ -141,6 +111,85 @@ mod tests {
         for v in [1e308, -2.5e-7, 120.0, 9_999_999.0, 0.000_123_4] {
             assert!(short(v).chars().count() <= 10, "{v}: {}", short(v));
         }
+    }
+
+    /// The formatters as they were before the core's one formatter.
+    fn old_num(v: f64, precision: usize) -> String {
+        if v.is_nan() {
+            return "NaN".into();
+        }
+        if v.is_infinite() {
+            return if v > 0.0 {
+                "∞".into()
+            } else {
+                "−∞".into()
+            };
+        }
+        let s = format!("{v:.precision$}");
+        let negative_zero = s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.');
+        if negative_zero {
+            s[1..].to_string()
+        } else {
+            s.replace('-', "−")
+        }
+    }
+
+    fn old_short(v: f64) -> String {
+        if !v.is_finite() {
+            return format!("{v}");
+        }
+        let a = v.abs();
+        if a != 0.0 && !(1e-4..1e7).contains(&a) {
+            let s = format!("{v:.3e}");
+            return match s.split_once('e') {
+                Some((m, e)) => {
+                    let m = m.trim_end_matches('0').trim_end_matches('.');
+                    format!("{m}e{e}")
+                }
+                None => s,
+            };
+        }
+        let s = format!("{v:.6}");
+        let s = s.trim_end_matches('0').trim_end_matches('.');
+        if s == "-0" { "0".into() } else { s.into() }
+    }
+
+    fn values() -> Vec<f64> {
+        let mut v = vec![
+            0.0,
+            -0.0,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            5e-324,
+        ];
+        for e in -320..=308 {
+            for m in [1.0, -1.0, 1.234_567_89, -4.999_95, 9.999_999_9] {
+                v.push(m * 10f64.powi(e));
+            }
+        }
+        v
+    }
+
+    #[test]
+    fn num_and_short_write_what_they_wrote() {
+        for v in values() {
+            assert_eq!(short(v), old_short(v), "{v:e}");
+            for p in 0..=6 {
+                if v.abs() < 1e9 || !v.is_finite() {
+                    assert_eq!(num(v, p), old_num(v, p), "{v:e} at {p}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn num_never_spells_out_309_digits() {
+        // Before: "1000…000.00", 312 characters (issue 18, item 7).
+        assert_eq!(num(1e308, 2), "1e308");
+        assert_eq!(num(-1.5e10, 3), "−1.5e10");
+        assert_eq!(num(f64::MAX, 0), "2e308");
+        assert_eq!(num(999_999_999.0, 1), "999999999.0");
     }
 
     #[test]

@@ -12,8 +12,7 @@ use std::path::PathBuf;
 use clap::error::{ContextValue, ErrorKind};
 use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum, ValueHint};
 use wvp_core::PixelY;
-
-use crate::text::escape_controls;
+use wvp_core::format::escape;
 
 /// The largest `--precision`: f64 carries about 17 significant digits, more decimals would only
 /// print noise.
@@ -252,14 +251,14 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Cli, clap::Erro
 /// The user's text in `value` with its control characters escaped, or `None` for values that
 /// hold none of the user's text (numbers, the usage line, which comes from the declaration).
 fn escaped(value: &ContextValue) -> Option<ContextValue> {
-    let text = |s: &String| escape_controls(s).into_owned();
+    let text = |s: &String| escape(s).into_owned();
     match value {
         ContextValue::String(s) => Some(ContextValue::String(text(s))),
         ContextValue::Strings(v) => Some(ContextValue::Strings(v.iter().map(text).collect())),
         // Tips such as "to pass '--x' as a value, use '-- --x'" quote the argument.
         ContextValue::StyledStrs(v) => Some(ContextValue::StyledStrs(
             v.iter()
-                .map(|s| escape_controls(&s.to_string()).into_owned().into())
+                .map(|s| escape(&s.to_string()).into_owned().into())
                 .collect(),
         )),
         _ => None,
@@ -291,7 +290,7 @@ pub fn render_error(mut error: clap::Error) -> (String, bool) {
     // character other than clap's line breaks off the terminal all the same.
     let text = text
         .split('\n')
-        .map(|line| escape_controls(line).into_owned())
+        .map(|line| escape(line).into_owned())
         .collect::<Vec<_>>()
         .join("\n");
     (text, false)

@@ -2,6 +2,7 @@
 
 use std::fmt::Write as _;
 
+use wvp_core::format::{Decimals, Format, TERMINAL};
 use wvp_core::seed::{CLIP, Comparison, NDC, PIXELS, VERTEX_ORDER, compare};
 use wvp_core::{PixelY, Trace};
 
@@ -12,15 +13,13 @@ fn convention(y: PixelY) -> &'static str {
     }
 }
 
-/// `v` at up to `decimals` decimals, trailing zeros dropped.
+/// `v` at up to `decimals` decimals, trailing zeros dropped ([`TERMINAL`], trimmed).
 fn short(v: f64, decimals: usize) -> String {
-    let s = format!("{v:.decimals$}");
-    let s = if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.')
-    } else {
-        &s
-    };
-    if s == "-0" { "0".into() } else { s.into() }
+    Format {
+        decimals: Decimals::UpTo(decimals),
+        ..TERMINAL.with_decimals(decimals)
+    }
+    .format(v)
 }
 
 /// Which printed cell: the per-vertex tables have a column per vertex and a row per coordinate.
@@ -83,4 +82,20 @@ pub fn render(trace: &Trace) -> String {
          see `wvp notes`, pixel-y-direction.\n",
     );
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::short;
+
+    #[test]
+    fn short_trims_zeros() {
+        assert_eq!(short(0.5, 4), "0.5");
+        assert_eq!(short(-0.00001, 4), "0");
+        assert_eq!(short(100.0, 0), "100");
+        assert_eq!(short(-2.345_67, 4), "-2.3457");
+        assert_eq!(short(0.000_05, 6), "0.00005");
+        // Before: 309 digits.
+        assert_eq!(short(1e308, 4), "1e308");
+    }
 }

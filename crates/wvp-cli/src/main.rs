@@ -47,7 +47,7 @@ fn finish(result: Result<(), CliError>) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            let message = text::escape_controls(&e.to_string()).into_owned();
+            let message = wvp_core::format::escape(&e.to_string()).into_owned();
             let _ = writeln!(io::stderr().lock(), "wvp: {message}");
             ExitCode::from(e.exit_code())
         }

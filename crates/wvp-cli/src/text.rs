@@ -1,24 +1,14 @@
-//! Text helpers for the human-readable formats: rounded numbers, aligned columns, wrapped prose,
-//! and control characters made visible in messages.
+//! Text helpers for the human-readable formats: rounded numbers, aligned columns and wrapped
+//! prose (control characters in messages are escaped by `wvp_core::format::escape`).
 
-use std::borrow::Cow;
-use std::fmt::Write as _;
+use wvp_core::format::TERMINAL;
 
-/// `v` rounded to `precision` decimals, with an ASCII minus so the text pastes into any
-/// calculator; a value that rounds to zero prints without a sign ("0.00", not "-0.00").
+/// `v` rounded to `precision` decimals ([`TERMINAL`]), with an ASCII minus so the text pastes
+/// into any calculator; a value that rounds to zero prints without a sign ("0.00", not "-0.00"),
+/// and magnitudes from 1e9 up in exponent form (`1e308`, not 309 digits).
 #[must_use]
 pub fn fixed(v: f64, precision: usize) -> String {
-    if v.is_nan() {
-        return "NaN".into();
-    }
-    if v.is_infinite() {
-        return if v > 0.0 { "inf" } else { "-inf" }.into();
-    }
-    let s = format!("{v:.precision$}");
-    match s.strip_prefix('-') {
-        Some(rest) if rest.bytes().all(|b| b == b'0' || b == b'.') => rest.to_string(),
-        _ => s,
-    }
+    TERMINAL.with_decimals(precision).format(v)
 }
 
 /// The width of `s` in terminal columns, counting each char as one (the tables hold digits,
@@ -135,48 +125,9 @@ pub fn wrap(text: &str, indent: usize, first_used: usize, max: usize) -> String 
     out
 }
 
-/// Whether `c` would act on the terminal instead of being shown: C0/C1 controls (newline,
-/// escape, …), and the invisible characters that reorder or break lines (bidirectional overrides
-/// and isolates, line and paragraph separators, zero-width characters, the byte order mark).
-fn acts_on_terminal(c: char) -> bool {
-    c.is_control()
-        || matches!(c, '\u{200b}'..='\u{200f}' | '\u{2028}'..='\u{202e}' | '\u{2060}'..='\u{2069}' | '\u{feff}')
-}
-
-/// `s` with every character that would act on the terminal written as a Rust escape (`\n`,
-/// `\u{1b}`), so a message quoting user input shows what was typed and cannot move the cursor,
-/// clear the screen or fake a line of output.
-#[must_use]
-pub fn escape_controls(s: &str) -> Cow<'_, str> {
-    if !s.chars().any(acts_on_terminal) {
-        return Cow::Borrowed(s);
-    }
-    let mut out = String::with_capacity(s.len() + 8);
-    for c in s.chars() {
-        if acts_on_terminal(c) {
-            let _ = write!(out, "{}", c.escape_debug());
-        } else {
-            out.push(c);
-        }
-    }
-    Cow::Owned(out)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn controls_are_escaped_and_the_rest_kept() {
-        assert_eq!(escape_controls("--x\u{1b}[2J"), "--x\\u{1b}[2J");
-        assert_eq!(escape_controls("wid\nth\t\r\0"), "wid\\nth\\t\\r\\0");
-        assert_eq!(escape_controls("a\u{202e}b\u{85}"), "a\\u{202e}b\\u{85}");
-        // Text without controls is borrowed as is, non-ASCII letters and backslashes included.
-        assert!(matches!(
-            escape_controls("é × \\n ≤"),
-            Cow::Borrowed("é × \\n ≤")
-        ));
-    }
 
     #[test]
     fn rounding_and_signs() {
@@ -186,6 +137,14 @@ mod tests {
         assert_eq!(fixed(274.55, 0), "275");
         assert_eq!(fixed(f64::NAN, 2), "NaN");
         assert_eq!(fixed(f64::NEG_INFINITY, 2), "-inf");
+        assert_eq!(fixed(999_999_999.0, 1), "999999999.0");
+    }
+
+    #[test]
+    fn extreme_numbers_are_short() {
+        // Before: 1e308 as 309 digits and two decimals (issue 18, item 7).
+        assert_eq!(fixed(1e308, 2), "1e308");
+        assert_eq!(fixed(-1.234_567e12, 2), "-1.23e12");
     }
 
     #[test]

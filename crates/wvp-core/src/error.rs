@@ -7,16 +7,14 @@ use std::fmt;
 
 use thiserror::Error;
 
-/// A number as a message shows it: Rust's shortest round-trip form, with an exponent outside
-/// 1e-5 ≤ |v| < 1e9 (`0.5`, `-1`, `1e10`, `1e308`, `1.0000000000000002e154`, `NaN`, `inf`).
+use crate::format;
+
+/// A number as a message shows it ([`format::MESSAGE`]): Rust's shortest round-trip form, with
+/// an exponent outside 1e-5 ≤ |v| < 1e9 (`0.5`, `-1`, `1e10`, `1e308`, `1.0000000000000002e154`,
+/// `NaN`, `inf`).
 #[must_use]
 pub fn short(v: f64) -> String {
-    let a = v.abs();
-    if v == 0.0 || !v.is_finite() || (1e-5..1e9).contains(&a) {
-        format!("{v}")
-    } else {
-        format!("{v:e}")
-    }
+    format::MESSAGE.format(v)
 }
 
 /// A mathematical operation that has no meaningful result for its input.

@@ -37,6 +37,7 @@ pub mod camera;
 pub mod error;
 pub mod euler;
 pub mod export;
+pub mod format;
 pub mod glm;
 pub mod incremental;
 pub mod notes;

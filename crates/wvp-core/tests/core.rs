@@ -2,6 +2,7 @@
 
 mod errors;
 mod finiteness;
+mod format;
 mod glm_reference;
 mod identities;
 mod near_lock;
