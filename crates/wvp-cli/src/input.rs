@@ -1,8 +1,7 @@
 //! Reading a scene file, with errors that name the file and the field.
 //!
-//! The core parses and validates; this module only reads the bytes and, when serde rejects the
-//! JSON, adds the dotted path of the field at the reported line and column (serde_json names an
-//! unknown or missing field but not where it sits, and `position` occurs in three places).
+//! The core parses and validates, and its parse errors name the JSON path of the value at fault
+//! with its line and column; this module only reads the bytes.
 //!
 //! Reading is bounded: a scene holds at most [`MAX_SCENE_MIB`] MiB, so `/dev/zero` or an endless
 //! pipe on standard input ends with a message rather than with the memory. A path must name a
@@ -12,7 +11,7 @@ use std::fs::FileType;
 use std::io::Read;
 use std::path::Path;
 
-use wvp_core::{Scene, SceneError, Trace};
+use wvp_core::{Scene, Trace};
 
 use crate::args::SceneSource;
 use crate::error::CliError;
@@ -157,10 +156,7 @@ pub fn parse_scene(name: &str, text: &str) -> Result<Scene, CliError> {
     }
     Scene::from_json(text).map_err(|e| CliError::Scene {
         source_name: name.into(),
-        message: match e {
-            SceneError::Parse(message) => parse_message(text, &message),
-            other => other.to_string(),
-        },
+        message: e.to_string(),
     })
 }
 
@@ -173,130 +169,6 @@ pub fn trace_scene(name: &str, scene: &Scene) -> Result<Trace, CliError> {
         source_name: name.into(),
         message: e.to_string(),
     })
-}
-
-/// serde's message, prefixed with the field path at the position it reports.
-fn parse_message(text: &str, message: &str) -> String {
-    // The core keeps serde's error as text; parse again for the typed error and its position.
-    // Text that is not JSON at all gets the JSON parser's own error, whose position is the
-    // syntax error rather than the first field that failed to deserialize.
-    let (error, valid_json) = match serde_json::from_str::<serde_json::Value>(text) {
-        Err(e) => (e, false),
-        Ok(_) => match serde_json::from_str::<Scene>(text) {
-            Err(e) => (e, true),
-            Ok(_) => return format!("malformed scene file: {message}"),
-        },
-    };
-    let path = path_at(text, byte_offset(text, error.line(), error.column()));
-    let path = if path.is_empty() {
-        "the top level".to_string()
-    } else {
-        path
-    };
-    if !valid_json {
-        return format!("invalid JSON in {path}: {error}");
-    }
-    // serde_json words a fixed-size array with extra elements as a syntax error.
-    let hint = if error.to_string().starts_with("trailing characters") {
-        " (the list is longer than the field takes: 3 numbers for a position or a scale, 2 vertex names for an edge)"
-    } else {
-        ""
-    };
-    format!("{path}: {error}{hint}")
-}
-
-/// The byte offset of serde_json's (1-based line, 0-based byte column).
-fn byte_offset(text: &str, line: usize, column: usize) -> usize {
-    let line_start: usize = text
-        .split_inclusive('\n')
-        .take(line.saturating_sub(1))
-        .map(str::len)
-        .sum();
-    line_start.saturating_add(column).min(text.len())
-}
-
-/// An open JSON container while scanning.
-enum Frame {
-    /// An object and the last key read in it.
-    Object {
-        key: Option<String>,
-        expecting_key: bool,
-    },
-    /// An array and the index of the element being read.
-    Array { index: usize },
-}
-
-/// A key as shown in a path: cut at a control character (an unterminated string runs on into
-/// the next lines) and at 40 characters.
-fn key_text(raw: &[u8]) -> String {
-    let text = String::from_utf8_lossy(raw);
-    let mut key: String = text.chars().take_while(|c| !c.is_control()).collect();
-    if key.chars().count() > 40 {
-        key = key.chars().take(40).collect::<String>() + "…";
-    }
-    key
-}
-
-/// The dotted path (`camera.projection.perspective.near`, `model.vertices[2]`) of the value
-/// being read at byte `offset` of `text`.
-///
-/// A lenient scan that tolerates malformed JSON: it only tracks strings, brackets, commas and
-/// colons. After a value ends the path still names it, which is where serde reports type
-/// errors; after an object closes, the path names that object, which is where serde reports its
-/// missing fields.
-#[must_use]
-pub fn path_at(text: &str, offset: usize) -> String {
-    let bytes = text.as_bytes();
-    let end = offset.min(bytes.len());
-    let mut stack: Vec<Frame> = Vec::new();
-    let mut i = 0;
-    while i < end {
-        match bytes[i] {
-            b'"' => {
-                let start = i + 1;
-                i = start;
-                while i < bytes.len() && bytes[i] != b'"' {
-                    i += if bytes[i] == b'\\' { 2 } else { 1 };
-                }
-                let stop = i.min(bytes.len());
-                if let Some(Frame::Object { key, expecting_key }) = stack.last_mut()
-                    && *expecting_key
-                {
-                    *key = Some(key_text(&bytes[start..stop]));
-                    *expecting_key = false;
-                }
-            }
-            b'{' => stack.push(Frame::Object {
-                key: None,
-                expecting_key: true,
-            }),
-            b'[' => stack.push(Frame::Array { index: 0 }),
-            b'}' | b']' => {
-                stack.pop();
-            }
-            b',' => match stack.last_mut() {
-                Some(Frame::Array { index }) => *index += 1,
-                Some(Frame::Object { expecting_key, .. }) => *expecting_key = true,
-                None => {}
-            },
-            _ => {}
-        }
-        i += 1;
-    }
-    let mut path = String::new();
-    for frame in &stack {
-        match frame {
-            Frame::Object { key: Some(k), .. } => {
-                if !path.is_empty() {
-                    path.push('.');
-                }
-                path.push_str(k);
-            }
-            Frame::Object { key: None, .. } => {}
-            Frame::Array { index } => path.push_str(&format!("[{index}]")),
-        }
-    }
-    path
 }
 
 #[cfg(test)]
@@ -314,26 +186,6 @@ mod tests {
 
     fn starship() -> String {
         Scene::starship().to_json()
-    }
-
-    #[test]
-    fn paths_of_positions() {
-        let t = r#"{"a": {"b": [1, {"c": 2}], "d": "x"}}"#;
-        let at = |needle: &str| path_at(t, t.find(needle).unwrap() + needle.len());
-        assert_eq!(at(r#""b""#), "a.b");
-        assert_eq!(at(r#"[1"#), "a.b[0]");
-        assert_eq!(at(r#""c": 2"#), "a.b[1].c");
-        assert_eq!(at(r#"2}"#), "a.b[1]");
-        assert_eq!(at(r#""x""#), "a.d");
-        assert_eq!(path_at(t, t.len()), "");
-        assert_eq!(path_at("{\"a\\\"b\": 1", 10), "a\\\"b");
-        assert_eq!(path_at("{\"wid960,\n  \"x", 14), "wid960,");
-        assert_eq!(
-            path_at(&format!("{{\"{}\"", "k".repeat(50)), 53)
-                .chars()
-                .count(),
-            41
-        );
     }
 
     #[test]
@@ -373,7 +225,7 @@ mod tests {
         );
         let t = starship().replacen("\"near\": 0.5", "\"near\": 1e999", 1);
         assert!(
-            message(&t).starts_with("invalid JSON in camera.projection.perspective.near"),
+            message(&t).starts_with("camera.projection.perspective.near: invalid JSON"),
             "{}",
             message(&t)
         );
@@ -390,12 +242,5 @@ mod tests {
             message,
             "camera.projection.perspective.near: near must be greater than 0 (got 0)"
         );
-    }
-
-    #[test]
-    fn byte_offsets() {
-        assert_eq!(byte_offset("ab\ncd", 2, 1), 4);
-        assert_eq!(byte_offset("ab\ncd", 1, 0), 0);
-        assert_eq!(byte_offset("ab", 9, 9), 2);
     }
 }

@@ -234,6 +234,21 @@ fn bad_json_is_reported_with_its_position() {
 }
 
 #[test]
+fn a_string_for_a_number_is_named_with_its_path_line_and_column() {
+    let scene = ok(&["scene"]);
+    let text = scene.replacen("-5.0", "\"abc\"", 1);
+    let line = text.lines().position(|l| l.contains("\"abc\"")).unwrap() + 1;
+    let column = text.lines().nth(line - 1).unwrap().find("\"abc\"").unwrap() + 5;
+    let e = rejected(text.as_bytes());
+    assert_names(
+        &e,
+        &[&format!(
+            ": ship.position[2]: invalid type: string \"abc\", expected f64 at line {line} column {column}\n"
+        )],
+    );
+}
+
+#[test]
 fn unknown_field_is_named_with_its_path() {
     let text = ok(&["scene"]).replace("\"near\"", "\"nearr\"");
     let e = rejected(text.as_bytes());

@@ -152,9 +152,24 @@ pub enum SceneError {
         /// Why the value is rejected.
         error: MathError,
     },
-    /// The scene text is not valid scene JSON.
-    #[error("malformed scene file: {0}")]
-    Parse(String),
+    /// The scene text is not valid scene JSON, or a value in it has the wrong type or is
+    /// missing: `ship.position[2]: invalid type: string "abc", expected f64 at line 9 column 7`.
+    #[error(
+        "{}: {message} at line {line} column {column}",
+        if path.is_empty() { "the top level" } else { path }
+    )]
+    Parse {
+        /// The JSON path of the value at fault (`ship.position[2]`,
+        /// `camera.projection.perspective.near`), keys escaped with [`format::escape`]; empty
+        /// for the document itself.
+        path: String,
+        /// The line of the error, from 1.
+        line: usize,
+        /// The column of the error, from 1, in bytes (serde_json's count).
+        column: usize,
+        /// What is wrong, with the input's keys and variant names escaped.
+        message: String,
+    },
     /// The model has no vertices.
     #[error("model.vertices: the model has no vertices")]
     NoVertices,
@@ -201,12 +216,13 @@ impl SceneError {
         }
     }
 
-    /// The dotted path of the field at fault, when one is known.
+    /// The dotted path of the field at fault, when one is known (for a parse error, the JSON
+    /// path of the value serde rejected).
     #[must_use]
     pub fn field(&self) -> Option<String> {
         match self {
             Self::Invalid { field, .. } => Some(field.clone()),
-            Self::Parse(_) => None,
+            Self::Parse { path, .. } => (!path.is_empty()).then(|| path.clone()),
             Self::NoVertices => Some("model.vertices".into()),
             Self::DuplicateVertexName { index, .. } | Self::EmptyVertexName { index } => {
                 Some(format!("model.vertices[{index}].name"))

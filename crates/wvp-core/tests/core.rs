@@ -7,5 +7,6 @@ mod glm_reference;
 mod identities;
 mod near_lock;
 mod overflow;
+mod parse_paths;
 mod seed_example;
 mod views;

@@ -1,0 +1,123 @@
+//! A scene that does not parse names the JSON path of the value at fault, with line and column,
+//! and quotes the input's keys with their control characters escaped.
+
+use wvp_core::{Scene, SceneError};
+
+fn starship() -> String {
+    Scene::starship().to_json()
+}
+
+fn parse_error(text: &str) -> SceneError {
+    match Scene::from_json(text) {
+        Err(e) => e,
+        Ok(_) => panic!("parsed: {text}"),
+    }
+}
+
+/// (path, line, column, message) of a parse error.
+fn parts(e: &SceneError) -> (&str, usize, usize, &str) {
+    match e {
+        SceneError::Parse {
+            path,
+            line,
+            column,
+            message,
+        } => (path, *line, *column, message),
+        other => panic!("not a parse error: {other:?}"),
+    }
+}
+
+#[test]
+fn a_string_for_a_number_names_its_path_line_and_column() {
+    let text = starship().replacen("-5.0", "\"abc\"", 1);
+    let e = parse_error(&text);
+    let (path, line, column, message) = parts(&e);
+    assert_eq!(path, "ship.position[2]");
+    assert_eq!(e.field().as_deref(), Some("ship.position[2]"));
+    let quoted = text.lines().nth(line - 1).unwrap();
+    assert!(
+        quoted[..column].ends_with("\"abc\""),
+        "{quoted:?} at {column}"
+    );
+    assert_eq!(message, "invalid type: string \"abc\", expected f64");
+    assert_eq!(
+        e.to_string(),
+        format!(
+            "ship.position[2]: invalid type: string \"abc\", expected f64 at line {line} column {column}"
+        )
+    );
+}
+
+#[test]
+fn fields_and_objects_are_named() {
+    let e = parse_error(&starship().replace("\"near\"", "\"nearr\""));
+    assert_eq!(parts(&e).0, "camera.projection.perspective.nearr");
+    assert!(parts(&e).3.starts_with("unknown field `nearr`"), "{e}");
+    let e = parse_error(&starship().replace(",\n        \"far\": 9.5", ""));
+    assert_eq!(parts(&e).0, "camera.projection.perspective");
+    assert_eq!(parts(&e).3, "missing field `far`");
+    let e = parse_error(&starship().replacen("\"width\": 960", "\"width\": -960", 1));
+    assert!(
+        e.to_string().starts_with("screen.width: invalid value"),
+        "{e}"
+    );
+    let e = parse_error(&starship().replacen("\"near\": 0.5", "\"near\": 1e999", 1));
+    assert!(
+        e.to_string()
+            .starts_with("camera.projection.perspective.near: invalid JSON: number out of range"),
+        "{e}"
+    );
+    let e = parse_error(&starship().replacen("-5.0", "-5.0, 4", 1));
+    assert_eq!(parts(&e).0, "ship.position");
+    assert!(
+        parts(&e)
+            .3
+            .contains("the list is longer than the field takes"),
+        "{e}"
+    );
+}
+
+#[test]
+fn the_document_itself_has_no_path() {
+    for text in ["", "{", "[]", "{} x"] {
+        let e = parse_error(text);
+        assert_eq!(parts(&e).0, "", "{text:?}: {e}");
+        assert_eq!(e.field(), None);
+        assert!(e.to_string().starts_with("the top level: "), "{e}");
+    }
+    let e = parse_error(&format!("{} x", starship()));
+    assert!(
+        e.to_string()
+            .starts_with("the top level: invalid JSON: trailing characters"),
+        "{e}"
+    );
+}
+
+#[test]
+fn keys_and_variants_are_quoted_with_controls_escaped() {
+    // Before: the decoded key's real line break and escape in the core's message.
+    let e = parse_error(&starship().replacen("\"width\"", "\"wid\\nth\\u001b[2J\"", 1));
+    let text = e.to_string();
+    assert!(
+        text.starts_with(
+            "screen.wid\\nth\\u{1b}[2J: unknown field `wid\\nth\\u{1b}[2J`, expected one of `width`"
+        ),
+        "{text:?}"
+    );
+    assert!(!text.chars().any(char::is_control), "{text:?}");
+    assert!(!e.field().unwrap().chars().any(char::is_control));
+    let e = parse_error(&starship().replacen("\"perspective\"", "\"persp\\u202eective\\r\"", 1));
+    let text = e.to_string();
+    assert!(
+        text.contains("unknown variant `persp\\u{202e}ective\\r`"),
+        "{text:?}"
+    );
+    assert!(
+        !text.contains('\u{202e}') && !text.contains('\r'),
+        "{text:?}"
+    );
+    // A long key is cut in the path; the message quotes it whole.
+    let long = "k".repeat(50);
+    let e = parse_error(&starship().replacen("\"width\"", &format!("\"{long}\""), 1));
+    assert_eq!(parts(&e).0, format!("screen.{}…", "k".repeat(40)));
+}
