@@ -231,6 +231,35 @@ impl SceneError {
             Self::Overflow { inputs, .. } => inputs.first().map(|i| i.field.clone()),
         }
     }
+
+    /// Whether this error concerns the field at `path`: the field at fault is `path` or lies
+    /// under it (`ship.position` covers `ship.position[2]`), and a near ≥ far error concerns
+    /// the far field as well as the near one, so an editor can show it under both.
+    #[must_use]
+    pub fn concerns(&self, path: &str) -> bool {
+        let Some(field) = self.field() else {
+            return false;
+        };
+        let under = |f: &str, p: &str| {
+            f == p
+                || f.strip_prefix(p)
+                    .is_some_and(|rest| rest.starts_with(['[', '.']))
+        };
+        if under(&field, path) {
+            return true;
+        }
+        let near_far = matches!(
+            self,
+            Self::Invalid {
+                error: MathError::NearNotLessThanFar { .. },
+                ..
+            }
+        );
+        near_far
+            && field
+                .strip_suffix(".near")
+                .is_some_and(|parent| path.strip_suffix(".far") == Some(parent))
+    }
 }
 
 /// One input of a scene: its dotted field path and its value.

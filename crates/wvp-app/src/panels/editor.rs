@@ -5,13 +5,12 @@ use egui::{RichText, Ui};
 use wvp_core::scene::{PixelY, Projection, Rotation, View};
 use wvp_core::{DepthRange, Scene, SceneError};
 
-use super::pipeline::error_concerns;
 use crate::widgets::{caption, error, label_width, number_row, vec3};
 
 /// Shows the error under the input at `path`, if it concerns it.
 fn field_error(ui: &mut Ui, err: Option<&SceneError>, path: &str) {
     if let Some(e) = err
-        && error_concerns(e, path)
+        && e.concerns(path)
     {
         error(ui, &e.to_string());
     }
@@ -51,7 +50,7 @@ fn number_field(
 ) {
     number_row(ui, label, label_width, value, speed, suffix);
     if let Some(e) = err
-        && error_concerns(e, path)
+        && e.concerns(path)
     {
         ui.horizontal(|ui| {
             ui.add_space(label_width);

@@ -8,7 +8,7 @@ use egui::{RichText, Ui};
 use wvp_core::notes::Topic;
 use wvp_core::pipeline::{MatrixInfo, Trace};
 use wvp_core::seed::Comparison;
-use wvp_core::{Scene, SceneError};
+use wvp_core::Scene;
 
 use super::UiState;
 use crate::layout::{self, Layout};
@@ -318,28 +318,4 @@ fn views(ui: &mut Ui, cx: &mut Cx<'_>) {
     // Saved from the painted page, so only when it is wholly in sight.
     let visible = ui.clip_rect();
     cx.ui_state.plot_rect = camera.flatten().filter(|r| visible.contains_rect(*r));
-}
-
-/// Whether an error concerns the field at `path` (the near/far pair is shown on both fields).
-#[must_use]
-pub fn error_concerns(e: &SceneError, path: &str) -> bool {
-    let Some(field) = e.field() else {
-        return false;
-    };
-    let under = |f: &str, p: &str| {
-        f == p
-            || f.strip_prefix(p)
-                .is_some_and(|rest| rest.starts_with(['[', '.']))
-    };
-    if under(&field, path) {
-        return true;
-    }
-    let near_far = matches!(
-        e,
-        SceneError::Invalid {
-            error: wvp_core::MathError::NearNotLessThanFar { .. },
-            ..
-        }
-    );
-    near_far && field.ends_with(".near") && path == format!("{}.far", &field[..field.len() - 5])
 }
