@@ -62,10 +62,15 @@ pub fn look_in_direction(
 }
 
 /// v / |v| for |v| = `len` > 0, divided by the largest component first so that v / len stays
-/// finite when len is subnormal.
+/// finite when len is subnormal, and is not 0 when len overflows to ∞ although every component
+/// is finite (|(f64::MAX, f64::MAX, 0)| = √2 · f64::MAX).
 fn unit(v: DVec3, len: f64) -> DVec3 {
-    if len >= 1e-300 {
+    if len >= 1e-300 && len.is_finite() {
         return v / len;
+    }
+    if len.is_infinite() {
+        let s = v / v.abs().max_element();
+        return s / s.length();
     }
     let m = v.abs().max_element();
     (v / m) / (len / m)
@@ -95,7 +100,9 @@ pub struct LookAt {
 /// [`MathError::EyeEqualsTarget`], [`MathError::UpParallelToView`] (also for a zero up vector),
 /// [`MathError::NonFinite`], [`MathError::Overflow`] when R_c · (−eye) is beyond f64.
 /// Any finite eye, target and non-zero up work: the direction and the lengths are computed
-/// without overflow or underflow (eye = 1e308, target = −1e308; up = 1e-310).
+/// without overflow or underflow (eye = 1e308, target = −1e308; up = 1e-310; up = (f64::MAX,
+/// f64::MAX, f64::MAX), whose length is beyond f64). [`MathError::UpParallelToView`] means just
+/// that: up is zero or parallel to eye − target.
 pub fn look_at(eye: DVec3, target: DVec3, up: DVec3) -> Result<LookAt, MathError> {
     for (what, v) in [("eye", eye), ("target", target), ("up", up)] {
         for c in v.to_array() {

@@ -54,14 +54,16 @@ pub fn angle_axis(angle: f64, axis: DVec3) -> Result<Quaternion, MathError> {
 /// GLM re-normalizes the axis only when |length(axis) − 1| > 0.001, and then by multiplying
 /// with 1/length: an axis of length 1.0005 or 0.9995 is used as it is (so the result is not a
 /// unit quaternion), one of length 1.002 is normalized. length(axis) is √(x² + y² + z²) without
-/// scaling, as in GLM: beyond about 1.3e154 it is ∞ and GLM's axis becomes zero, which is what
-/// this returns too.
+/// scaling, as in GLM: beyond about 1.3e154 it is ∞, 1/length is 0 and GLM's axis becomes zero,
+/// so GLM returns q · cos(angle/2), which is no rotation of q and not a unit quaternion; this
+/// returns an error there instead.
 ///
 /// # Errors
-/// Where GLM's result is NaN or ∞, a typed error instead: [`MathError::ZeroAxis`] for the zero
-/// axis (GLM computes 0 · (1/0) = NaN), [`MathError::Overflow`] when length(axis) underflows to
-/// 0 or 1/length overflows for a tiny non-zero axis, [`MathError::NonFinite`] for NaN or
-/// infinite input.
+/// Where GLM's result is NaN, ∞ or not a rotation, a typed error instead:
+/// [`MathError::ZeroAxis`] for the zero axis (GLM computes 0 · (1/0) = NaN),
+/// [`MathError::Overflow`] when length(axis) overflows (beyond about 1.3e154) or underflows to 0
+/// (1/length overflows for a tiny non-zero axis), [`MathError::NonFinite`] for NaN or infinite
+/// input.
 pub fn rotate(q: Quaternion, angle: f64, axis: DVec3) -> Result<Quaternion, MathError> {
     q.check_finite()?;
     check_axis_angle(angle, axis)?;
@@ -70,6 +72,11 @@ pub fn rotate(q: Quaternion, angle: f64, axis: DVec3) -> Result<Quaternion, Math
     }
     // GLM's glm::length: sqrt(dot), dot = x·x + y·y + z·z in that order.
     let len = (axis.x * axis.x + axis.y * axis.y + axis.z * axis.z).sqrt();
+    if len.is_infinite() {
+        return Err(MathError::Overflow {
+            step: "glm::rotate: length(axis) = √(x² + y² + z²), so GLM's axis times 1 / length is zero",
+        });
+    }
     let mut v = axis;
     if (len - 1.0).abs() > 0.001 {
         let one_over_len = 1.0 / len;

@@ -172,6 +172,61 @@ pub fn perspective(
     )
 }
 
+/// [`perspective`] with the field of view in degrees, as scenes give it: `fov_y_deg` in
+/// (0°, 180°), checked before the conversion to radians.
+///
+/// Every value in that range is in range here, also those whose radians round to 0 or to π
+/// (5e-324°, 179.99999999999997°): the smallest are rejected because 1/tan(fov/2) is beyond
+/// f64, not as out of range; the largest are taken as the largest angle below π.
+///
+/// # Errors
+/// [`MathError::FovOutOfRange`] unless 0° < fov_y_deg < 180°, [`MathError::Overflow`] when
+/// an entry is beyond f64 (fov below about 1e-306°), and the other errors of [`perspective`].
+pub fn perspective_deg(
+    fov_y_deg: f64,
+    aspect: f64,
+    near: f64,
+    far: f64,
+    depth: DepthRange,
+) -> Result<DMat4, MathError> {
+    finite("fov", fov_y_deg)?;
+    if fov_y_deg <= 0.0 || fov_y_deg >= 180.0 {
+        return Err(MathError::FovOutOfRange { fov_deg: fov_y_deg });
+    }
+    let fov_y = fov_y_deg.to_radians();
+    if fov_y == 0.0 {
+        // The angle is in range, but 1/tan(fov/2) ≈ 2/fov is far beyond f64.
+        check_aspect(aspect)?;
+        check_near_far(near, far)?;
+        return Err(MathError::Overflow { step: "M_P" });
+    }
+    perspective(
+        fov_y.min(std::f64::consts::PI.next_down()),
+        aspect,
+        near,
+        far,
+        depth,
+    )
+}
+
+/// The largest field of view in degrees, below 180°, whose radians are below π: what
+/// [`perspective_deg`] and a conversion to radians both accept.
+#[must_use]
+pub fn max_fov_deg() -> f64 {
+    let mut deg = 180f64.next_down();
+    while deg.to_radians() >= std::f64::consts::PI {
+        deg = deg.next_down();
+    }
+    deg
+}
+
+/// The smallest half height (or tan(fov/2)) whose entries 1/h and 1/(a·h) stay within f64 for
+/// the aspect ratio a, with a factor 4 to spare for the rounding of conversions.
+#[must_use]
+pub fn min_half_height(aspect: f64) -> f64 {
+    4.0 / f64::MAX / aspect.min(1.0)
+}
+
 /// The parallel (orthographic) projection of the box x ∈ [−a·h, a·h], y ∈ [−h, h],
 /// z ∈ [−f, −n] (view space) onto NDC, with half height h and aspect a.
 ///

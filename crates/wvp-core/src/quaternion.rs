@@ -307,7 +307,8 @@ impl Quaternion {
     /// The inverse q⁻¹ = q* / ‖q‖², so that q · q⁻¹ = 1.
     ///
     /// Computed as (q* / ‖q‖) / ‖q‖ with the scaled norm, so ‖q‖² never has to exist in f64:
-    /// q = 1e200 has the inverse 1e-200.
+    /// q = 1e200 has the inverse 1e-200. Where ‖q‖ itself exceeds f64 ({−f64::MAX, f64::MAX, 0,
+    /// 0}), q is divided by its largest component m first: q⁻¹ = (u* / ‖u‖²) / m with u = q / m.
     ///
     /// # Errors
     /// [`MathError::ZeroQuaternionInverse`] for the zero quaternion, [`MathError::Overflow`]
@@ -318,7 +319,15 @@ impl Quaternion {
         if n == 0.0 {
             return Err(MathError::ZeroQuaternionInverse);
         }
-        let inv = self.conjugate().divide(n).divide(n);
+        let inv = if n.is_finite() {
+            self.conjugate().divide(n).divide(n)
+        } else {
+            // ‖q‖ = ∞ but every component is finite: q / m has a norm in [1, 2], so neither
+            // step overflows (the result is tiny, perhaps subnormal, but not 0).
+            let m = self.max_abs();
+            let u = self.divide(m);
+            u.conjugate().divide(u.dot(u)).divide(m)
+        };
         if inv.to_array().iter().all(|v| v.is_finite()) {
             Ok(inv)
         } else {

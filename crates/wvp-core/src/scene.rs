@@ -361,11 +361,14 @@ impl Rotation {
 }
 
 impl View {
-    /// The same camera as look-at: target one unit ahead along the view direction, up the
-    /// camera's y axis.
+    /// The same camera as look-at: target one unit ahead along the view direction (for a
+    /// camera more than 2^20 from the origin, 2^-20 of its largest coordinate, so the target
+    /// differs from the eye), up the camera's y axis. Eye and target differ by far more than
+    /// [`crate::camera::look_at`]'s tolerance, and up is perpendicular to the view direction.
     ///
     /// # Errors
-    /// [`MathError::NonFinite`] for NaN input.
+    /// [`MathError::NonFinite`] for NaN or infinite input, [`MathError::Overflow`] when the
+    /// target would be beyond f64 (a coordinate near f64::MAX, looking outwards).
     pub fn as_look_at(self) -> Result<Self, MathError> {
         match self {
             l @ Self::LookAt { .. } => Ok(l),
@@ -378,12 +381,23 @@ impl View {
                 let r = crate::EulerAngles::from_degrees(yaw_deg, pitch_deg, roll_deg)
                     .check_finite()?
                     .to_mat3();
+                for c in position {
+                    crate::error::finite("camera position", c)?;
+                }
                 let eye = DVec3::from_array(position);
                 let forward = r * DVec3::NEG_Z;
                 let up = r * DVec3::Y;
+                // One unit ahead is lost in the rounding of a far-away eye (1e300 + 1 = 1e300).
+                let reach = (eye.abs().max_element() * f64::powi(2.0, -20)).max(1.0);
+                let target = eye + forward * reach;
+                if !target.is_finite() {
+                    return Err(MathError::Overflow {
+                        step: "the look-at target, eye + view direction",
+                    });
+                }
                 Ok(Self::LookAt {
                     eye: position,
-                    target: (eye + forward).to_array(),
+                    target: target.to_array(),
                     up: up.to_array(),
                 })
             }
@@ -421,8 +435,9 @@ impl View {
 
 impl Projection {
     /// A parallel projection covering, at the middle of the depth range, what this perspective
-    /// covers: h = tan(fov/2) · (n + f)/2 (∞ only where that exceeds f64, with fov near 180°
-    /// and far near f64::MAX).
+    /// covers: h = tan(fov/2) · (n + f)/2, kept where [`crate::projection::parallel`] accepts it
+    /// (at most f64::MAX, and not so small that 1/h or 1/(a·h) leave f64) when this perspective
+    /// is valid.
     #[must_use]
     pub fn as_parallel(self) -> Self {
         match self {
@@ -432,17 +447,29 @@ impl Projection {
                 aspect,
                 near,
                 far,
-            } => Self::Parallel {
+            } => {
                 // n/2 + f/2, not (n + f)/2, which overflows for both near f64::MAX.
-                half_height: (fov_y_deg.to_radians() / 2.0).tan() * (near / 2.0 + far / 2.0),
-                aspect,
-                near,
-                far,
-            },
+                let h = (fov_y_deg.to_radians() / 2.0).tan() * (near / 2.0 + far / 2.0);
+                let valid = fov_y_deg > 0.0 && fov_y_deg < 180.0 && aspect > 0.0;
+                Self::Parallel {
+                    half_height: if valid {
+                        h.clamp(crate::projection::min_half_height(aspect), f64::MAX)
+                    } else {
+                        h
+                    },
+                    aspect,
+                    near,
+                    far,
+                }
+            }
         }
     }
 
-    /// The perspective whose frustum has the same half height at the middle of the depth range.
+    /// The perspective whose frustum has the same half height at the middle of the depth range,
+    /// kept where [`crate::projection::perspective_deg`] accepts it (inside (0°, 180°) after the
+    /// conversion to radians, and wide enough that 1/tan(fov/2) stays within f64) when this
+    /// parallel projection is valid. (The depth row depends on near and far alone; it can
+    /// overflow for a perspective where it does not for a parallel box, near ≈ far ≈ 1e296.)
     #[must_use]
     pub fn as_perspective(self) -> Self {
         match self {
@@ -452,12 +479,23 @@ impl Projection {
                 aspect,
                 near,
                 far,
-            } => Self::Perspective {
-                fov_y_deg: (2.0 * (half_height / (near / 2.0 + far / 2.0)).atan()).to_degrees(),
-                aspect,
-                near,
-                far,
-            },
+            } => {
+                let fov = (2.0 * (half_height / (near / 2.0 + far / 2.0)).atan()).to_degrees();
+                let valid = half_height > 0.0 && aspect > 0.0 && near > 0.0;
+                let fov_y_deg = if valid {
+                    let t = crate::projection::min_half_height(aspect);
+                    let min = (2.0 * t.atan()).to_degrees();
+                    fov.max(min).min(crate::projection::max_fov_deg())
+                } else {
+                    fov
+                };
+                Self::Perspective {
+                    fov_y_deg,
+                    aspect,
+                    near,
+                    far,
+                }
+            }
         }
     }
 

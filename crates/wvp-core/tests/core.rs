@@ -1,5 +1,6 @@
 //! wvp-core's integration tests, one module per file, in one binary.
 
+mod api_edges;
 mod concerns;
 mod errors;
 mod finiteness;

@@ -5,10 +5,10 @@
 //! medium, one column (inputs, views, tables) when narrow.
 
 use egui::{RichText, Ui};
+use wvp_core::Scene;
 use wvp_core::notes::Topic;
 use wvp_core::pipeline::{MatrixInfo, Trace};
 use wvp_core::seed::Comparison;
-use wvp_core::Scene;
 
 use super::UiState;
 use crate::layout::{self, Layout};
