@@ -53,6 +53,13 @@ fn fields_and_objects_are_named() {
     let e = parse_error(&starship().replace("\"near\"", "\"nearr\""));
     assert_eq!(parts(&e).0, "camera.projection.perspective.nearr");
     assert!(parts(&e).3.starts_with("unknown field `nearr`"), "{e}");
+    // The page's `setScene('{"ship": 1}')` gets the field.
+    let e = parse_error("{\"ship\": 1}");
+    assert_eq!(e.field().as_deref(), Some("ship"));
+    assert!(
+        e.to_string().starts_with("ship: invalid type: integer `1`"),
+        "{e}"
+    );
     let e = parse_error(&starship().replace(",\n        \"far\": 9.5", ""));
     assert_eq!(parts(&e).0, "camera.projection.perspective");
     assert_eq!(parts(&e).3, "missing field `far`");
