@@ -744,10 +744,10 @@ describe('window.wvp', () => {
     assert.equal(result.near.field, 'camera.projection.perspective.near');
     assert.match(result.near.error, /near must be greater than 0/);
     assert.equal(result.malformed.ok, false);
-    assert.match(result.malformed.error, /^ship: invalid type/);
+    assert.match(result.malformed.error, /^ship: expected an object, found the number 1 at line 1 column \d+$/);
     assert.equal(result.malformed.field, 'ship');
     assert.equal(result.position.field, 'ship.position[2]');
-    assert.match(result.position.error, /^ship\.position\[2\]: invalid type: string "abc", expected f64 at line \d+ column \d+$/);
+    assert.match(result.position.error, /^ship\.position\[2\]: expected a number, found the string "abc" at line \d+ column \d+$/);
     assert.equal(result.nothing.ok, false);
     assert.ok(result.same, 'a refused scene changed the scene');
   });
@@ -946,7 +946,7 @@ describe('files in and out', () => {
     await until(g.p, () => window.wvp.notice()?.text.startsWith('broken.json'));
     const notice = await g.p.evaluate(() => window.wvp.notice());
     assert.ok(notice.problem);
-    assert.match(notice.text, /broken\.json is not a scene file: .*missing field/);
+    assert.match(notice.text, /broken\.json is not a scene file: ship: the field "rotation" is missing at line 1 column \d+$/);
     assert.deepEqual(await g.p.evaluate(() => window.wvp.getScene()), before, 'a bad file changed the scene');
 
     const scene = structuredClone(before);

@@ -192,7 +192,7 @@ mod tests {
     fn unknown_field_names_its_path() {
         let m = message(&starship().replace("\"near\"", "\"nearr\""));
         assert!(
-            m.starts_with("camera.projection.perspective.nearr: unknown field `nearr`"),
+            m.starts_with("camera.projection.perspective.nearr: there is no field \"nearr\" here"),
             "{m}"
         );
     }
@@ -204,7 +204,7 @@ mod tests {
         let t = starship().replace(",\n        \"far\": 9.5", "");
         let m = message(&t);
         assert!(
-            m.starts_with("camera.projection.perspective: missing field `far`"),
+            m.starts_with("camera.projection.perspective: the field \"far\" is missing"),
             "{m}"
         );
     }
@@ -213,13 +213,15 @@ mod tests {
     fn type_errors_name_the_value() {
         let t = starship().replacen("\"width\": 960", "\"width\": -960", 1);
         assert!(
-            message(&t).starts_with("screen.width: invalid value"),
+            message(&t).starts_with("screen.width: expected a whole number"),
             "{}",
             message(&t)
         );
         let t = starship().replacen("\"near\": 0.5", "\"near\": \"NaN\"", 1);
         assert!(
-            message(&t).starts_with("camera.projection.perspective.near: invalid type: string"),
+            message(&t).starts_with(
+                "camera.projection.perspective.near: expected a number, found the string"
+            ),
             "{}",
             message(&t)
         );

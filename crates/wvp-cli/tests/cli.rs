@@ -243,7 +243,7 @@ fn a_string_for_a_number_is_named_with_its_path_line_and_column() {
     assert_names(
         &e,
         &[&format!(
-            ": ship.position[2]: invalid type: string \"abc\", expected f64 at line {line} column {column}\n"
+            ": ship.position[2]: expected a number, found the string \"abc\" at line {line} column {column}\n"
         )],
     );
 }
@@ -256,7 +256,7 @@ fn unknown_field_is_named_with_its_path() {
         &e,
         &[
             "camera.projection.perspective.nearr",
-            "unknown field `nearr`",
+            "there is no field \"nearr\" here",
         ],
     );
 }
@@ -266,7 +266,7 @@ fn missing_field_is_named_with_its_object() {
     let mut s = starship_json();
     s["screen"].as_object_mut().unwrap().remove("height");
     let e = rejected_json(&s);
-    assert_names(&e, &["screen: missing field `height`"]);
+    assert_names(&e, &["screen: the field \"height\" is missing"]);
 }
 
 #[test]
@@ -350,7 +350,7 @@ fn odd_values_are_rejected_without_panicking() {
         (
             "\"near\": 0.5",
             "\"near\": \"NaN\"",
-            "camera.projection.perspective.near: invalid type",
+            "camera.projection.perspective.near: expected a number, found the string \"NaN\"",
         ),
         (
             "\"far\": 9.5",
@@ -367,7 +367,7 @@ fn odd_values_are_rejected_without_panicking() {
         (
             "\"pixel_y\": \"down\"",
             "\"pixel_y\": \"sideways\"",
-            "screen.pixel_y: unknown variant",
+            "screen.pixel_y: \"sideways\" is not one of down or up",
         ),
         (
             "\"depth\": \"negative_one_to_one\"",
@@ -726,7 +726,7 @@ fn json_keys_with_control_characters_are_escaped() {
     let text = ok(&["scene"]).replacen("\"width\"", "\"wid\\nth\\u001b[2J\"", 1);
     let e = rejected(text.as_bytes());
     assert!(
-        e.contains("unknown field `wid\\nth\\u{1b}[2J`, expected one of `width`"),
+        e.contains("there is no field \"wid\\nth\\u{1b}[2J\" here; the fields are width"),
         "{e:?}"
     );
     assert_eq!(e.matches('\n').count(), 1, "one line: {e:?}");
@@ -760,7 +760,13 @@ fn a_byte_order_mark_is_accepted() {
     assert_eq!(piped.stdout, ok(&["trace"]));
     // Positions in messages still count from the text after the mark.
     let e = rejected("\u{feff}{\"model\": 1}".as_bytes());
-    assert_names(&e, &["model: invalid type", "line 1 column 11"]);
+    assert_names(
+        &e,
+        &[
+            "model: expected an object, found the number 1",
+            "line 1 column 11",
+        ],
+    );
     // A UTF-16 file (PowerShell's `>`) is named as such.
     assert_names(&rejected(b"\xff\xfe{\x00"), &["UTF-16", "save it as UTF-8"]);
 }

@@ -153,7 +153,7 @@ pub enum SceneError {
         error: MathError,
     },
     /// The scene text is not valid scene JSON, or a value in it has the wrong type or is
-    /// missing: `ship.position[2]: invalid type: string "abc", expected f64 at line 9 column 7`.
+    /// missing: `ship.position[2]: expected a number, found the string "abc" at line 9 column 7`.
     #[error(
         "{}: {message} at line {line} column {column}",
         if path.is_empty() { "the top level" } else { path }
@@ -167,7 +167,9 @@ pub enum SceneError {
         line: usize,
         /// The column of the error, from 1, in bytes (serde_json's count).
         column: usize,
-        /// What is wrong, with the input's keys and variant names escaped.
+        /// What is wrong, in plain words (serde's data errors reworded: `expected a number,
+        /// found the string "abc"`, `"bogus" is not one of perspective or parallel`), with
+        /// the input's keys and variant names escaped.
         message: String,
     },
     /// The model has no vertices.

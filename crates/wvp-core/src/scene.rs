@@ -9,6 +9,8 @@ use serde::{Deserialize, Serialize};
 use glam::DVec3;
 
 use crate::error::{MathError, SceneError};
+
+mod parse;
 use crate::projection::DepthRange;
 use crate::quaternion::Quaternion;
 
@@ -231,11 +233,12 @@ impl Scene {
     ///
     /// # Errors
     /// [`SceneError::Parse`] with the JSON path of the value at fault (`ship.position[2]`), its
-    /// line and column, and serde's message (which names the missing, unknown or mistyped field).
+    /// line and column, and serde's message in plain words (naming the missing, unknown or
+    /// mistyped field).
     pub fn from_json(text: &str) -> Result<Self, SceneError> {
         // The plain parse is the fast one (a million-vertex scene is the scale the core is built
         // for); only a failed one is parsed again, tracking the path, to say where it failed.
-        serde_json::from_str(text).map_err(|plain| parse_error(text, &plain))
+        serde_json::from_str(text).map_err(|plain| parse::error(text, &plain))
     }
 
     /// The scene as pretty-printed JSON.
@@ -244,79 +247,6 @@ impl Scene {
         // Serializing plain structs of numbers and strings cannot fail; fall back to "{}" anyway
         // rather than panic.
         serde_json::to_string_pretty(self).unwrap_or_else(|_| "{}".into())
-    }
-}
-
-/// The longest key shown in a path; a longer one is cut with "…" (the message quotes it whole).
-const MAX_KEY_CHARS: usize = 40;
-
-/// The [`SceneError::Parse`] for `text`, which serde_json rejected with `plain`: parsed again
-/// with the path tracked.
-fn parse_error(text: &str, plain: &serde_json::Error) -> SceneError {
-    let mut de = serde_json::Deserializer::from_str(text);
-    match serde_path_to_error::deserialize::<_, Scene>(&mut de) {
-        Err(e) => parse_error_at(&path_text(e.path()), e.inner()),
-        // Text after the scene (`{…} x`): the document itself is at fault. Both parses see the
-        // same text, so `end` fails where the plain parse did; `plain` is only a fallback.
-        Ok(_) => parse_error_at("", &de.end().err().unwrap_or_else(|| plain_copy(plain))),
-    }
-}
-
-/// A serde_json error with `e`'s message and position (serde_json's errors are not `Clone`).
-fn plain_copy(e: &serde_json::Error) -> serde_json::Error {
-    <serde_json::Error as serde::de::Error>::custom(e.to_string())
-}
-
-/// `path` as the scene's field paths are written: `camera.projection.perspective.near`,
-/// `model.vertices[2].position[0]`, keys escaped and cut at [`MAX_KEY_CHARS`].
-fn path_text(path: &serde_path_to_error::Path) -> String {
-    use serde_path_to_error::Segment;
-    let mut out = String::new();
-    for segment in path {
-        let key = match segment {
-            Segment::Seq { index } => {
-                out.push_str(&format!("[{index}]"));
-                continue;
-            }
-            Segment::Map { key } | Segment::Enum { variant: key } => {
-                crate::format::escape_within(key, MAX_KEY_CHARS)
-            }
-            // A key that was never read (the text ends inside an object): nothing to name.
-            Segment::Unknown => continue,
-        };
-        if !out.is_empty() {
-            out.push('.');
-        }
-        out.push_str(&key);
-    }
-    out
-}
-
-fn parse_error_at(path: &str, e: &serde_json::Error) -> SceneError {
-    let full = e.to_string();
-    // serde_json's text ends with its position, which the error carries as numbers instead.
-    let suffix = format!(" at line {} column {}", e.line(), e.column());
-    let bare = full.strip_suffix(&suffix).unwrap_or(&full);
-    let bare = crate::format::escape(bare);
-    let message = match e.classify() {
-        // serde_json words a fixed-size array with extra elements as a syntax error.
-        serde_json::error::Category::Syntax
-            if !path.is_empty() && bare.starts_with("trailing characters") =>
-        {
-            format!(
-                "{bare} (the list is longer than the field takes: 3 numbers for a position or a scale, 2 vertex names for an edge)"
-            )
-        }
-        serde_json::error::Category::Syntax | serde_json::error::Category::Eof => {
-            format!("invalid JSON: {bare}")
-        }
-        serde_json::error::Category::Data | serde_json::error::Category::Io => bare.into_owned(),
-    };
-    SceneError::Parse {
-        path: path.to_string(),
-        line: e.line(),
-        column: e.column(),
-        message,
     }
 }
 
