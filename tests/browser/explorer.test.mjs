@@ -734,15 +734,20 @@ describe('window.wvp', () => {
       scene.camera.projection.perspective.near = 0;
       const near = window.wvp.setScene(scene);
       const malformed = window.wvp.setScene('{"ship": 1}');
+      const stringy = window.wvp.getScene();
+      stringy.ship.position[2] = 'abc';
+      const position = window.wvp.setScene(JSON.stringify(stringy, null, 2));
       const nothing = window.wvp.setScene(undefined);
-      return { near, malformed, nothing, same: JSON.stringify(window.wvp.getScene()) === JSON.stringify(before) };
+      return { near, malformed, position, nothing, same: JSON.stringify(window.wvp.getScene()) === JSON.stringify(before) };
     });
     assert.equal(result.near.ok, false);
     assert.equal(result.near.field, 'camera.projection.perspective.near');
     assert.match(result.near.error, /near must be greater than 0/);
     assert.equal(result.malformed.ok, false);
-    assert.match(result.malformed.error, /malformed scene file: invalid type/);
-    assert.equal(result.malformed.field, null);
+    assert.match(result.malformed.error, /^ship: expected an object, found the number 1 at line 1 column \d+$/);
+    assert.equal(result.malformed.field, 'ship');
+    assert.equal(result.position.field, 'ship.position[2]');
+    assert.match(result.position.error, /^ship\.position\[2\]: expected a number, found the string "abc" at line \d+ column \d+$/);
     assert.equal(result.nothing.ok, false);
     assert.ok(result.same, 'a refused scene changed the scene');
   });
@@ -941,7 +946,7 @@ describe('files in and out', () => {
     await until(g.p, () => window.wvp.notice()?.text.startsWith('broken.json'));
     const notice = await g.p.evaluate(() => window.wvp.notice());
     assert.ok(notice.problem);
-    assert.match(notice.text, /broken\.json is not a scene file: .*missing field/);
+    assert.match(notice.text, /broken\.json is not a scene file: ship: the field "rotation" is missing at line 1 column \d+$/);
     assert.deepEqual(await g.p.evaluate(() => window.wvp.getScene()), before, 'a bad file changed the scene');
 
     const scene = structuredClone(before);

@@ -7,16 +7,14 @@ use std::fmt;
 
 use thiserror::Error;
 
-/// A number as a message shows it: Rust's shortest round-trip form, with an exponent outside
-/// 1e-5 ≤ |v| < 1e9 (`0.5`, `-1`, `1e10`, `1e308`, `1.0000000000000002e154`, `NaN`, `inf`).
+use crate::format;
+
+/// A number as a message shows it ([`format::MESSAGE`]): Rust's shortest round-trip form, with
+/// an exponent outside 1e-5 ≤ |v| < 1e9 (`0.5`, `-1`, `1e10`, `1e308`, `1.0000000000000002e154`,
+/// `NaN`, `inf`).
 #[must_use]
 pub fn short(v: f64) -> String {
-    let a = v.abs();
-    if v == 0.0 || !v.is_finite() || (1e-5..1e9).contains(&a) {
-        format!("{v}")
-    } else {
-        format!("{v:e}")
-    }
+    format::MESSAGE.format(v)
 }
 
 /// A mathematical operation that has no meaningful result for its input.
@@ -154,9 +152,26 @@ pub enum SceneError {
         /// Why the value is rejected.
         error: MathError,
     },
-    /// The scene text is not valid scene JSON.
-    #[error("malformed scene file: {0}")]
-    Parse(String),
+    /// The scene text is not valid scene JSON, or a value in it has the wrong type or is
+    /// missing: `ship.position[2]: expected a number, found the string "abc" at line 9 column 7`.
+    #[error(
+        "{}: {message} at line {line} column {column}",
+        if path.is_empty() { "the top level" } else { path }
+    )]
+    Parse {
+        /// The JSON path of the value at fault (`ship.position[2]`,
+        /// `camera.projection.perspective.near`), keys escaped with [`format::escape`]; empty
+        /// for the document itself.
+        path: String,
+        /// The line of the error, from 1.
+        line: usize,
+        /// The column of the error, from 1, in bytes (serde_json's count).
+        column: usize,
+        /// What is wrong, in plain words (serde's data errors reworded: `expected a number,
+        /// found the string "abc"`, `"bogus" is not one of perspective or parallel`), with
+        /// the input's keys and variant names escaped.
+        message: String,
+    },
     /// The model has no vertices.
     #[error("model.vertices: the model has no vertices")]
     NoVertices,
@@ -203,12 +218,13 @@ impl SceneError {
         }
     }
 
-    /// The dotted path of the field at fault, when one is known.
+    /// The dotted path of the field at fault, when one is known (for a parse error, the JSON
+    /// path of the value serde rejected).
     #[must_use]
     pub fn field(&self) -> Option<String> {
         match self {
             Self::Invalid { field, .. } => Some(field.clone()),
-            Self::Parse(_) => None,
+            Self::Parse { path, .. } => (!path.is_empty()).then(|| path.clone()),
             Self::NoVertices => Some("model.vertices".into()),
             Self::DuplicateVertexName { index, .. } | Self::EmptyVertexName { index } => {
                 Some(format!("model.vertices[{index}].name"))
@@ -216,6 +232,35 @@ impl SceneError {
             Self::UnknownEdgeVertex { edge, .. } => Some(format!("model.edges[{edge}]")),
             Self::Overflow { inputs, .. } => inputs.first().map(|i| i.field.clone()),
         }
+    }
+
+    /// Whether this error concerns the field at `path`: the field at fault is `path` or lies
+    /// under it (`ship.position` covers `ship.position[2]`), and a near ≥ far error concerns
+    /// the far field as well as the near one, so an editor can show it under both.
+    #[must_use]
+    pub fn concerns(&self, path: &str) -> bool {
+        let Some(field) = self.field() else {
+            return false;
+        };
+        let under = |f: &str, p: &str| {
+            f == p
+                || f.strip_prefix(p)
+                    .is_some_and(|rest| rest.starts_with(['[', '.']))
+        };
+        if under(&field, path) {
+            return true;
+        }
+        let near_far = matches!(
+            self,
+            Self::Invalid {
+                error: MathError::NearNotLessThanFar { .. },
+                ..
+            }
+        );
+        near_far
+            && field
+                .strip_suffix(".near")
+                .is_some_and(|parent| path.strip_suffix(".far") == Some(parent))
     }
 }
 

@@ -5,8 +5,9 @@ use glam::{DMat3, DVec3};
 use serde::Serialize;
 
 use crate::euler::{EulerAngles, extract_course_order, extract_slide_zyx};
+use crate::format::FORMULA;
 use crate::glm;
-use crate::pipeline::{self, fmt_num};
+use crate::pipeline;
 use crate::quaternion::Quaternion;
 use crate::scene::{PixelY, Scene};
 
@@ -93,7 +94,12 @@ pub struct SeedNote {
 }
 
 fn v3(v: DVec3) -> String {
-    format!("({}, {}, {})", fmt_num(v.x), fmt_num(v.y), fmt_num(v.z))
+    format!(
+        "({}, {}, {})",
+        FORMULA.format(v.x),
+        FORMULA.format(v.y),
+        FORMULA.format(v.z)
+    )
 }
 
 fn q4(q: Quaternion) -> String {
@@ -103,9 +109,9 @@ fn q4(q: Quaternion) -> String {
 fn deg3(a: [f64; 3]) -> String {
     format!(
         "({}°, {}°, {}°)",
-        fmt_num(a[0]),
-        fmt_num(a[1]),
-        fmt_num(a[2])
+        FORMULA.format(a[0]),
+        FORMULA.format(a[1]),
+        FORMULA.format(a[2])
     )
 }
 
@@ -167,8 +173,8 @@ fn euler_quat_note() -> SeedNote {
             },
             Evidence {
                 label: "its norm".into(),
-                slide: fmt_num(printed.norm()),
-                correct: fmt_num(correct.norm()),
+                slide: FORMULA.format(printed.norm()),
+                correct: FORMULA.format(correct.norm()),
             },
             Evidence {
                 label: "starship, yaw 120°, pitch 45°, roll 0° (no difference)".into(),
@@ -291,17 +297,17 @@ fn product_order_note() -> SeedNote {
             (
                 format!(
                     "({}, {}, {}, {})",
-                    fmt_num(l.x),
-                    fmt_num(l.y),
-                    fmt_num(l.z),
-                    fmt_num(l.w)
+                    FORMULA.format(l.x),
+                    FORMULA.format(l.y),
+                    FORMULA.format(l.z),
+                    FORMULA.format(l.w)
                 ),
                 format!(
                     "({}, {}, {}, {})",
-                    fmt_num(c.x),
-                    fmt_num(c.y),
-                    fmt_num(c.z),
-                    fmt_num(c.w)
+                    FORMULA.format(c.x),
+                    FORMULA.format(c.y),
+                    FORMULA.format(c.z),
+                    FORMULA.format(c.w)
                 ),
             )
         });
@@ -354,9 +360,9 @@ fn depth_note() -> SeedNote {
                 let a = t.vertex("A")?.ndc.clone().ok()?;
                 Some(format!(
                     "P row 3 = ({}, {}), z_n(A) = {}",
-                    fmt_num(p[2][2]),
-                    fmt_num(p[2][3]),
-                    fmt_num(a.z)
+                    FORMULA.format(p[2][2]),
+                    FORMULA.format(p[2][3]),
+                    FORMULA.format(a.z)
                 ))
             })
             .unwrap_or_default()
@@ -396,8 +402,8 @@ fn aspect_note() -> SeedNote {
         explanation: "Set the aspect to 960/540 = 1.78 for square pixels.".into(),
         evidence: vec![Evidence {
             label: "aspect used vs screen's pixel ratio".into(),
-            slide: fmt_num(aspect),
-            correct: fmt_num(screen),
+            slide: FORMULA.format(aspect),
+            correct: FORMULA.format(screen),
         }],
     }
 }
@@ -414,7 +420,7 @@ fn viewport_note() -> SeedNote {
         explanation: "Both are right for what they describe; the headless GPU test accepts 1 px for this reason.".into(),
         evidence: vec![Evidence {
             label: "x_n = 1 on a 960-pixel screen".into(),
-            slide: fmt_num(pipeline::pixel_from_ndc(DVec3::ONE, 960, 540, PixelY::Down).x),
+            slide: FORMULA.format(pipeline::pixel_from_ndc(DVec3::ONE, 960, 540, PixelY::Down).x),
             correct: "959.5 (centre of the last pixel, 960/2 · 2 − 0.5)".into(),
         }],
     }
@@ -454,7 +460,7 @@ fn notation_notes() -> Vec<SeedNote> {
                 slide: "—".into(),
                 correct: {
                     let q = Quaternion::new(std::f64::consts::FRAC_1_SQRT_2, std::f64::consts::FRAC_1_SQRT_2, 0.0, 0.0);
-                    let th = q.phase().map(|t| fmt_num(t.to_degrees())).unwrap_or_default();
+                    let th = q.phase().map(|t| FORMULA.format(t.to_degrees())).unwrap_or_default();
                     let half = q.powf(0.5).map(q4).unwrap_or_default();
                     format!("θ = {th}°, q^0.5 = {half}")
                 },

@@ -1,7 +1,6 @@
 //! The elementary matrices of Steps I, II and III, built from the scene's inputs and labelled.
 
 use super::build::Failure;
-use super::fmt_num;
 use super::keys::MatrixKey;
 use super::matrices::MatrixInfo;
 use super::overflow::Step;
@@ -9,13 +8,14 @@ use super::validate::{check_num, check_vec};
 use crate::camera::{look_at, look_in_direction};
 use crate::error::{MathError, SceneError};
 use crate::euler::EulerAngles;
-use crate::projection::{DepthRange, parallel, perspective};
+use crate::format::FORMULA;
+use crate::projection::{DepthRange, parallel, perspective_deg};
 use crate::quaternion::Quaternion;
 use crate::scene::{Projection, Rotation, Scene, View};
 use crate::transform::{rotation_x, rotation_y, rotation_z, scaling, translation};
 
 fn deg(v: f64) -> String {
-    format!("{}°", fmt_num(v))
+    format!("{}°", FORMULA.format(v))
 }
 
 /// The text `f` builds, or nothing when no labels are wanted (the overflow search rebuilds the
@@ -25,7 +25,12 @@ pub(super) fn text(labels: bool, f: impl FnOnce() -> String) -> String {
 }
 
 fn vec_text(v: [f64; 3]) -> String {
-    format!("{}, {}, {}", fmt_num(v[0]), fmt_num(v[1]), fmt_num(v[2]))
+    format!(
+        "{}, {}, {}",
+        FORMULA.format(v[0]),
+        FORMULA.format(v[1]),
+        FORMULA.format(v[2])
+    )
 }
 
 /// Step I's factors, T, R and S, and the ship's orientation.
@@ -186,7 +191,7 @@ pub(super) fn projection_matrix(
             "perspective",
             "M_P-Persp",
             "Perspective projection",
-            perspective(fov_y_deg.to_radians(), aspect, near, far, depth),
+            perspective_deg(fov_y_deg, aspect, near, far, depth),
             text(labels, || format!("fovy = {}", deg(fov_y_deg))),
             aspect,
             near,
@@ -202,7 +207,7 @@ pub(super) fn projection_matrix(
             "M_P-Ort",
             "Parallel projection",
             parallel(half_height, aspect, near, far, depth),
-            text(labels, || format!("h = {}", fmt_num(half_height))),
+            text(labels, || format!("h = {}", FORMULA.format(half_height))),
             aspect,
             near,
             far,
@@ -237,9 +242,9 @@ pub(super) fn projection_matrix(
     let formula = text(labels, || {
         format!(
             "{kind}({lead}, a = {}, n = {}, f = {}), {}",
-            fmt_num(aspect),
-            fmt_num(near),
-            fmt_num(far),
+            FORMULA.format(aspect),
+            FORMULA.format(near),
+            FORMULA.format(far),
             depth.label()
         )
     });

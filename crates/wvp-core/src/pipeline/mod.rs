@@ -35,28 +35,3 @@ pub use planes::{Plane, Planes, outside_planes};
 pub use screen::{perspective_divide, pixel_from_ndc};
 pub use stages::Stage;
 pub use trace::{ProjectedVertex, Trace, VertexTrace, trace, trace_owned};
-
-/// Formats a number for formulas: up to 4 decimals, trailing zeros dropped, − for minus; from
-/// 1e9 on, a mantissa with up to 4 decimals and an exponent (`1e308`, `1.2346e9`), where fixed
-/// notation would spell out every digit.
-#[must_use]
-pub fn fmt_num(v: f64) -> String {
-    fn trim(s: &str) -> &str {
-        if s.contains('.') {
-            s.trim_end_matches('0').trim_end_matches('.')
-        } else {
-            s
-        }
-    }
-    let s = if v.is_finite() && v.abs() >= 1e9 {
-        let e = format!("{v:.4e}");
-        match e.split_once('e') {
-            Some((mantissa, exponent)) => format!("{}e{exponent}", trim(mantissa)),
-            None => e,
-        }
-    } else {
-        trim(&format!("{v:.4}")).to_string()
-    };
-    let s = if s == "-0" { "0".to_string() } else { s };
-    s.replace('-', "−")
-}
