@@ -1,0 +1,138 @@
+//! The keyboard focus: a good guest in an iframe takes no focus on load, lets Tab and Esc leave,
+//! and is inert while the text view covers it.
+
+use std::cell::RefCell;
+
+use wasm_bindgen::prelude::JsCast as _;
+
+use super::Shared;
+
+/// Where the explorer sits and which of its elements can hold the focus.
+pub(super) struct Focus {
+    /// Inside an iframe (of any origin).
+    embedded: bool,
+    /// eframe's hidden text input, the canvas's sibling.
+    text_agent: RefCell<Option<web_sys::HtmlElement>>,
+}
+
+impl Focus {
+    pub(super) fn new(window: &web_sys::Window) -> Self {
+        // `window.top` is readable across origins; a top-level page is its own top.
+        let embedded = window
+            .top()
+            .ok()
+            .flatten()
+            .is_some_and(|top| !js_sys::Object::is(&top, window));
+        Self {
+            embedded,
+            text_agent: RefCell::new(None),
+        }
+    }
+}
+
+impl Shared {
+    /// The element to make inert while eframe starts: the canvas's container, unless that is
+    /// the whole body (a page without one keeps eframe's focus, and [`Self::settle_focus`] takes
+    /// it back).
+    pub(super) fn focus_guard(&self) -> Option<web_sys::HtmlElement> {
+        let parent = self.canvas.parent_element()?;
+        let tag = parent.tag_name();
+        if tag.eq_ignore_ascii_case("body") || tag.eq_ignore_ascii_case("html") {
+            return None;
+        }
+        parent.dyn_into().ok()
+    }
+
+    /// Once eframe runs: a guest gives the keyboard back to its host page, a page of its own
+    /// keeps it on the canvas.
+    pub(super) fn settle_focus(&self) {
+        let agent = self
+            .canvas
+            .next_element_sibling()
+            .filter(|e| e.tag_name().eq_ignore_ascii_case("input"))
+            .and_then(|e| e.dyn_into::<web_sys::HtmlElement>().ok());
+        if let Some(a) = &agent {
+            // Tab reaches the explorer through its canvas only, never a hidden input.
+            a.set_tab_index(-1);
+        }
+        self.focus.text_agent.replace(agent);
+
+        if self.focus.embedded {
+            // A guest takes the keyboard only when the user clicks or tabs into it.
+            if let Some(a) = self.focus.text_agent.borrow().as_ref() {
+                a.blur().ok();
+            }
+        } else {
+            // The page is the explorer: keys work at once, as eframe intends.
+            focus_without_scroll(&self.canvas);
+        }
+    }
+
+    /// Whether the keyboard focus is on the explorer (its canvas or eframe's text input).
+    fn has_focus(&self) -> bool {
+        let Some(active) = self.document.active_element() else {
+            return false;
+        };
+        let canvas: &web_sys::Element = self.canvas.as_ref();
+        &active == canvas
+            || self
+                .focus
+                .text_agent
+                .borrow()
+                .as_ref()
+                .is_some_and(|a| AsRef::<web_sys::Element>::as_ref(a) == &active)
+    }
+
+    /// Tab past the last control, or Shift+Tab past the first, leaves the explorer: the event
+    /// is kept from eframe, so the browser moves the focus to the page's next element.
+    pub(super) fn key_down(&self, e: &web_sys::KeyboardEvent) {
+        if e.key() != "Tab" || e.ctrl_key() || e.alt_key() || e.meta_key() || !self.has_focus() {
+            return;
+        }
+        let leaves = self
+            .page_input
+            .try_borrow()
+            .is_ok_and(|p| p.tab_leaves(e.shift_key()));
+        if leaves {
+            e.stop_propagation();
+        }
+    }
+
+    /// Esc with no control focused: the keyboard goes back to the page (or the host page).
+    pub(super) fn release_focus(&self) {
+        if self.has_focus() {
+            if let Some(a) = self.focus.text_agent.borrow().as_ref() {
+                a.blur().ok();
+            }
+            self.canvas.blur().ok();
+        }
+        if self.focus.embedded
+            && let Ok(Some(parent)) = self.window.parent()
+        {
+            // Without this the host page's focus stays on the iframe element, and its keys
+            // (PageDown, Space) still go to the explorer's now empty document.
+            parent.focus().ok();
+        }
+    }
+
+    /// While the text view is open the explorer stays visible behind it but out of reach of Tab
+    /// and the mouse, and a printout shows the tables instead of the canvas.
+    pub(super) fn set_app_inert(&self, inert: bool) {
+        match self.focus_guard() {
+            Some(g) => g.set_inert(inert),
+            None => self.canvas.set_inert(inert),
+        }
+        if let Some(root) = self.document.document_element() {
+            root.class_list()
+                .toggle_with_force("wvp-text-view-open", inert)
+                .ok();
+        }
+    }
+}
+
+/// Focuses `e` without scrolling the page to it (a guest must not move its host page).
+pub(super) fn focus_without_scroll(e: &web_sys::HtmlElement) {
+    let options = web_sys::FocusOptions::new();
+    options.set_prevent_scroll(true);
+    e.focus_with_options(&options).ok();
+}
