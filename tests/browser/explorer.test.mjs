@@ -742,8 +742,24 @@ describe('window.wvp', () => {
     assert.match(result.near.error, /near must be greater than 0/);
     assert.equal(result.malformed.ok, false);
     assert.match(result.malformed.error, /malformed scene file: invalid type/);
-    assert.equal(result.malformed.field, null);
+    assert.equal(result.malformed.field, 'ship');
     assert.equal(result.nothing.ok, false);
+    assert.ok(result.same, 'a refused scene changed the scene');
+  });
+
+  it('names the JSON path of a value that is not a number, with its line and column', async () => {
+    g.ready();
+    const result = await g.p.evaluate(() => {
+      const before = window.wvp.getScene();
+      const scene = window.wvp.getScene();
+      scene.ship.position[2] = 'far';
+      const answer = window.wvp.setScene(JSON.stringify(scene, null, 2));
+      return { answer, same: JSON.stringify(window.wvp.getScene()) === JSON.stringify(before) };
+    });
+    assert.equal(result.answer.ok, false);
+    assert.equal(result.answer.field, 'ship.position[2]');
+    assert.match(result.answer.error, /line \d+/);
+    assert.match(result.answer.error, /column \d+/);
     assert.ok(result.same, 'a refused scene changed the scene');
   });
 
@@ -943,6 +959,14 @@ describe('files in and out', () => {
     assert.ok(notice.problem);
     assert.match(notice.text, /broken\.json is not a scene file: .*missing field/);
     assert.deepEqual(await g.p.evaluate(() => window.wvp.getScene()), before, 'a bad file changed the scene');
+
+    const wrong = structuredClone(before);
+    wrong.ship.position[2] = 'far';
+    await drop('wrong.json', JSON.stringify(wrong, null, 2));
+    await until(g.p, () => window.wvp.notice()?.text.startsWith('wrong.json'));
+    const named = await g.p.evaluate(() => window.wvp.notice());
+    assert.ok(named.problem);
+    assert.match(named.text, /wrong\.json is not a scene file: .*ship\.position\[2\]/);
 
     const scene = structuredClone(before);
     scene.ship.position = [5, 5, -5];

@@ -1,6 +1,7 @@
-//! Files in and out of the page: a hidden file picker, downloads through a Blob and an
-//! `<a download>`, and the camera image encoded to PNG by the browser (a 2D canvas), so the wasm
-//! carries no PNG encoder.
+//! Files in and out of the page: a file picker, downloads, and PNGs encoded by the browser.
+//!
+//! The picker is a hidden file input; downloads go through a Blob and an `<a download>`; the
+//! camera image is encoded to PNG by a 2D canvas, so the wasm carries no PNG encoder.
 
 use wasm_bindgen::prelude::{Closure, JsCast as _, JsValue};
 use wasm_bindgen_futures::JsFuture;

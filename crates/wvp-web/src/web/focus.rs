@@ -1,5 +1,6 @@
-//! The keyboard focus: a good guest in an iframe takes no focus on load, lets Tab and Esc leave,
-//! and is inert while the text view covers it.
+//! The keyboard focus, as a good guest in an iframe keeps it.
+//!
+//! No focus taken on load, Tab and Esc leave, and the app is inert while the text view covers it.
 
 use std::cell::RefCell;
 

@@ -1,6 +1,9 @@
-//! The JavaScript-facing handle (after egui's `egui_demo_app/src/web.rs`) and the bridge between
-//! the app and its page: `window.wvp`, the URL fragment, files in and out, the text view, and the
-//! keyboard and wheel routing that make the explorer a good guest in a course page's iframe.
+//! The JavaScript-facing handle and the bridge between the app and its page.
+//!
+//! The handle follows egui's `egui_demo_app/src/web.rs`; the bridge carries `window.wvp`
+//! ([`global`]), the URL fragment ([`address`]), files in and out and the text view
+//! ([`requests`]), and the keyboard and wheel routing that make the explorer a good guest in a
+//! course page's iframe ([`focus`]).
 //!
 //! Nothing here computes: the app owns the state and its codec; this only moves text between the
 //! app ([`Hooks`], [`ExplorerApp`]'s methods) and the browser.

@@ -7,7 +7,8 @@ use wasm_bindgen::prelude::JsValue;
 use wvp_app::{PageRequest, ThemeChoice};
 
 use super::focus::focus_without_scroll;
-use super::{Shared, files, text_view};
+use super::text_view::{self, Shown};
+use super::{Shared, files};
 
 /// What the requests opened on the page: kept to be reused, and closed with the bridge.
 #[derive(Default)]
@@ -92,17 +93,33 @@ impl Shared {
             .is_ok_and(|t| t.as_ref().is_some_and(text_view::TextView::is_open))
     }
 
-    /// The trace, and the decimals and the theme the app shows it in.
-    fn text_view_input(&self) -> (String, usize, &'static str) {
-        self.read_app(|a| {
+    /// Fills the text view with the app's trace, in the decimals and the theme the app shows it
+    /// in, and opens it when `open`.
+    fn fill_text_view(&self, open: bool) -> Result<(), JsValue> {
+        let views = self.requests.text_view.borrow();
+        let Some(view) = views.as_ref() else {
+            return Ok(());
+        };
+        let fill = |shown: Shown<'_>, decimals: usize, theme: &str| {
+            if open {
+                view.show(shown, decimals, theme)
+            } else {
+                view.render(shown, decimals, theme)
+            }
+        };
+        let filled = self.read_app(|a| {
             let theme = match a.state.display.theme {
                 ThemeChoice::System => "system",
                 ThemeChoice::Light => "light",
                 ThemeChoice::Dark => "dark",
             };
-            (a.trace_json().to_owned(), a.state.display.decimals, theme)
-        })
-        .unwrap_or_else(|| (self.reported.borrow().trace.clone(), 2, "system"))
+            let shown = match a.trace() {
+                Ok(t) => Shown::Trace(t),
+                Err(e) => Shown::Error(e),
+            };
+            fill(shown, a.state.display.decimals, theme)
+        });
+        filled.unwrap_or_else(|| fill(Shown::NotYet, 2, "system"))
     }
 
     fn show_text_view(self: &Rc<Self>) -> Result<(), JsValue> {
@@ -115,19 +132,13 @@ impl Shared {
             })?;
             self.requests.text_view.replace(Some(view));
         }
-        let (json, decimals, theme) = self.text_view_input();
-        if let Some(view) = self.requests.text_view.borrow().as_ref() {
-            view.show(&json, decimals, theme)?;
-        }
+        self.fill_text_view(true)?;
         self.set_app_inert(true);
         Ok(())
     }
 
     pub(super) fn render_text_view(&self) {
-        let (json, decimals, theme) = self.text_view_input();
-        if let Some(view) = self.requests.text_view.borrow().as_ref()
-            && let Err(e) = view.render(&json, decimals, theme)
-        {
+        if let Err(e) = self.fill_text_view(false) {
             log::warn!("could not update the text view: {}", files::describe(&e));
         }
     }

@@ -1,41 +1,21 @@
-//! The text view: the current trace — the stage table and every matrix — as HTML tables outside
-//! the canvas, which screen readers read, Ctrl+F finds, the mouse selects and a printer prints.
+//! The text view: the trace as HTML tables outside the canvas, for screen readers, search and print.
 //!
-//! It is built from the trace JSON the app exports (the same text as `window.wvp.trace()`), and
-//! only formats: every number goes through the app's own rounding ([`wvp_app::format::num`]) with
-//! the app's decimals, so the two show the same digits. Text is always set as text, never parsed
-//! as HTML.
+//! The stage table and every matrix, which screen readers read, Ctrl+F finds, the mouse selects
+//! and a printer prints. It reads the app's typed [`Trace`] (the one `window.wvp.trace()`
+//! exports as JSON) and only formats: every number goes through the app's own rounding
+//! ([`wvp_app::format::num`]) with the app's decimals, so the two show the same digits. Text is
+//! always set as text, never parsed as HTML.
 
 use std::rc::Rc;
 
-use serde_json::Value;
 use wasm_bindgen::prelude::{JsCast as _, JsValue};
 use wvp_app::format::num;
+use wvp_core::SceneError;
+use wvp_core::export::stage_values;
+use wvp_core::pipeline::{MatrixInfo, Trace, VertexTrace};
+use wvp_core::scene::PixelY;
 
 use super::dom::{self, Listener, add};
-
-/// The matrices in the order of the pipeline (factors before their product); keys the trace has
-/// beyond these follow in the trace's order.
-const MATRIX_ORDER: [&str; 18] = [
-    "world_translation",
-    "world_yaw",
-    "world_pitch",
-    "world_roll",
-    "world_rotation",
-    "world_scale",
-    "world_from_object",
-    "view_translation",
-    "view_yaw",
-    "view_pitch",
-    "view_roll",
-    "view_rotation",
-    "view_from_world",
-    "clip_from_view",
-    "clip_from_world",
-    "clip_from_object",
-    "gpu_clip_from_clip",
-    "gpu_clip_from_object",
-];
 
 const COMPONENTS: [&str; 4] = ["x", "y", "z", "w"];
 
@@ -109,13 +89,13 @@ impl TextView {
         !self.section.hidden()
     }
 
-    /// Fills the overlay with the tables of `trace_json`, numbers with `decimals` decimals, and
+    /// Fills the overlay with the tables of `trace`, numbers with `decimals` decimals, and
     /// shows it with the focus on its title (see [`Self::render`]).
     ///
     /// # Errors
     /// When the document refuses an element.
-    pub fn show(&self, trace_json: &str, decimals: usize, theme: &str) -> Result<(), JsValue> {
-        self.render(trace_json, decimals, theme)?;
+    pub fn show(&self, trace: Shown<'_>, decimals: usize, theme: &str) -> Result<(), JsValue> {
+        self.render(trace, decimals, theme)?;
         let was_open = self.is_open();
         self.section.set_hidden(false);
         if !was_open {
@@ -131,34 +111,35 @@ impl TextView {
         self.section.set_hidden(true);
     }
 
-    /// Replaces the tables with those of `trace_json`, in the app's theme (`light`, `dark` or
+    /// Replaces the tables with those of `trace`, in the app's theme (`light`, `dark` or
     /// `system`).
     ///
     /// # Errors
     /// When the document refuses an element.
-    pub fn render(&self, trace_json: &str, decimals: usize, theme: &str) -> Result<(), JsValue> {
+    pub fn render(&self, trace: Shown<'_>, decimals: usize, theme: &str) -> Result<(), JsValue> {
         self.section.set_attribute("data-theme", theme)?;
         self.content.set_text_content(None);
-        let trace: Value = serde_json::from_str(trace_json).unwrap_or(Value::Null);
         let c = &self.content;
-        if let Some(error) = trace.get("error").and_then(Value::as_str) {
-            let field = trace.get("field").and_then(Value::as_str);
-            let text = match field {
-                Some(f) => format!("This scene has no trace: {error} (field {f})"),
-                None => format!("This scene has no trace: {error}"),
-            };
-            add(c, "p", Some("text-view-error"), Some(&text))?;
-            return Ok(());
-        }
-        if trace.get("vertices").is_none() {
-            add(
-                c,
-                "p",
-                Some("text-view-error"),
-                Some("There is no trace yet"),
-            )?;
-            return Ok(());
-        }
+        let trace = match trace {
+            Shown::Trace(t) => t,
+            Shown::Error(e) => {
+                let text = match e.field() {
+                    Some(f) => format!("This scene has no trace: {e} (field {f})"),
+                    None => format!("This scene has no trace: {e}"),
+                };
+                add(c, "p", Some("text-view-error"), Some(&text))?;
+                return Ok(());
+            }
+            Shown::NotYet => {
+                add(
+                    c,
+                    "p",
+                    Some("text-view-error"),
+                    Some("There is no trace yet"),
+                )?;
+                return Ok(());
+            }
+        };
         let plural = if decimals == 1 { "" } else { "s" };
         add(
             c,
@@ -170,8 +151,8 @@ impl TextView {
                  last column"
             )),
         )?;
-        stage_table(c, &trace, decimals)?;
-        matrices(c, &trace, decimals)?;
+        stage_table(c, trace, decimals)?;
+        matrices(c, trace, decimals)?;
         Ok(())
     }
 }
@@ -182,33 +163,37 @@ impl Drop for TextView {
     }
 }
 
-fn str_of<'a>(v: &'a Value, key: &str) -> &'a str {
-    v.get(key).and_then(Value::as_str).unwrap_or("")
+/// What the text view is asked to show.
+#[derive(Clone, Copy)]
+pub enum Shown<'a> {
+    /// The current scene's trace.
+    Trace(&'a Trace),
+    /// Why the current scene has none.
+    Error(&'a SceneError),
+    /// Nothing to show yet: the app is not running, or busy in a frame.
+    NotYet,
 }
 
-/// A number as the app shows it: floats rounded, integers (closest pixels) as they are.
-fn cell_text(v: Option<&Value>, decimals: usize) -> String {
+/// A number as the app shows it, rounded; a dash where there is none (NaN or beyond f64).
+fn cell_text(v: Option<f64>, decimals: usize) -> String {
     match v {
-        Some(Value::Number(n)) if n.is_f64() => {
-            n.as_f64().map_or("—".into(), |x| num(x, decimals))
-        }
-        Some(Value::Number(n)) => n.to_string(),
+        Some(x) if x.is_finite() => num(x, decimals),
         _ => "—".into(),
     }
 }
 
-fn stage_table(c: &web_sys::Element, trace: &Value, decimals: usize) -> Result<(), JsValue> {
+/// The key of the stage the scene's pixel convention selects.
+fn selected_pixels(pixel_y: PixelY) -> &'static str {
+    match pixel_y {
+        PixelY::Down => "pixel",
+        PixelY::Up => "pixel_y_up",
+    }
+}
+
+fn stage_table(c: &web_sys::Element, trace: &Trace, decimals: usize) -> Result<(), JsValue> {
     add(c, "h2", None, Some("Stage table"))?;
-    let vertices: &[Value] = trace
-        .get("vertices")
-        .and_then(Value::as_array)
-        .map_or(&[], Vec::as_slice);
-    let stages: &[Value] = trace
-        .get("stages")
-        .and_then(Value::as_array)
-        .map_or(&[], Vec::as_slice);
-    let pixel_y_up = trace.pointer("/screen/pixel_y").and_then(Value::as_str) == Some("up");
-    let selected = if pixel_y_up { "pixel_y_up" } else { "pixel" };
+    let vertices = trace.vertices();
+    let pixel_y = trace.screen.pixel_y;
 
     let scroll = add(c, "div", Some("table-scroll"), None)?;
     let table = add(&scroll, "table", Some("stages"), None)?;
@@ -221,8 +206,8 @@ fn stage_table(c: &web_sys::Element, trace: &Value, decimals: usize) -> Result<(
     let head = add(&table, "thead", None, None)?;
     let row = add(&head, "tr", None, None)?;
     add(&row, "th", None, Some("Coordinate"))?.set_attribute("scope", "col")?;
-    for v in vertices {
-        add(&row, "th", None, Some(str_of(v, "name")))?.set_attribute("scope", "col")?;
+    for v in &vertices {
+        add(&row, "th", None, Some(&v.name))?.set_attribute("scope", "col")?;
     }
     // Each stage is a group of rows under a heading row of its own (the table pattern for row
     // groups): the numbers keep the whole width, down to a phone's.
@@ -248,44 +233,44 @@ fn stage_table(c: &web_sys::Element, trace: &Value, decimals: usize) -> Result<(
         Ok::<_, JsValue>(())
     };
 
-    for st in stages {
-        let key = str_of(st, "key");
+    for st in &trace.stages {
+        let key = st.key;
+        // A stage's values where a vertex has them (NDC and pixels need w > 0).
+        let at = |v: &VertexTrace| stage_values(v, key).and_then(Result::ok);
         let n = vertices
             .iter()
-            .find_map(|v| v.get(key).and_then(Value::as_array).map(Vec::len))
+            .find_map(|v| at(v).map(|c| c.len()))
             .unwrap_or(0)
             .min(COMPONENTS.len());
         if n == 0 {
             continue;
         }
-        let class = (key == selected).then_some("selected");
-        let name = format!("{} · {}", str_of(st, "step"), str_of(st, "name"));
-        let body = group(
-            class,
-            &name,
-            &[str_of(st, "formula"), str_of(st, "convention")],
-        )?;
+        let class = (key == selected_pixels(pixel_y)).then_some("selected");
+        let name = format!("{} · {}", st.step, st.name);
+        let body = group(class, &name, &[st.formula, &st.convention])?;
         for (i, comp) in COMPONENTS.iter().take(n).enumerate() {
             let cells = vertices
                 .iter()
-                .map(|v| cell_text(v.get(key).and_then(|s| s.get(i)), decimals))
+                .map(|v| cell_text(at(v).and_then(|c| c.get(i).copied()), decimals))
                 .collect();
             values(&body, comp, cells)?;
         }
     }
 
     // The slide's last table: the closest integer pixel, in the scene's convention.
-    let (rounded, convention) = if pixel_y_up {
-        ("pixel_y_up_rounded", "y up")
-    } else {
-        ("pixel_rounded", "y down")
+    let convention = match pixel_y {
+        PixelY::Down => "y down",
+        PixelY::Up => "y up",
     };
     let name = format!("Step V · Closest pixel ({convention})");
     let body = group(Some("selected"), &name, &[])?;
     for (i, comp) in ["x", "y"].iter().enumerate() {
         let cells = vertices
             .iter()
-            .map(|v| cell_text(v.get(rounded).and_then(|s| s.get(i)), decimals))
+            .map(|v| {
+                v.pixel_rounded(pixel_y)
+                    .map_or_else(|| "—".into(), |p| p[i].to_string())
+            })
             .collect();
         values(&body, comp, cells)?;
     }
@@ -293,60 +278,91 @@ fn stage_table(c: &web_sys::Element, trace: &Value, decimals: usize) -> Result<(
     let body = add(&table, "tbody", None, None)?;
     let row = add(&body, "tr", None, None)?;
     add(&row, "th", Some("component"), Some("Flags"))?.set_attribute("scope", "row")?;
-    for v in vertices {
+    for v in &vertices {
         add(&row, "td", Some("flags"), Some(&flags(v)))?;
     }
     Ok(())
 }
 
 /// A vertex's flags in the app's words.
-fn flags(v: &Value) -> String {
+fn flags(v: &VertexTrace) -> String {
     let mut out = Vec::new();
-    if v.get("inside").and_then(Value::as_bool) == Some(true) {
+    if v.inside {
         out.push("inside".to_owned());
     }
-    let outside: Vec<&str> = v
-        .get("outside")
-        .and_then(Value::as_array)
-        .map(|a| a.iter().filter_map(Value::as_str).collect())
-        .unwrap_or_default();
-    if !outside.is_empty() {
-        out.push(format!("outside: {}", outside.join(", ")));
+    if !v.outside.is_empty() {
+        let planes: Vec<&str> = v.outside.iter().map(|p| p.name()).collect();
+        out.push(format!("outside: {}", planes.join(", ")));
     }
-    if v.get("behind_camera").and_then(Value::as_bool) == Some(true) {
+    if v.behind_camera {
         out.push("behind the camera".to_owned());
     }
-    if let Some(e) = v.get("error").and_then(Value::as_str) {
-        out.push(e.to_owned());
+    if let Some(e) = v.error() {
+        out.push(e.to_string());
     }
     out.join("; ")
 }
 
-fn matrices(c: &web_sys::Element, trace: &Value, decimals: usize) -> Result<(), JsValue> {
+/// One matrix as the text view lists it.
+struct Listed<'a> {
+    symbol: &'a str,
+    name: &'a str,
+    formula: &'a str,
+    rows: [[f64; 4]; 4],
+    /// Whether it is a product, so that its formula reads `symbol = factors`.
+    product: bool,
+}
+
+impl<'a> From<&'a MatrixInfo> for Listed<'a> {
+    fn from(m: &'a MatrixInfo) -> Self {
+        Self {
+            symbol: m.symbol,
+            name: m.name,
+            formula: &m.formula,
+            rows: m.rows(),
+            product: !m.factors.is_empty(),
+        }
+    }
+}
+
+/// Every matrix, factors before their product: the world's as M_W multiplies them, the view's in
+/// the order they act on a point (T first), then the projection, the products and the GPU's.
+fn listed(trace: &Trace) -> Vec<Listed<'_>> {
+    let m = &trace.matrices;
+    let mut list: Vec<Listed<'_>> = m.world_factors.iter().map(Listed::from).collect();
+    list.push((&m.world_from_object).into());
+    list.extend(m.view_factors.iter().rev().map(Listed::from));
+    for product in [
+        &m.view_from_world,
+        &m.clip_from_view,
+        &m.clip_from_world,
+        &m.clip_from_object,
+        &trace.gpu.conversion,
+    ] {
+        list.push(product.into());
+    }
+    // The export's `gpu_clip_from_object`, which has no `MatrixInfo` of its own.
+    list.push(Listed {
+        symbol: "C_wgpu · M_WVP",
+        name: "Matrix fed to wgpu",
+        formula: "C_wgpu · M_WVP",
+        rows: wvp_core::pipeline::rows(trace.gpu.clip_from_object),
+        product: true,
+    });
+    list
+}
+
+fn matrices(c: &web_sys::Element, trace: &Trace, decimals: usize) -> Result<(), JsValue> {
     add(c, "h2", None, Some("Matrices"))?;
-    let Some(all) = trace.get("matrices").and_then(Value::as_object) else {
-        return Ok(());
-    };
-    let known = MATRIX_ORDER.iter().filter_map(|k| all.get(*k));
-    let others = all
-        .iter()
-        .filter(|(k, _)| !MATRIX_ORDER.contains(&k.as_str()))
-        .map(|(_, m)| m);
     let list = add(c, "div", Some("matrices"), None)?;
-    for m in known.chain(others) {
+    for m in listed(trace) {
         let figure = add(&list, "section", Some("matrix"), None)?;
-        let symbol = str_of(m, "symbol");
-        let name = str_of(m, "name");
+        let (symbol, name) = (m.symbol, m.name);
         add(&figure, "h3", None, Some(&format!("{symbol} · {name}")))?;
-        let has_factors = m
-            .get("factors")
-            .and_then(Value::as_array)
-            .is_some_and(|f| !f.is_empty());
-        let formula = str_of(m, "formula");
-        let formula = if has_factors {
-            format!("{symbol} = {formula}")
+        let formula = if m.product {
+            format!("{symbol} = {}", m.formula)
         } else {
-            formula.to_owned()
+            m.formula.to_owned()
         };
         add(&figure, "p", Some("formula"), Some(&formula))?;
         let table = add(&figure, "table", Some("matrix"), None)?;
@@ -357,14 +373,9 @@ fn matrices(c: &web_sys::Element, trace: &Value, decimals: usize) -> Result<(), 
             Some(&format!("{symbol}, 4 rows of 4")),
         )?;
         let body = add(&table, "tbody", None, None)?;
-        let rows: &[Value] = m
-            .get("rows")
-            .and_then(Value::as_array)
-            .map_or(&[], Vec::as_slice);
-        for r in rows {
+        for r in m.rows {
             let tr = add(&body, "tr", None, None)?;
-            let cells: &[Value] = r.as_array().map_or(&[], Vec::as_slice);
-            for x in cells {
+            for x in r {
                 add(&tr, "td", None, Some(&cell_text(Some(x), decimals)))?;
             }
         }
