@@ -6,5 +6,6 @@ mod glm_reference;
 mod identities;
 mod near_lock;
 mod overflow;
+mod rng;
 mod seed_example;
 mod views;

@@ -10,36 +10,25 @@ use serde_json::Value;
 use wvp_core::scene::{Camera, Model, NamedVertex, Pose, Projection, Rotation, Screen, View};
 use wvp_core::{DepthRange, PixelY, Quaternion, Scene, SceneError, Trace, trace};
 
+use crate::rng::Rng;
+
 /// Scenes per seed; four seeds.
 const SCENES: usize = 26_000;
 
-/// SplitMix64: small, deterministic, good enough to pick from lists.
-struct Rng(u64);
+/// Numbers built from the extremes, for the scenes below.
+trait Extremes {
+    fn number(&mut self, extremes: &[f64], lo: f64, hi: f64) -> f64;
+    fn vec3(&mut self, extremes: &[f64], lo: f64, hi: f64) -> [f64; 3];
+}
 
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn pick<T: Copy>(&mut self, items: &[T]) -> T {
-        items[self.below(items.len())]
-    }
+impl Extremes for Rng {
     /// One time in six an extreme, otherwise an ordinary number: a scene has about twenty
     /// numbers, so most scenes hold a few extremes and some trace.
     fn number(&mut self, extremes: &[f64], lo: f64, hi: f64) -> f64 {
         if self.below(6) == 0 {
             self.pick(extremes)
         } else {
-            lo + (hi - lo) * self.unit()
+            self.range(lo, hi)
         }
     }
     fn vec3(&mut self, extremes: &[f64], lo: f64, hi: f64) -> [f64; 3] {
@@ -273,7 +262,7 @@ fn check(t: &Trace, json: bool) -> (usize, usize) {
 }
 
 fn run(seed: u64) {
-    let mut r = Rng(seed);
+    let mut r = Rng::new(seed);
     let (mut ok, mut overflow, mut invalid) = (0, 0, 0);
     let (mut no_ndc, mut no_pixel) = (0, 0);
     for i in 0..SCENES {

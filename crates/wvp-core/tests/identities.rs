@@ -12,29 +12,18 @@ use wvp_core::projection::{DepthRange, parallel, perspective, zero_to_one_from};
 use wvp_core::quaternion::Basis;
 use wvp_core::{EulerAngles, Quaternion, glm};
 
-/// A small deterministic generator, so failures reproduce.
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        ((self.0 >> 11) as f64) / ((1u64 << 53) as f64)
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-    fn unit_quat(&mut self) -> Quaternion {
-        Quaternion::new(
-            self.range(-1.0, 1.0),
-            self.range(-1.0, 1.0),
-            self.range(-1.0, 1.0),
-            self.range(-1.0, 1.0),
-        )
-        .try_normalize()
-        .unwrap()
-    }
+use crate::rng::Rng;
+
+/// A unit quaternion from four components spread over [−1, 1).
+fn unit_quat(r: &mut Rng) -> Quaternion {
+    Quaternion::new(
+        r.range(-1.0, 1.0),
+        r.range(-1.0, 1.0),
+        r.range(-1.0, 1.0),
+        r.range(-1.0, 1.0),
+    )
+    .try_normalize()
+    .unwrap()
 }
 
 fn mat3_close(a: DMat3, b: DMat3, tol: f64) -> bool {
@@ -74,9 +63,9 @@ fn basis_products_follow_from_ijk_minus_one() {
 
 #[test]
 fn hamilton_product_matches_glam_and_is_not_commutative() {
-    let mut r = Lcg(1);
+    let mut r = Rng::new(1);
     for _ in 0..200 {
-        let (p, q) = (r.unit_quat(), r.unit_quat());
+        let (p, q) = (unit_quat(&mut r), unit_quat(&mut r));
         let ours = p * q;
         let glam = Quaternion::from_dquat(p.to_dquat() * q.to_dquat());
         assert!(ours.sum(-glam).norm() < 1e-12);
@@ -87,9 +76,9 @@ fn hamilton_product_matches_glam_and_is_not_commutative() {
 
 #[test]
 fn q_and_minus_q_give_one_matrix_and_the_matrix_matches_glam() {
-    let mut r = Lcg(2);
+    let mut r = Rng::new(2);
     for _ in 0..200 {
-        let q = r.unit_quat();
+        let q = unit_quat(&mut r);
         assert!(mat3_close(q.to_mat3(), (-q).to_mat3(), 1e-12));
         assert!(mat3_close(
             q.to_mat3(),
@@ -109,9 +98,9 @@ fn q_and_minus_q_give_one_matrix_and_the_matrix_matches_glam() {
 
 #[test]
 fn matrix_of_a_product_is_the_product_of_matrices() {
-    let mut r = Lcg(3);
+    let mut r = Rng::new(3);
     for _ in 0..200 {
-        let (q1, q2) = (r.unit_quat(), r.unit_quat());
+        let (q1, q2) = (unit_quat(&mut r), unit_quat(&mut r));
         assert!(mat3_close(
             (q1 * q2).to_mat3(),
             q1.to_mat3() * q2.to_mat3(),
@@ -122,9 +111,9 @@ fn matrix_of_a_product_is_the_product_of_matrices() {
 
 #[test]
 fn norm_inverse_conjugate_normalize_dot_power() {
-    let mut r = Lcg(4);
+    let mut r = Rng::new(4);
     for _ in 0..100 {
-        let q = r.unit_quat().scale(r.range(0.1, 3.0));
+        let q = unit_quat(&mut r).scale(r.range(0.1, 3.0));
         let inv = q.try_inverse().unwrap();
         let one = q * inv;
         assert!(one.sum(-Quaternion::IDENTITY).norm() < 1e-12);
@@ -152,7 +141,7 @@ fn norm_inverse_conjugate_normalize_dot_power() {
 
 #[test]
 fn euler_to_quaternion_equals_the_product_of_base_quaternions_and_the_matrix() {
-    let mut r = Lcg(5);
+    let mut r = Rng::new(5);
     for _ in 0..200 {
         let e = EulerAngles::new(r.range(-3.1, 3.1), r.range(-1.5, 1.5), r.range(-3.1, 3.1));
         let q = e.to_quaternion();
@@ -187,7 +176,7 @@ fn the_printed_expansion_is_wrong_unless_roll_is_zero() {
 
 #[test]
 fn euler_round_trips_away_from_the_lock_both_solutions() {
-    let mut r = Lcg(6);
+    let mut r = Rng::new(6);
     for _ in 0..300 {
         let e = EulerAngles::new(r.range(-3.1, 3.1), r.range(-1.55, 1.55), r.range(-3.1, 3.1));
         let m = e.to_mat3();
@@ -224,7 +213,7 @@ fn gimbal_lock_keeps_only_the_combined_angle() {
 
 #[test]
 fn the_slides_extraction_is_right_for_zyx_and_wrong_for_the_course_order() {
-    let mut r = Lcg(7);
+    let mut r = Rng::new(7);
     for _ in 0..200 {
         let z = ZyxAngles {
             psi: r.range(-3.1, 3.1),
@@ -281,7 +270,7 @@ fn world_and_local_increments() {
 #[test]
 fn projections_match_glam_in_both_depth_conventions() {
     use glam::dcamera::rh::proj::{directx, opengl};
-    let mut r = Lcg(8);
+    let mut r = Rng::new(8);
     for _ in 0..100 {
         let (fov, a, n) = (r.range(0.1, 3.0), r.range(0.3, 3.0), r.range(0.01, 5.0));
         let f = n + r.range(0.01, 100.0);
@@ -327,7 +316,7 @@ fn near_and_far_planes_land_on_the_ndc_bounds() {
 
 #[test]
 fn look_at_matches_glam_and_look_in_direction_inverts_the_camera_pose() {
-    let mut r = Lcg(9);
+    let mut r = Rng::new(9);
     for _ in 0..100 {
         let eye = DVec3::new(r.range(-5.0, 5.0), r.range(-5.0, 5.0), r.range(-5.0, 5.0));
         let target = DVec3::new(r.range(-5.0, 5.0), r.range(-5.0, 5.0), r.range(-5.0, 5.0));
