@@ -8,9 +8,6 @@
 #[path = "render/clipping.rs"]
 mod clipping;
 #[cfg(not(target_arch = "wasm32"))]
-#[path = "render/common.rs"]
-mod common;
-#[cfg(not(target_arch = "wasm32"))]
 #[path = "render/scene.rs"]
 mod scene;
 #[path = "render/shader.rs"]

@@ -5,11 +5,12 @@
 //! −z, 90° field of view, square, n = 0.1, f = 100, wgpu depth: x_c = x, y_c = y,
 //! z_c = f/(n − f) · z + n·f/(n − f), w_c = −z.
 
+use wvp_core::glam::DVec2;
 use wvp_render::WireframeFrame;
 
-use crate::common::{
-    CLEAR, LINE, Px, VERTEX, color_within_1px, count_color, distance_to_segment, lerp,
-    pixels_not_clear_where, render, rgba8, save_png,
+use crate::support::{
+    CLEAR, LINE, VERTEX, color_within_1px, continuous, count_color, distance_to_segment,
+    pixels_not_clear_where, render_wireframe, rgba8, save_png,
 };
 
 const SIZE: u32 = 200;
@@ -41,14 +42,14 @@ fn frame(vertices: Vec<[f32; 3]>, edges: Vec<[u32; 2]>, marker_px: f32) -> Wiref
 
 /// Where a view-space point in front of the camera lands, in pixels with centres at integers
 /// (the GPU's viewport transform, minus its half-pixel offset).
-fn project(p: [f64; 3]) -> Px {
+fn project(p: [f64; 3]) -> DVec2 {
     let w = -p[2];
     let (x_n, y_n) = (p[0] / w, p[1] / w);
     let size = f64::from(SIZE);
-    [
+    DVec2::new(
         (x_n + 1.0) / 2.0 * size - 0.5,
         (1.0 - y_n) / 2.0 * size - 0.5,
-    ]
+    )
 }
 
 fn assert_all_clear(image: &wvp_render::RgbaImage, what: &str) {
@@ -65,7 +66,7 @@ fn assert_all_clear(image: &wvp_render::RgbaImage, what: &str) {
 fn a_frame_entirely_behind_the_camera_draws_nothing() {
     let vertices = vec![[-1.0, -1.0, 2.0], [1.0, -1.0, 2.0], [0.0, 1.0, 5.0]];
     let edges = vec![[0, 1], [1, 2], [2, 0]];
-    let image = render(SIZE, SIZE, &frame(vertices, edges, 9.0));
+    let image = render_wireframe(SIZE, SIZE, &frame(vertices, edges, 9.0));
     assert_all_clear(&image, "triangle behind the camera");
 }
 
@@ -82,23 +83,27 @@ fn an_edge_crossing_the_camera_plane_is_clipped_at_the_near_plane() {
 
     let marker_px = 5.0;
     let vertices = vec![f.map(|c| c as f32), b.map(|c| c as f32)];
-    let image = render(SIZE, SIZE, &frame(vertices, vec![[0, 1]], marker_px));
+    let image = render_wireframe(SIZE, SIZE, &frame(vertices, vec![[0, 1]], marker_px));
     save_png(&image, "clipped_edge.png");
 
     let line = rgba8(LINE);
     for i in 1..=9 {
-        let p = lerp(visible[0], visible[1], f64::from(i) / 10.0);
+        let p = visible[0].lerp(visible[1], f64::from(i) / 10.0);
         assert!(
-            color_within_1px(&image, p, line),
+            color_within_1px(&image, continuous(p), line),
             "no line pixel within 1 px of {p:?} on the visible part"
         );
     }
     // F's marker is drawn, B's (behind the camera) is not.
-    assert!(color_within_1px(&image, visible[0], rgba8(VERTEX)));
+    assert!(color_within_1px(
+        &image,
+        continuous(visible[0]),
+        rgba8(VERTEX)
+    ));
     let half = f64::from(marker_px) / 2.0 + 1.5;
-    let allowed = |p: Px| {
-        distance_to_segment(p, visible) <= 2.0
-            || ((p[0] - visible[0][0]).abs() <= half && (p[1] - visible[0][1]).abs() <= half)
+    let allowed = |p: DVec2| {
+        distance_to_segment(p, visible[0], visible[1]) <= 2.0
+            || ((p.x - visible[0].x).abs() <= half && (p.y - visible[0].y).abs() <= half)
     };
     let wrong = pixels_not_clear_where(&image, allowed);
     assert!(
@@ -113,17 +118,17 @@ fn an_edge_crossing_the_camera_plane_is_clipped_at_the_near_plane() {
 #[test]
 fn degenerate_frames_draw_nothing_and_do_not_panic() {
     let empty = frame(Vec::new(), vec![[0, 1]], 9.0);
-    assert_all_clear(&render(SIZE, SIZE, &empty), "no vertices");
+    assert_all_clear(&render_wireframe(SIZE, SIZE, &empty), "no vertices");
 
     // Edges naming missing vertices are skipped; the vertex behind the camera shows no marker.
     let dangling = frame(vec![[0.0, 0.0, 1.0]], vec![[0, 7], [7, 0]], 9.0);
-    assert_all_clear(&render(SIZE, SIZE, &dangling), "dangling edges");
+    assert_all_clear(&render_wireframe(SIZE, SIZE, &dangling), "dangling edges");
 
     // A vertex on the camera's plane (w = 0) and a NaN matrix reach the GPU unchecked.
     let on_eye_plane = frame(vec![[0.0, 0.0, 0.0], [0.5, 0.5, 0.0]], vec![[0, 1]], 9.0);
-    assert_all_clear(&render(SIZE, SIZE, &on_eye_plane), "w = 0");
+    assert_all_clear(&render_wireframe(SIZE, SIZE, &on_eye_plane), "w = 0");
     let mut nan = frame(vec![[0.0, 0.0, -1.0], [0.5, 0.5, -1.0]], vec![[0, 1]], 9.0);
     nan.clip_from_object = [[f32::NAN; 4]; 4];
-    let image = render(SIZE, SIZE, &nan);
+    let image = render_wireframe(SIZE, SIZE, &nan);
     assert_eq!(count_color(&image, rgba8(CLEAR)), (SIZE * SIZE) as usize);
 }

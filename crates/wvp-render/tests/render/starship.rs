@@ -8,20 +8,21 @@
 //! under half a pixel anywhere on screen, which the 1-pixel tolerance below absorbs; the background
 //! check keeps 2 pixels of room for it plus the rasterizer's own half pixel.
 
+use wvp_core::glam::DVec2;
 use wvp_core::{Scene, Trace, trace};
 use wvp_render::WireframeFrame;
 
-use crate::common::{
-    LINE, Px, VERTEX, color_within_1px, count_color, distance_to_segment, lerp,
-    pixels_not_clear_where, render, rgba8, save_png,
+use crate::support::{
+    CLEAR, LINE, VERTEX, color_within_1px, continuous, count_color, distance_to_segment,
+    pixels_not_clear_where, render_wireframe, rgba8, save_png,
 };
 
 /// Computed independently of the core (y down, the slides' Step V).
-const EXPECTED_PX: [(&str, Px); 4] = [
-    ("A", [343.16, 274.55]),
-    ("B", [375.04, 295.46]),
-    ("C", [429.75, 267.92]),
-    ("D", [466.15, 306.14]),
+const EXPECTED_PX: [(&str, DVec2); 4] = [
+    ("A", DVec2::new(343.16, 274.55)),
+    ("B", DVec2::new(375.04, 295.46)),
+    ("C", DVec2::new(429.75, 267.92)),
+    ("D", DVec2::new(466.15, 306.14)),
 ];
 
 /// Samples per edge, strictly between its vertices.
@@ -51,18 +52,15 @@ fn frame(trace: &Trace, marker_px: f32) -> WireframeFrame {
     }
 }
 
-fn vertex_px(trace: &Trace) -> Vec<Px> {
+fn vertex_px(trace: &Trace) -> Vec<DVec2> {
     trace
         .vertices()
         .iter()
-        .map(|v| {
-            let p = v.pixel.unwrap_or_else(|| panic!("{} has no pixel", v.name));
-            [p.x, p.y]
-        })
+        .map(|v| v.pixel.unwrap_or_else(|| panic!("{} has no pixel", v.name)))
         .collect()
 }
 
-fn edge_segments(trace: &Trace) -> Vec<[Px; 2]> {
+fn edge_segments(trace: &Trace) -> Vec<[DVec2; 2]> {
     let px = vertex_px(trace);
     trace.edges.iter().map(|&[a, b]| [px[a], px[b]]).collect()
 }
@@ -77,7 +75,7 @@ fn core_pixels_match_the_independent_values() {
             .unwrap_or_else(|| panic!("no vertex {name}"));
         let p = v.pixel.unwrap_or_else(|| panic!("{name} has no pixel"));
         assert!(
-            (p.x - expected[0]).abs() < 0.01 && (p.y - expected[1]).abs() < 0.01,
+            (p.x - expected.x).abs() < 0.01 && (p.y - expected.y).abs() < 0.01,
             "{name}: core says ({}, {}), expected {expected:?}",
             p.x,
             p.y
@@ -90,14 +88,14 @@ fn starship_lines_pass_through_the_computed_pixels() {
     let trace = starship();
     let (width, height) = (trace.screen.width, trace.screen.height);
     // Markers off: they would light the vertices' neighbourhoods by themselves.
-    let image = render(width, height, &frame(&trace, 0.0));
+    let image = render_wireframe(width, height, &frame(&trace, 0.0));
     save_png(&image, "starship_lines.png");
     let line = rgba8(LINE);
     let px = vertex_px(&trace);
 
     for (v, &p) in trace.vertices().iter().zip(&px) {
         assert!(
-            color_within_1px(&image, p, line),
+            color_within_1px(&image, continuous(p), line),
             "no line pixel within 1 px of {} at {p:?}",
             v.name
         );
@@ -105,9 +103,9 @@ fn starship_lines_pass_through_the_computed_pixels() {
     for &[a, b] in &trace.edges {
         for i in 1..SAMPLES_PER_EDGE {
             let t = f64::from(i) / f64::from(SAMPLES_PER_EDGE);
-            let p = lerp(px[a], px[b], t);
+            let p = px[a].lerp(px[b], t);
             assert!(
-                color_within_1px(&image, p, line),
+                color_within_1px(&image, continuous(p), line),
                 "no line pixel within 1 px of {p:?}, t = {t} along edge {}{}",
                 trace.vertices()[a].name,
                 trace.vertices()[b].name
@@ -116,7 +114,11 @@ fn starship_lines_pass_through_the_computed_pixels() {
     }
 
     let segments = edge_segments(&trace);
-    let near_an_edge = |p: Px| segments.iter().any(|&s| distance_to_segment(p, s) <= 2.0);
+    let near_an_edge = |p: DVec2| {
+        segments
+            .iter()
+            .any(|&s| distance_to_segment(p, s[0], s[1]) <= 2.0)
+    };
     let wrong = pixels_not_clear_where(&image, near_an_edge);
     assert!(
         wrong.is_empty(),
@@ -125,7 +127,7 @@ fn starship_lines_pass_through_the_computed_pixels() {
         &wrong[..wrong.len().min(10)]
     );
     // Everything that is drawn is drawn in the line colour (no stray shades, no markers).
-    let clear_count = count_color(&image, rgba8(crate::common::CLEAR));
+    let clear_count = count_color(&image, rgba8(CLEAR));
     let line_count = count_color(&image, line);
     assert_eq!(clear_count + line_count, (width * height) as usize);
     assert!(line_count > 200, "only {line_count} line pixels");
@@ -136,13 +138,13 @@ fn starship_vertex_markers_cover_the_computed_pixels() {
     let trace = starship();
     let (width, height) = (trace.screen.width, trace.screen.height);
     let marker_px = 7.0;
-    let image = render(width, height, &frame(&trace, marker_px));
+    let image = render_wireframe(width, height, &frame(&trace, marker_px));
     save_png(&image, "starship_render.png");
     let vertex = rgba8(VERTEX);
     let px = vertex_px(&trace);
 
     for (v, &p) in trace.vertices().iter().zip(&px) {
-        let at = [p[0].round() as u32, p[1].round() as u32];
+        let at = [p.x.round() as u32, p.y.round() as u32];
         assert_eq!(
             image.pixel(at[0], at[1]),
             vertex,
@@ -165,11 +167,13 @@ fn starship_vertex_markers_cover_the_computed_pixels() {
 
     let segments = edge_segments(&trace);
     let half = f64::from(marker_px) / 2.0 + 1.5;
-    let drawn_here = |p: Px| {
-        segments.iter().any(|&s| distance_to_segment(p, s) <= 2.0)
+    let drawn_here = |p: DVec2| {
+        segments
+            .iter()
+            .any(|&s| distance_to_segment(p, s[0], s[1]) <= 2.0)
             || px
                 .iter()
-                .any(|v| (p[0] - v[0]).abs() <= half && (p[1] - v[1]).abs() <= half)
+                .any(|v| (p.x - v.x).abs() <= half && (p.y - v.y).abs() <= half)
     };
     let wrong = pixels_not_clear_where(&image, drawn_here);
     assert!(

@@ -1,20 +1,103 @@
-//! Shared by the scene-renderer tests: one headless device for all of them, masks of where
+//! The offscreen tests' one helper module: rendering, colour checks, masks, saving a PNG.
+//!
+//! One headless device for the scene tests, the wireframe path for the others, masks of where
 //! geometry may have drawn (computed with the core's projection, not the GPU's), and colour
 //! checks in the framebuffer's continuous pixel coordinates (pixel (i, j) covers
-//! [i, i + 1) × [j, j + 1), its centre at (i + 0.5, j + 0.5)).
+//! [i, i + 1) × [j, j + 1), its centre at (i + 0.5, j + 0.5)); [`continuous`] converts from the
+//! slides' pixel units, whose centres are the integers.
 
+use std::path::PathBuf;
 use std::sync::OnceLock;
 
 use wvp_core::glam::{DMat4, DVec2, DVec3};
 use wvp_core::views::Figure;
 use wvp_core::views::screen::{project_to_pixels, segment_to_pixels};
-use wvp_render::{DrawList, Headless, RgbaImage, SceneRenderer, Style, TargetFormat};
+use wvp_render::{
+    DrawList, Headless, RgbaImage, SceneRenderer, Style, TargetFormat, WireframeFrame,
+    render_offscreen,
+};
 
-use crate::common::save_png;
-
-/// The clear colour of every scene test (multiples of 1/255: exact bytes).
+// Multiples of 1/255, so that each channel lands on an exact byte.
+/// The clear colour of every test.
 pub const CLEAR: [f32; 4] = [0.2, 0.2, 0.2, 1.0];
 pub const CLEAR_RGBA: [u8; 4] = [51, 51, 51, 255];
+/// The wireframe tests' line colour.
+pub const LINE: [f32; 4] = [1.0, 0.8, 0.0, 1.0];
+/// The wireframe tests' vertex marker colour.
+pub const VERTEX: [f32; 4] = [0.0, 0.6, 1.0, 1.0];
+
+/// Renders the wireframe `frame` through `render_offscreen`, failing the test with the
+/// renderer's own message (for a missing adapter: what to install) rather than skipping.
+pub fn render_wireframe(width: u32, height: u32, frame: &WireframeFrame) -> RgbaImage {
+    let image = render_offscreen(width, height, frame, CLEAR).unwrap_or_else(|e| panic!("{e}"));
+    let info = &image.adapter;
+    eprintln!(
+        "rendered on {:?} adapter {:?} ({:?}, driver {:?} {:?})",
+        info.backend, info.name, info.device_type, info.driver, info.driver_info
+    );
+    image
+}
+
+pub fn rgba8(color: [f32; 4]) -> [u8; 4] {
+    color.map(|c| (c * 255.0).round() as u8)
+}
+
+/// A point in the slides' pixel units (centres at the integers: the core's Step V) in the
+/// framebuffer's continuous coordinates (centres at + 0.5), which the colour checks take.
+pub fn continuous(p: DVec2) -> DVec2 {
+    p + 0.5
+}
+
+/// Every pixel for which `allowed` is false, `allowed` taking the pixel's centre in the slides'
+/// units (the integers); the caller asserts the list is empty (±1 per channel of the clear
+/// colour counts as clear).
+pub fn pixels_not_clear_where(
+    image: &RgbaImage,
+    allowed: impl Fn(DVec2) -> bool,
+) -> Vec<([u32; 2], [u8; 4])> {
+    let clear = rgba8(CLEAR);
+    let mut wrong = Vec::new();
+    for y in 0..image.height {
+        for x in 0..image.width {
+            let rgba = image.pixel(x, y);
+            if !allowed(DVec2::new(f64::from(x), f64::from(y))) && !same(rgba, clear, 1) {
+                wrong.push(([x, y], rgba));
+            }
+        }
+    }
+    wrong
+}
+
+/// How many pixels have `color` (±1 per channel).
+pub fn count_color(image: &RgbaImage, color: [u8; 4]) -> usize {
+    image
+        .pixels
+        .chunks_exact(4)
+        .filter(|rgba| same([rgba[0], rgba[1], rgba[2], rgba[3]], color, 1))
+        .count()
+}
+
+/// Writes `image` as `name` under `$WVP_RENDER_OUT` (default: cargo's per-target temp dir), to be
+/// looked at; returns the path. Not an assertion: a failure to write only warns.
+pub fn save_png(image: &RgbaImage, name: &str) -> PathBuf {
+    let dir = std::env::var_os("WVP_RENDER_OUT")
+        .map_or_else(|| PathBuf::from(env!("CARGO_TARGET_TMPDIR")), PathBuf::from);
+    let path = dir.join(name);
+    let result = std::fs::File::create(&path)
+        .map_err(png::EncodingError::from)
+        .and_then(|file| {
+            let mut encoder =
+                png::Encoder::new(std::io::BufWriter::new(file), image.width, image.height);
+            encoder.set_color(png::ColorType::Rgba);
+            encoder.set_depth(png::BitDepth::Eight);
+            encoder.write_header()?.write_image_data(&image.pixels)
+        });
+    match result {
+        Ok(()) => eprintln!("wrote {}", path.display()),
+        Err(e) => eprintln!("could not write {}: {e}", path.display()),
+    }
+    path
+}
 
 fn gpu() -> &'static Headless {
     static GPU: OnceLock<Result<Headless, String>> = OnceLock::new();
@@ -25,7 +108,7 @@ fn gpu() -> &'static Headless {
     }
 }
 
-/// Renders `list` at `size` with `sample_count` samples (lowered to what the adapter offers),
+/// Renders the scene `list` at `size` with `sample_count` samples (lowered to what the adapter offers),
 /// through a `ViewTarget` and `SceneRenderer::render`, as the app would; saves it as `name`.
 pub fn render(list: &DrawList, size: [u32; 2], sample_count: u32, name: &str) -> RgbaImage {
     let gpu = gpu();
