@@ -1,4 +1,4 @@
-//! The observer's scene: the view volume in both depth conventions, the ship, the camera and the grid.
+//! The observer's scene: the view volume in both depth conventions, ship, camera and grid.
 
 use glam::{DMat3, DMat4, DVec3};
 use wvp_core::pipeline::Plane;

@@ -108,8 +108,9 @@ fn gpu() -> &'static Headless {
     }
 }
 
-/// Renders the scene `list` at `size` with `sample_count` samples (lowered to what the adapter offers),
-/// through a `ViewTarget` and `SceneRenderer::render`, as the app would; saves it as `name`.
+/// Renders the scene `list` at `size` with `sample_count` samples (lowered to what the adapter
+/// offers), through a `ViewTarget` and `SceneRenderer::render`, as the app would; saves it as
+/// `name`.
 pub fn render(list: &DrawList, size: [u32; 2], sample_count: u32, name: &str) -> RgbaImage {
     let gpu = gpu();
     let format = TargetFormat::texture(sample_count).supported(&gpu.adapter);

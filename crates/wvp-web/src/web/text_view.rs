@@ -1,4 +1,4 @@
-//! The text view: the trace as HTML tables outside the canvas, for screen readers, search and print.
+//! The text view: the trace as HTML tables outside the canvas, for screen readers and print.
 //!
 //! The stage table and every matrix, which screen readers read, Ctrl+F finds, the mouse selects
 //! and a printer prints. It reads the app's typed [`Trace`] (the one `window.wvp.trace()`
