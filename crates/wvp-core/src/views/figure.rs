@@ -24,7 +24,7 @@ pub struct Primitive {
     pub kind: Kind,
     /// The points, in the figure's space.
     pub points: Vec<DVec3>,
-    /// Indices into `points` of markers that [`morph`] left in clip coordinates because the
+    /// Indices into `points` of markers that [`morph`](super::morph) left in clip coordinates because the
     /// divide by w was impossible (w ≤ 0, behind the camera) or would throw them towards
     /// infinity; empty otherwise.
     pub undivided: Vec<usize>,
@@ -94,7 +94,7 @@ pub struct Label {
     pub text: String,
     /// The anchor, in the figure's space.
     pub at: DVec3,
-    /// True when [`morph`] could not divide the anchor by w (see [`Primitive::undivided`]).
+    /// True when [`morph`](super::morph) could not divide the anchor by w (see [`Primitive::undivided`]).
     pub undivided: bool,
 }
 
