@@ -94,18 +94,11 @@ impl Shared {
     }
 
     /// Fills the text view with the app's trace, in the decimals and the theme the app shows it
-    /// in, and opens it when `open`.
+    /// in, then opens it when `open`.
     fn fill_text_view(&self, open: bool) -> Result<(), JsValue> {
         let views = self.requests.text_view.borrow();
         let Some(view) = views.as_ref() else {
             return Ok(());
-        };
-        let fill = |shown: Shown<'_>, decimals: usize, theme: &str| {
-            if open {
-                view.show(shown, decimals, theme)
-            } else {
-                view.render(shown, decimals, theme)
-            }
         };
         let filled = self.read_app(|a| {
             let theme = match a.state.display.theme {
@@ -117,9 +110,14 @@ impl Shared {
                 Ok(t) => Shown::Trace(t),
                 Err(e) => Shown::Error(e),
             };
-            fill(shown, a.state.display.decimals, theme)
+            view.render(shown, a.state.display.decimals, theme)
         });
-        filled.unwrap_or_else(|| fill(Shown::NotYet, 2, "system"))
+        filled.unwrap_or_else(|| view.render(Shown::NotYet, 2, "system"))?;
+        // With the app released: moving the focus makes eframe's handlers run, and they need it.
+        if open {
+            view.open();
+        }
+        Ok(())
     }
 
     fn show_text_view(self: &Rc<Self>) -> Result<(), JsValue> {

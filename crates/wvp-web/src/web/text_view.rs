@@ -89,13 +89,9 @@ impl TextView {
         !self.section.hidden()
     }
 
-    /// Fills the overlay with the tables of `trace`, numbers with `decimals` decimals, and
-    /// shows it with the focus on its title (see [`Self::render`]).
-    ///
-    /// # Errors
-    /// When the document refuses an element.
-    pub fn show(&self, trace: Shown<'_>, decimals: usize, theme: &str) -> Result<(), JsValue> {
-        self.render(trace, decimals, theme)?;
+    /// Shows the overlay, with the focus on its title when it was hidden (fill it first with
+    /// [`Self::render`]).
+    pub fn open(&self) {
         let was_open = self.is_open();
         self.section.set_hidden(false);
         if !was_open {
@@ -103,7 +99,6 @@ impl TextView {
             options.set_prevent_scroll(true);
             self.title.focus_with_options(&options).ok();
         }
-        Ok(())
     }
 
     /// Hides the overlay.
