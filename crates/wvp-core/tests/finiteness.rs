@@ -1,7 +1,9 @@
-//! The promise of the crate, tested: a traced scene is finite everywhere it claims to be, and a
-//! scene that cannot be traced gets a typed error, never a panic. 4 × 26,000 scenes from fixed
-//! seeds (four tests, so that they run in parallel), built from the extremes: 0, ±1e-310,
-//! ±1e308, ±f64::MAX, exactly ±90°, the field of view and near/far at their limits.
+//! The promise of the crate, tested: finite where it claims to be, a typed error otherwise.
+//!
+//! A traced scene is finite everywhere it claims to be, and a scene that cannot be traced gets a
+//! typed error, never a panic. 4 × 26,000 scenes from fixed seeds (four tests, so that they run
+//! in parallel), built from the extremes: 0, ±1e-310, ±1e308, ±f64::MAX, exactly ±90°, the field
+//! of view and near/far at their limits.
 
 #![allow(clippy::unwrap_used, clippy::expect_used)] // a panic in a test is a failed assertion
 

@@ -1,5 +1,6 @@
-//! Algebraic identities, checked on many pseudo-random inputs and against glam as an
-//! independent implementation.
+//! Algebraic identities on many pseudo-random inputs, checked against glam.
+//!
+//! glam serves as an independent implementation.
 
 #![allow(clippy::unwrap_used, clippy::expect_used)] // a panic in a test is a failed assertion
 

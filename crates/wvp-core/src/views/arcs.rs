@@ -1,5 +1,6 @@
-//! Quaternions in 3D: the axis-angle picture of a rotation, and slerp against the
-//! component-wise lerp of two rotation matrices.
+//! Quaternions in 3D: the axis-angle picture of a rotation, and slerp against matrix lerp.
+//!
+//! The matrix lerp is the component-wise lerp of two rotation matrices.
 //!
 //! A unit q = cos(θ/2) + sin(θ/2) · n turns v about n by θ: v = v_∥ + v_⊥ goes to
 //! v_∥ + cos θ · v_⊥ + sin θ · (n × v_⊥) = q · v · q*. The arc is that formula for the angles

@@ -1,5 +1,7 @@
-//! Gimbal rings: three nested rings, each turning about an axis of the ring around it, which
-//! is what a product of three elementary rotations is.
+//! Gimbal rings: three nested rings for an Euler order, and the lock where two of them meet.
+//!
+//! Each ring turns about an axis of the ring around it, which is what a product of three
+//! elementary rotations is.
 //!
 //! For the course's R = Ry(yaw) · Rx(pitch) · Rz(roll) the outer ring turns about the world's
 //! y by yaw, the middle ring about the outer ring's x by pitch, and the inner ring (holding the

@@ -1,5 +1,7 @@
-//! The pipeline as a journey: any world-space figure carried through the spaces
-//! object → world → view → clip → NDC by one continuous parameter, the stop s ∈ [0, 4].
+//! The pipeline as a journey: a figure carried continuously through the spaces to NDC.
+//!
+//! Any world-space figure is carried through the spaces object → world → view → clip → NDC by
+//! one continuous parameter, the stop s ∈ [0, 4].
 //!
 //! | s | space | a world point p is shown at |
 //! |---|---|---|

@@ -1,7 +1,8 @@
-//! World- versus local-space increments, side by side: two copies of one body start from the
-//! same orientation; each step turns one by Δq in world space (q ← Δq · q, about a fixed world
-//! axis) and the other by Δq in local space (q ← q · Δq, about the body's own axis), through
-//! [`crate::incremental::apply`].
+//! World- versus local-space increments, side by side on two copies of one body.
+//!
+//! Two copies of one body start from the same orientation; each step turns one by Δq in world
+//! space (q ← Δq · q, about a fixed world axis) and the other by Δq in local space
+//! (q ← q · Δq, about the body's own axis), through [`crate::incremental::apply`].
 //!
 //! The local copy turns, in world terms, about R(q) · axis; that axis moves with the body, but
 //! not during its own step: R(q · Δq) · axis = R(q) · R(Δq) · axis = R(q) · axis.

@@ -1,5 +1,6 @@
-//! Vertices behind the camera and degenerate frames: the hardware clipper, not the shader, decides
-//! what is drawn, and nothing panics.
+//! Vertices behind the camera and degenerate frames: the hardware clipper decides, no panic.
+//!
+//! The hardware clipper, not the shader, decides what is drawn, and nothing panics.
 //!
 //! These use a hand-written perspective (independent of the core): right-handed, looking down
 //! −z, 90° field of view, square, n = 0.1, f = 100, wgpu depth: x_c = x, y_c = y,

@@ -1,7 +1,8 @@
-//! The scene renderer draws what the core computed where the core projects it: for each view
-//! (observer, NDC cube at the last stop of the journey, gimbal rings, quaternion arc), points the
-//! core computed land within 1 px of the core's own projection, and nothing is drawn away from
-//! the geometry. Plus the renderer's own guarantees: widths in pixels, near-plane clipping of
+//! The scene renderer draws what the core computed, where the core projects it.
+//!
+//! For each view (observer, NDC cube at the last stop of the journey, gimbal rings, quaternion
+//! arc), points the core computed land within 1 px of the core's own projection, and nothing is
+//! drawn away from the geometry. Plus the renderer's own guarantees: widths in pixels, near-plane clipping of
 //! thick lines, the depth test, translucency, multisampling, degenerate input.
 
 use wvp_core::glam::{DMat4, DQuat, DVec2, DVec3};

@@ -1,5 +1,7 @@
-//! The WGSL shaders, checked by naga without a GPU: they parse, validate, translate to WebGL2's
-//! GLSL ES 3.00, and their uniform blocks have the Rust structs' layouts.
+//! The WGSL shaders, checked by naga without a GPU.
+//!
+//! They parse, validate, translate to WebGL2's GLSL ES 3.00, and their uniform blocks have the
+//! Rust structs' layouts.
 
 use std::mem::{offset_of, size_of};
 

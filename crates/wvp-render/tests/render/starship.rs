@@ -1,5 +1,6 @@
-//! The seed's starship, computed by the maths core and drawn by the GPU: the rasterized lines must
-//! pass where the core's Step V puts the vertices, and nowhere else.
+//! The seed's starship, computed by the core and drawn by the GPU where Step V puts it.
+//!
+//! The rasterized lines must pass where the core's Step V puts the vertices, and nowhere else.
 //!
 //! The core's pixel coordinates follow the slides' Step V, x_s = (S_w − 1)/2 · (1 + x_n): pixel
 //! centres at the integers 0..S_w − 1, x_n = ±1 on the centres of the outermost pixels. The GPU
