@@ -949,6 +949,14 @@ describe('files in and out', () => {
     assert.match(notice.text, /broken\.json is not a scene file: ship: the field "rotation" is missing at line 1 column \d+$/);
     assert.deepEqual(await g.p.evaluate(() => window.wvp.getScene()), before, 'a bad file changed the scene');
 
+    const wrong = structuredClone(before);
+    wrong.ship.position[2] = 'far';
+    await drop('wrong.json', JSON.stringify(wrong, null, 2));
+    await until(g.p, () => window.wvp.notice()?.text.startsWith('wrong.json'));
+    const named = await g.p.evaluate(() => window.wvp.notice());
+    assert.ok(named.problem);
+    assert.match(named.text, /wrong\.json is not a scene file: .*ship\.position\[2\]/);
+
     const scene = structuredClone(before);
     scene.ship.position = [5, 5, -5];
     await drop('dropped.json', JSON.stringify(scene));

@@ -8,29 +8,31 @@ use wvp_core::projection::{DepthRange, parallel, perspective, perspective_deg};
 use wvp_core::scene::{Projection, View};
 use wvp_core::{Quaternion, glm};
 
-/// A small deterministic xorshift: magnitudes spread log-uniformly over f64's range.
-struct Walk(u64);
+use crate::rng::Rng;
+
+/// Magnitudes spread log-uniformly over f64's range, from the tests' one seeded generator.
+struct Walk(Rng);
 
 impl Walk {
     fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
+        self.0.next_u64()
+    }
+
+    fn new(seed: u64) -> Self {
+        Self(Rng::new(seed))
     }
 
     /// 10^e for e uniform in [lo, hi], times a mantissa in [1, 10).
     fn magnitude(&mut self, lo: i32, hi: i32) -> f64 {
-        let span = u64::try_from(hi - lo + 1).unwrap_or(1);
-        let e = lo + i32::try_from(self.next() % span).unwrap_or(0);
-        let m = 1.0 + 9.0 * ((self.next() >> 11) as f64 / (1u64 << 53) as f64);
-        m * 10f64.powi(e)
+        let span = usize::try_from(hi - lo + 1).unwrap_or(1);
+        let e = lo + i32::try_from(self.0.below(span)).unwrap_or(0);
+        self.0.range(1.0, 10.0) * 10f64.powi(e)
     }
 }
 
 #[test]
 fn look_at_of_a_look_in_direction_is_accepted_by_look_at() {
-    let mut w = Walk(0x1234_5678_9abc_def1);
+    let mut w = Walk::new(0x1234_5678_9abc_def1);
     for _ in 0..2000 {
         let mut p = || {
             let v = w.magnitude(-300, 300);
@@ -89,7 +91,7 @@ fn look_at_of_a_look_in_direction_is_accepted_by_look_at() {
 
 #[test]
 fn projections_convert_into_what_the_other_constructor_accepts() {
-    let mut w = Walk(0x0dd_ba11_cafe_f00d);
+    let mut w = Walk::new(0x0dd_ba11_cafe_f00d);
     let depth = DepthRange::NegativeOneToOne;
     let mut checked = 0;
     for _ in 0..4000 {
@@ -208,7 +210,7 @@ fn glm_rotate_about_an_overflowing_axis_is_an_error() {
             "{axis}"
         );
     }
-    let mut w = Walk(0xfeed_beef_0123_4567);
+    let mut w = Walk::new(0xfeed_beef_0123_4567);
     for _ in 0..2000 {
         let axis = DVec3::new(
             w.magnitude(-320, 308),

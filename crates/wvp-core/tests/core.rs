@@ -10,6 +10,7 @@ mod identities;
 mod near_lock;
 mod overflow;
 mod parse_paths;
+mod rng;
 mod seed_example;
 mod trace_json;
 mod views;

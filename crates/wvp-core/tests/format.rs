@@ -39,14 +39,11 @@ fn values() -> Vec<f64> {
             }
         }
     }
-    // A deterministic walk through ordinary magnitudes.
-    let mut s: u64 = 0x9e37_79b9_7f4a_7c15;
+    // Ordinary magnitudes, from the tests' one seeded generator.
+    let mut r = crate::rng::Rng::new(0x9e37_79b9_7f4a_7c15);
     for _ in 0..5000 {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        let unit = (s >> 11) as f64 / (1u64 << 53) as f64;
-        v.push((unit - 0.5) * 10f64.powi(((s % 24) as i32) - 12));
+        let e = i32::try_from(r.below(24)).unwrap_or(0) - 12;
+        v.push((r.unit() - 0.5) * 10f64.powi(e));
     }
     v
 }
