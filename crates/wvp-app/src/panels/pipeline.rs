@@ -9,7 +9,6 @@ use wvp_core::notes::Topic;
 use wvp_core::pipeline::{MatrixInfo, StageKey, Trace};
 use wvp_core::seed::{Comparison, TableKey};
 use wvp_core::{Scene, SceneError};
-use wvp_core::{Scene, SceneError};
 
 use super::UiState;
 use crate::layout::{self, Layout};

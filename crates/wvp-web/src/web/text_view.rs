@@ -12,7 +12,7 @@ use wasm_bindgen::prelude::{JsCast as _, JsValue};
 use wvp_app::format::num;
 use wvp_core::SceneError;
 use wvp_core::export::stage_values;
-use wvp_core::pipeline::{MatrixInfo, Trace, VertexTrace};
+use wvp_core::pipeline::{MatrixInfo, MatrixKey, StageKey, Trace, VertexTrace};
 use wvp_core::scene::PixelY;
 
 use super::dom::{self, Listener, add};
@@ -178,10 +178,10 @@ fn cell_text(v: Option<f64>, decimals: usize) -> String {
 }
 
 /// The key of the stage the scene's pixel convention selects.
-fn selected_pixels(pixel_y: PixelY) -> &'static str {
+fn selected_pixels(pixel_y: PixelY) -> StageKey {
     match pixel_y {
-        PixelY::Down => "pixel",
-        PixelY::Up => "pixel_y_up",
+        PixelY::Down => StageKey::Pixel,
+        PixelY::Up => StageKey::PixelYUp,
     }
 }
 
@@ -231,7 +231,7 @@ fn stage_table(c: &web_sys::Element, trace: &Trace, decimals: usize) -> Result<(
     for st in &trace.stages {
         let key = st.key;
         // A stage's values where a vertex has them (NDC and pixels need w > 0).
-        let at = |v: &VertexTrace| stage_values(v, key).and_then(Result::ok);
+        let at = |v: &VertexTrace| stage_values(v, key).ok();
         let n = vertices
             .iter()
             .find_map(|v| at(v).map(|c| c.len()))
@@ -337,10 +337,11 @@ fn listed(trace: &Trace) -> Vec<Listed<'_>> {
         list.push(product.into());
     }
     // The export's `gpu_clip_from_object`, which has no `MatrixInfo` of its own.
+    let gpu = MatrixKey::GpuClipFromObject;
     list.push(Listed {
-        symbol: "C_wgpu · M_WVP",
-        name: "Matrix fed to wgpu",
-        formula: "C_wgpu · M_WVP",
+        symbol: gpu.symbol(),
+        name: gpu.name(),
+        formula: gpu.symbol(),
         rows: wvp_core::pipeline::rows(trace.gpu.clip_from_object),
         product: true,
     });
