@@ -8,7 +8,10 @@
 //! It runs natively (`cargo run -p wvp-app`) and on the web through the `wvp-web` crate, which
 //! bridges [`Hooks`] and [`PageInput`] to the browser.
 
+pub mod computed;
+pub mod display;
 pub mod format;
+pub mod host;
 pub mod layout;
 pub mod link;
 pub mod notes;
@@ -20,144 +23,14 @@ mod toolbar;
 pub mod views3d;
 pub mod widgets;
 
-use std::cell::RefCell;
-use std::rc::Rc;
-
-use wvp_core::pipeline::{Trace, VertexTrace};
-use wvp_core::seed::{self, Comparison};
+use wvp_core::pipeline::Trace;
 use wvp_core::{Scene, SceneError};
 
+pub use computed::Computed;
+pub use display::{Display, ThemeChoice};
+pub use host::{Hooks, Notice, PageRequest, StartOptions, TextCallback};
 pub use page::PageInput;
-pub use state::{AppState, Display, Tab, ThemeChoice};
-
-/// Receives a text, e.g. the trace JSON.
-pub type TextCallback = Box<dyn FnMut(&str)>;
-
-/// Something the app asks of the page that embeds it.
-#[derive(Debug, Clone)]
-pub enum PageRequest {
-    /// Let the user pick a scene file; answer with [`ExplorerApp::scene_file_loaded`].
-    OpenSceneFile,
-    /// Read a file dropped on the page; answer with [`ExplorerApp::scene_file_loaded`].
-    ReadDroppedFile(egui::DroppedFileHandle),
-    /// Offer `bytes` as a download called `file_name`.
-    Download {
-        /// The suggested file name.
-        file_name: String,
-        /// Its MIME type.
-        mime: &'static str,
-        /// The contents.
-        bytes: Vec<u8>,
-    },
-    /// Offer an RGBA image (rows top to bottom) as a PNG download called `file_name`.
-    DownloadImage {
-        /// The suggested file name.
-        file_name: String,
-        /// Width in pixels.
-        width: usize,
-        /// Height in pixels.
-        height: usize,
-        /// Tightly packed RGBA8.
-        rgba: Vec<u8>,
-    },
-    /// Show the trace as HTML tables, outside the canvas.
-    ShowTextView,
-    /// Give the keyboard focus back to the page (Esc).
-    ReleaseFocus,
-}
-
-/// Callbacks for the page that embeds the app (the web entry exposes them as `window.wvp`).
-#[derive(Default)]
-pub struct Hooks {
-    /// Called with the link fragment of the state whenever the state changes (and once at start).
-    pub state_changed: Option<TextCallback>,
-    /// Called with the scene JSON whenever the scene changes; not at start (the page asks for
-    /// the start's scene when it wants it: its JSON is work the first frame need not wait for).
-    pub scene_changed: Option<TextCallback>,
-    /// Called once, after the first frame has been rendered.
-    pub first_frame: Option<Box<dyn FnOnce()>>,
-    /// Called once, at the end of the first frame in which a 3D view was drawn on the GPU (they
-    /// follow the first frame, see [`views3d::Gpu`]).
-    pub views_drawn: Option<Box<dyn FnOnce()>>,
-    /// Called at the end of every frame with the number of frames so far: the page shows it as
-    /// `window.wvp.frameCount`, so that a test can wait for the frame that follows its input.
-    pub frame_done: Option<Box<dyn FnMut(u64)>>,
-    /// Things the app asks the page to do; without it, those menu items are not shown.
-    pub request: Option<Box<dyn FnMut(PageRequest)>>,
-    /// Written after every frame, for the page's event handlers.
-    pub page_input: Option<Rc<RefCell<PageInput>>>,
-    /// The page's address without the fragment, for "Copy link".
-    pub base_url: Option<String>,
-}
-
-/// How the app was opened: the page address's query and fragment (`location.search`,
-/// `location.hash`), with or without their `?` and `#`.
-#[derive(Debug, Clone, Default, PartialEq, Eq)]
-pub struct StartOptions {
-    /// E.g. `panel=quaternions&ui=compact`.
-    pub query: String,
-    /// E.g. `ship.rotation.euler.yaw_deg=90`.
-    pub fragment: String,
-}
-
-/// A message shown under the tab bar until dismissed.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Notice {
-    /// The text.
-    pub text: String,
-    /// Whether it reports a problem (shown in the error colour) or just information.
-    pub problem: bool,
-}
-
-/// The trace of the current scene and its comparison with the slide, computed when the scene
-/// changes.
-pub struct Computed {
-    /// The scene they were computed from.
-    pub scene: Scene,
-    /// Its trace, or why it has none.
-    pub trace: Result<Trace, SceneError>,
-    /// Every stage of every vertex (empty without a trace): the trace keeps only pixels and
-    /// flags per vertex, the tables and views show all stages.
-    pub vertices: Vec<VertexTrace>,
-    /// Every printed number of the slide next to the computed one (empty without a trace).
-    pub comparisons: Vec<Comparison>,
-    /// The trace as the export JSON, or `{"error": …, "field": …}`: made when first asked for
-    /// (a script or an export), not on every edit.
-    json: std::cell::OnceCell<String>,
-}
-
-impl Computed {
-    /// Brings them up to date with `scene` (nothing to do when it is the scene they are of).
-    pub fn update(&mut self, scene: &Scene) {
-        if self.scene != *scene {
-            *self = Self::of(scene);
-        }
-    }
-
-    /// The trace as the export JSON, or a JSON object `{"error": …, "field": …}`.
-    pub fn json(&self) -> &str {
-        self.json.get_or_init(|| match &self.trace {
-            Ok(t) => t.to_json(),
-            Err(e) => serde_json::json!({ "error": e.to_string(), "field": e.field() }).to_string(),
-        })
-    }
-
-    fn of(scene: &Scene) -> Self {
-        let trace = wvp_core::trace(scene);
-        let comparisons = trace
-            .as_ref()
-            .map(|t| seed::compare(t, t.screen.pixel_y))
-            .unwrap_or_default();
-        let vertices = trace.as_ref().map(Trace::vertices).unwrap_or_default();
-        Self {
-            scene: scene.clone(),
-            trace,
-            vertices,
-            comparisons,
-            json: std::cell::OnceCell::new(),
-        }
-    }
-}
+pub use state::{AppState, Tab};
 
 /// The explorer.
 pub struct ExplorerApp {
@@ -471,51 +344,47 @@ impl ExplorerApp {
         );
         self.perform(&ctx, actions);
         // Set again below if the camera image is shown, whole, in this frame.
-        self.ui_state.plot_rect = None;
+        self.ui_state.pipeline.plot_rect = None;
 
         self.refresh();
         let editable = !self.state.display.readonly;
         egui::CentralPanel::default()
             .frame(layout::central_frame(ui.style()))
             .show(ui, |ui| {
-                let display = self.state.display;
+                let panel = panels::PanelCx {
+                    display: self.state.display,
+                    notes: &self.notes,
+                    editable,
+                    gpu: self.gpu.as_mut(),
+                };
                 match self.state.tab {
                     Tab::Pipeline => panels::pipeline::ui(
                         ui,
                         &mut panels::pipeline::Cx {
+                            panel,
                             scene: &mut self.state.scene,
-                            display,
                             computed: &mut self.computed,
-                            notes: &self.notes,
                             conversion_problem: &mut self.conversion_problem,
-                            editable,
-                            ui_state: &mut self.ui_state,
-                            views: &mut self.state.views,
-                            gpu: self.gpu.as_mut(),
+                            ui_state: &mut self.ui_state.pipeline,
+                            views: self.state.views.pipeline(),
                         },
                     ),
                     Tab::Quaternions => panels::quaternions::ui(
                         ui,
                         &mut panels::quaternions::Cx {
+                            panel,
                             state: &mut self.state.quaternions,
-                            display,
-                            notes: &self.notes,
-                            editable,
-                            views: &mut self.state.views,
-                            ui_state: &mut self.ui_state,
-                            gpu: self.gpu.as_mut(),
+                            views: self.state.views.quaternions(),
+                            ui_state: &mut self.ui_state.quaternions,
                         },
                     ),
                     Tab::Euler => panels::euler::ui(
                         ui,
                         &mut panels::euler::Cx {
+                            panel,
                             state: &mut self.state.euler,
-                            display,
-                            notes: &self.notes,
-                            editable,
-                            views: &mut self.state.views,
-                            ui_state: &mut self.ui_state,
-                            gpu: self.gpu.as_mut(),
+                            views: self.state.views.euler(),
+                            ui_state: &mut self.ui_state.euler,
                             computed: &self.computed,
                         },
                     ),
@@ -580,7 +449,7 @@ impl ExplorerApp {
                 }
                 toolbar::Action::ExportCsv => {
                     let csv = match &self.computed.trace {
-                        Ok(t) => Ok(panels::export::trace_csv(t)),
+                        Ok(t) => Ok(panels::pipeline::export::trace_csv(t)),
                         Err(e) => Err(e.to_string()),
                     };
                     match csv {
@@ -602,11 +471,11 @@ impl ExplorerApp {
                 // Only what is on screen can be cut from the page: say so at once when the
                 // image was not wholly in view in the last frame (another tab, scrolled away).
                 toolbar::Action::SavePlot => {
-                    if self.ui_state.plot_rect.is_some() {
-                        self.ui_state.screenshot_requested = true;
+                    if self.ui_state.pipeline.plot_rect.is_some() {
+                        self.ui_state.pipeline.screenshot.requested = true;
                     } else {
                         self.notice = Some(Notice {
-                            text: panels::export::NOT_IN_VIEW.into(),
+                            text: panels::pipeline::export::NOT_IN_VIEW.into(),
                             problem: true,
                         });
                     }
@@ -624,9 +493,15 @@ impl ExplorerApp {
                 }
             }
         }
-        match panels::export::take_screenshot(ctx, &mut self.ui_state) {
+        let shot = &mut self.ui_state.pipeline;
+        match panels::pipeline::export::take_screenshot(ctx, &mut shot.screenshot, shot.plot_rect) {
             Some(Ok(image)) => {
-                self.request(image);
+                self.request(PageRequest::DownloadImage {
+                    file_name: "camera-image.png".into(),
+                    width: image.width,
+                    height: image.height,
+                    rgba: image.rgba,
+                });
             }
             Some(Err(why)) => {
                 self.notice = Some(Notice {

@@ -8,7 +8,10 @@
 use serde::{Deserialize, Serialize};
 use wvp_core::Scene;
 
-use crate::panels::{euler, quaternions};
+use crate::display::Display;
+use crate::panels::euler::{self, gimbal, motion};
+use crate::panels::pipeline;
+use crate::panels::quaternions::{self, axis_angle, slerp};
 use crate::views3d::OrbitView;
 
 /// Everything the user can set.
@@ -61,12 +64,43 @@ impl Default for Views {
             observer: OrbitView::default(),
             stop: 1.0,
             zoom_to_ship: true,
-            gimbal: crate::panels::gimbal::DEFAULT_VIEW,
+            gimbal: gimbal::DEFAULT_VIEW,
             glm_rings: true,
-            motion: crate::panels::motion::DEFAULT_VIEW,
-            axis_angle: crate::panels::axis_angle::DEFAULT_VIEW,
-            slerp: crate::panels::slerp::DEFAULT_VIEW,
+            motion: motion::DEFAULT_VIEW,
+            axis_angle: axis_angle::DEFAULT_VIEW,
+            slerp: slerp::DEFAULT_VIEW,
             slerp_t: 0.5,
+        }
+    }
+}
+
+// The link keeps one flat `views` object (`views.gimbal.yaw_deg=80`), so each tab gets its
+// fields lent rather than a struct of its own.
+impl Views {
+    /// The Starship pipeline tab's views.
+    pub fn pipeline(&mut self) -> pipeline::Views<'_> {
+        pipeline::Views {
+            observer: &mut self.observer,
+            stop: &mut self.stop,
+            zoom_to_ship: &mut self.zoom_to_ship,
+        }
+    }
+
+    /// The Euler angles tab's views.
+    pub fn euler(&mut self) -> euler::Views<'_> {
+        euler::Views {
+            gimbal: &mut self.gimbal,
+            glm_rings: &mut self.glm_rings,
+            motion: &mut self.motion,
+        }
+    }
+
+    /// The Quaternions tab's views.
+    pub fn quaternions(&mut self) -> quaternions::Views<'_> {
+        quaternions::Views {
+            axis_angle: &mut self.axis_angle,
+            slerp: &mut self.slerp,
+            slerp_t: &mut self.slerp_t,
         }
     }
 }
@@ -116,72 +150,4 @@ impl Tab {
             .find(|(t, _)| *t == self)
             .map_or("", |(_, l)| l)
     }
-}
-
-/// How things are shown; none of it changes a number.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct Display {
-    /// Decimals shown (the slides show 2).
-    pub decimals: usize,
-    /// Whether matrices and tables are compared with the slide's printed values.
-    pub compare: bool,
-    /// Light, dark, or whatever the system prefers.
-    pub theme: ThemeChoice,
-    /// Text and widget size, 1 = 100 % (for projectors).
-    pub scale: f32,
-    /// No tab bar and no menus: one panel, for a small embed (`ui=compact` in a link).
-    pub compact: bool,
-    /// Inputs shown but not editable: a fixed illustration (`ui=readonly` in a link).
-    pub readonly: bool,
-}
-
-impl Default for Display {
-    fn default() -> Self {
-        Self {
-            decimals: 2,
-            compare: true,
-            theme: ThemeChoice::System,
-            scale: 1.0,
-            compact: false,
-            readonly: false,
-        }
-    }
-}
-
-impl Display {
-    /// The smallest and largest [`Self::scale`].
-    pub const SCALE_RANGE: std::ops::RangeInclusive<f32> = 0.5..=3.0;
-    /// The largest [`Self::decimals`].
-    pub const MAX_DECIMALS: usize = 8;
-
-    /// The same settings with every value inside its range: a link or a script may ask for
-    /// anything.
-    #[must_use]
-    pub fn clamped(self) -> Self {
-        let scale = if self.scale.is_finite() {
-            self.scale
-                .clamp(*Self::SCALE_RANGE.start(), *Self::SCALE_RANGE.end())
-        } else {
-            1.0
-        };
-        Self {
-            decimals: self.decimals.min(Self::MAX_DECIMALS),
-            scale,
-            ..self
-        }
-    }
-}
-
-/// Which colours the page uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum ThemeChoice {
-    /// Follow the system's (or browser's) light/dark preference.
-    #[default]
-    System,
-    /// Dark text on a light background.
-    Light,
-    /// Light text on a dark background.
-    Dark,
 }

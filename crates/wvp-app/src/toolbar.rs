@@ -3,8 +3,9 @@
 
 use egui::{RichText, Ui};
 
-use crate::Notice;
-use crate::state::{AppState, Display, Tab, ThemeChoice};
+use crate::display::{Display, ThemeChoice};
+use crate::host::Notice;
+use crate::state::{AppState, Tab};
 use crate::theme;
 
 /// What the user asked for in the bar, carried out by the app after the bar is drawn.

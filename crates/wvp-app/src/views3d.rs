@@ -11,7 +11,7 @@ use std::collections::HashMap;
 use egui::{Color32, Id, Rect, Response, Sense, Ui, Vec2};
 use egui_wgpu::wgpu;
 use serde::{Deserialize, Serialize};
-use wvp_core::glam::{DMat4, DVec2};
+use wvp_core::glam::{DMat4, DVec2, DVec3};
 use wvp_core::views::orbit::OrbitCamera;
 use wvp_core::views::{
     Axis, Body, EulerOrder, Figure, FrustumEdges, Kind, Primitive, RingLevel, Role, VertexFlag,
@@ -550,4 +550,13 @@ pub fn pointer_px(ui: &Ui, shown: &Shown) -> Option<DVec2> {
     let ppp = f64::from(ui.ctx().pixels_per_point());
     let d = pos - shown.rect.min;
     Some(DVec2::new(f64::from(d.x) * ppp, f64::from(d.y) * ppp))
+}
+
+/// The ship's model as the views draw it: object-space vertices and edges between them.
+#[derive(Debug, Clone, Copy)]
+pub struct Ship<'a> {
+    /// p_M of each vertex.
+    pub vertices: &'a [DVec3],
+    /// Pairs of indices into `vertices`.
+    pub edges: &'a [[usize; 2]],
 }

@@ -441,7 +441,7 @@ fn choose_save_camera_image(h: &mut Harness<'_, ExplorerApp>) {
 
 #[test]
 fn saving_the_camera_image_when_it_is_not_in_view_says_so() {
-    let not_in_view = wvp_app::panels::export::NOT_IN_VIEW;
+    let not_in_view = wvp_app::panels::pipeline::export::NOT_IN_VIEW;
     // Another tab: there is no camera image to cut from the page.
     let mut h = harness_with(egui::Vec2::new(1500.0, 1300.0), "tab=quaternions", true);
     h.run();

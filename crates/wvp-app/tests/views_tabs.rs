@@ -9,7 +9,8 @@ use std::time::Duration;
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use wvp_app::panels::{gimbal, motion, slerp};
+use wvp_app::panels::euler::{gimbal, motion};
+use wvp_app::panels::quaternions::slerp;
 use wvp_app::{ExplorerApp, Hooks, StartOptions};
 use wvp_core::glam::{DMat3, DQuat, DVec2};
 use wvp_core::views::screen::project_to_pixels;

@@ -3,84 +3,53 @@
 //! local-space increments on two copies of the ship.
 
 use egui::{RichText, Ui};
-use serde::{Deserialize, Serialize};
 use wvp_core::euler::{EulerExtraction, ZyxExtraction, extract_course_order, extract_slide_zyx};
 use wvp_core::glam::DVec3;
 use wvp_core::notes::Topic;
-use wvp_core::{EulerAngles, Quaternion, glm};
+use wvp_core::{EulerAngles, glm};
 
-use super::UiState;
-use crate::Computed;
+pub mod gimbal;
+pub mod motion;
+pub mod state;
+
+pub use state::State;
+
+use super::PanelCx;
+use crate::computed::Computed;
 use crate::format::{num, quaternion};
-use crate::state::{Display, Views};
 use crate::theme;
-use crate::views3d::Gpu;
+use crate::views3d::{OrbitView, Ship};
 use crate::widgets::{self, grid, number};
 
-/// The panel's inputs.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct State {
-    /// Yaw, pitch, roll in degrees.
-    pub angles_deg: [f64; 3],
-    /// The copy stepped in world space, q ← Δq · q.
-    pub world: Quaternion,
-    /// The copy stepped in local space, q ← q · Δq.
-    pub local: Quaternion,
-    /// Steps taken since both copies left the start.
-    pub steps: u32,
-    /// The angles both copies started from: when the angles change, they start again.
-    pub started_from: [f64; 3],
-    /// Δq's axis: 0 = x, 1 = y, 2 = z.
-    pub delta_axis: usize,
-    /// Δq's angle, degrees.
-    pub delta_deg: f64,
-    /// The last increment's problem, if any.
-    #[serde(skip)]
-    pub problem: Option<String>,
+/// The tab's 3D views' state, lent from the app state (it is part of the link).
+pub struct Views<'a> {
+    /// The gimbal rings (both ring sets look from here, so they compare directly).
+    pub gimbal: &'a mut OrbitView,
+    /// Whether GLM's ring set is shown beside the course's.
+    pub glm_rings: &'a mut bool,
+    /// The two copies stepped in world and in local space.
+    pub motion: &'a mut OrbitView,
 }
 
-impl Default for State {
-    fn default() -> Self {
-        let start = EulerAngles::from_degrees(120.0, 45.0, 30.0).to_quaternion();
-        Self {
-            angles_deg: [120.0, 45.0, 30.0],
-            world: start,
-            local: start,
-            steps: 0,
-            started_from: [120.0, 45.0, 30.0],
-            delta_axis: 1,
-            delta_deg: 6.0,
-            problem: None,
-        }
-    }
-}
-
-/// The ship's model as the views draw it: object-space vertices and edges between them.
-#[derive(Debug, Clone, Copy)]
-pub struct Ship<'a> {
-    /// p_M of each vertex.
-    pub vertices: &'a [DVec3],
-    /// Pairs of indices into `vertices`.
-    pub edges: &'a [[usize; 2]],
+/// What the tab remembers between frames (not part of the link).
+#[derive(Debug, Clone, Default)]
+pub struct Transient {
+    /// An angle on its way to a gimbal lock, and the ring being dragged.
+    pub gimbal: gimbal::Transient,
+    /// Whether the world and local steps are playing.
+    pub motion: motion::Transient,
 }
 
 /// What the panel reads and edits.
 pub struct Cx<'a> {
+    /// Display settings, notes, editability and the GPU.
+    pub panel: PanelCx<'a>,
     /// The panel's inputs.
     pub state: &'a mut State,
-    /// How things are shown.
-    pub display: Display,
-    /// The seed notes, shown beside what they concern.
-    pub notes: &'a crate::notes::Notes,
-    /// Whether the inputs can be edited (not in a read-only embed).
-    pub editable: bool,
     /// The 3D views' state (orbits, ring sets).
-    pub views: &'a mut Views,
-    /// What the panels remember between frames.
-    pub ui_state: &'a mut UiState,
-    /// The GPU side of the 3D views, when eframe runs on wgpu.
-    pub gpu: Option<&'a mut Gpu>,
+    pub views: Views<'a>,
+    /// What the tab remembers between frames.
+    pub ui_state: &'a mut Transient,
     /// The scene's trace: the ship the views hold is its model.
     pub computed: &'a Computed,
 }
@@ -103,8 +72,8 @@ fn m3(m: wvp_core::glam::DMat3) -> Vec<Vec<f64>> {
 
 /// Shows the panel.
 pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
-    let p = cx.display.decimals.max(2);
-    let editable = cx.editable;
+    let p = cx.panel.display.decimals.max(2);
+    let editable = cx.panel.editable;
     let vertices: Vec<DVec3> = cx.computed.vertices.iter().map(|v| v.object).collect();
     let ship = cx.computed.trace.as_ref().ok().map(|t| Ship {
         vertices: &vertices,
@@ -112,7 +81,7 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
     });
     let s = &mut *cx.state;
     let t = &mut cx.ui_state.gimbal;
-    super::gimbal::animate(ui, &mut s.angles_deg, t);
+    gimbal::animate(ui, &mut s.angles_deg, t);
     crate::page::scroll_vertical(ui, "euler", |ui| {
         ui.add(
             egui::Label::new(
@@ -129,9 +98,9 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
                 if typed {
                     t.target = None;
                 }
-                super::gimbal::lock_button(ui, "Animate pitch to 90°", 1, t);
-                if cx.views.glm_rings {
-                    super::gimbal::lock_button(ui, "Animate yaw to 90° (GLM's lock)", 0, t);
+                gimbal::lock_button(ui, "Animate pitch to 90°", 1, t);
+                if *cx.views.glm_rings {
+                    gimbal::lock_button(ui, "Animate yaw to 90° (GLM's lock)", 0, t);
                 }
             });
         });
@@ -146,12 +115,13 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
              Drag a ring to turn it; drag beside the rings to turn the view",
         );
         crate::page::section(ui, "rings", |ui| {
-            super::gimbal::ui(
+            gimbal::ui(
                 ui,
                 &mut s.angles_deg,
-                cx.views,
+                &mut *cx.views.gimbal,
+                &mut *cx.views.glm_rings,
                 t,
-                cx.gpu.as_deref_mut(),
+                cx.panel.gpu.as_deref_mut(),
                 ship,
                 p,
                 editable,
@@ -160,7 +130,7 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
         // A ring drag or the lock animation may have moved the angles this frame.
         let e = EulerAngles::from_degrees(s.angles_deg[0], s.angles_deg[1], s.angles_deg[2]);
         ui.separator();
-        crate::page::section(ui, "numbers", |ui| numbers(ui, e, p, cx.notes));
+        crate::page::section(ui, "numbers", |ui| numbers(ui, e, p, cx.panel.notes));
 
         ui.separator();
         // A change of the input, bit for bit (not a numerical comparison).
@@ -187,13 +157,13 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
                 )
                 .wrap(),
             );
-            super::motion::ui(
+            motion::ui(
                 ui,
                 s,
                 e,
-                cx.views,
+                &mut *cx.views.motion,
                 &mut cx.ui_state.motion,
-                cx.gpu.as_deref_mut(),
+                cx.panel.gpu.as_deref_mut(),
                 ship,
                 p,
                 editable,

@@ -8,7 +8,6 @@ use wvp_core::pipeline::{Trace, VertexTrace};
 use wvp_core::scene::PixelY;
 use wvp_core::views::camera_image::{Region, camera_image, image_from_step_v_in, zoom};
 
-use crate::state::Views;
 use crate::theme;
 use crate::views3d::{self, Gpu, Scene3d};
 use crate::widgets;
@@ -21,12 +20,12 @@ pub fn ui(
     ui: &mut Ui,
     t: &Trace,
     vertices: &[VertexTrace],
-    views: &mut Views,
+    zoom_to_ship: &mut bool,
     gpu: Option<&mut Gpu>,
 ) -> Option<egui::Rect> {
     let p = theme::of(ui);
     ui.horizontal_wrapped(|ui| {
-        ui.checkbox(&mut views.zoom_to_ship, "Zoom to the ship");
+        ui.checkbox(zoom_to_ship, "Zoom to the ship");
         widgets::caption(
             ui,
             &format!(
@@ -36,7 +35,7 @@ pub fn ui(
         );
     });
     let pixels: Vec<DVec2> = vertices.iter().filter_map(|v| v.pixel).collect();
-    let region = if views.zoom_to_ship {
+    let region = if *zoom_to_ship {
         Region::around(&pixels, t.screen, 0.35, 24.0)
     } else {
         Region::whole(t.screen)

@@ -5,7 +5,6 @@ use egui::{RichText, Ui};
 use wvp_core::scene::{PixelY, Projection, Rotation, View};
 use wvp_core::{DepthRange, Scene, SceneError};
 
-use super::pipeline::error_concerns;
 use crate::widgets::{caption, error, label_width, number_row, vec3};
 
 /// Shows the error under the input at `path`, if it concerns it.
@@ -292,4 +291,28 @@ pub fn ui(
         });
     });
     problem
+}
+
+/// Whether an error concerns the field at `path` (the near/far pair is shown on both fields).
+#[must_use]
+pub fn error_concerns(e: &SceneError, path: &str) -> bool {
+    let Some(field) = e.field() else {
+        return false;
+    };
+    let under = |f: &str, p: &str| {
+        f == p
+            || f.strip_prefix(p)
+                .is_some_and(|rest| rest.starts_with(['[', '.']))
+    };
+    if under(&field, path) {
+        return true;
+    }
+    let near_far = matches!(
+        e,
+        SceneError::Invalid {
+            error: wvp_core::MathError::NearNotLessThanFar { .. },
+            ..
+        }
+    );
+    near_far && field.ends_with(".near") && path == format!("{}.far", &field[..field.len() - 5])
 }

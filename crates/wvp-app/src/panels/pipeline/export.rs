@@ -3,9 +3,6 @@
 use wvp_core::Trace;
 use wvp_core::export::{HEADER, records};
 
-use super::UiState;
-use crate::PageRequest;
-
 /// The trace as CSV text: the table `wvp trace --format csv` writes.
 #[must_use]
 pub fn trace_csv(trace: &Trace) -> String {
@@ -23,20 +20,41 @@ pub fn trace_csv(trace: &Trace) -> String {
 /// A screenshot on its way from the painter.
 pub type PendingShot = std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>;
 
+/// "Save camera image" between the click and the image.
+#[derive(Debug, Clone, Default)]
+pub struct Screenshot {
+    /// "Save camera image" was chosen.
+    pub requested: bool,
+    /// The screenshot asked for, once the painter delivers it.
+    pub pending: Option<PendingShot>,
+}
+
+/// The camera image cut from the page: RGBA8, rows top to bottom.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Image {
+    /// Width in pixels.
+    pub width: usize,
+    /// Height in pixels.
+    pub height: usize,
+    /// Tightly packed RGBA8.
+    pub rgba: Vec<u8>,
+}
+
 /// What to tell the user when the camera image cannot be saved: it is cut from the page as
 /// painted, so it must be on screen, whole.
 pub const NOT_IN_VIEW: &str = "Save camera image: the image is saved as the page shows it. Open the \
      Starship pipeline tab and scroll until the whole camera image is in view, then save again";
 
 /// Drives "Save camera image": asks eframe for a screenshot when one was requested, and when it
-/// arrives returns the camera image's part of it as a download, or [`NOT_IN_VIEW`] when the
-/// image is no longer wholly on screen by then.
+/// arrives returns the camera image's part of it (at `plot_rect`, in points), or [`NOT_IN_VIEW`]
+/// when the image is no longer wholly on screen by then.
 pub fn take_screenshot(
     ctx: &egui::Context,
-    s: &mut UiState,
-) -> Option<Result<PageRequest, &'static str>> {
-    if s.screenshot_requested && s.screenshot.is_none() {
-        s.screenshot_requested = false;
+    s: &mut Screenshot,
+    plot_rect: Option<egui::Rect>,
+) -> Option<Result<Image, &'static str>> {
+    if s.requested && s.pending.is_none() {
+        s.requested = false;
         let slot = PendingShot::default();
         let (into, repaint) = (slot.clone(), ctx.clone());
         ctx.request_screenshot(move |image| {
@@ -45,18 +63,18 @@ pub fn take_screenshot(
             }
             repaint.request_repaint();
         });
-        s.screenshot = Some(slot);
+        s.pending = Some(slot);
         return None;
     }
-    let slot = s.screenshot.as_ref()?;
+    let slot = s.pending.as_ref()?;
     let Some(image) = slot.lock().ok()?.take() else {
         // The painter reads the image back when a later frame is submitted (WebGL maps the
         // buffer then): keep frames coming until it arrives, or nothing may come at all.
         ctx.request_repaint();
         return None;
     };
-    s.screenshot = None;
-    let Some(rect) = s.plot_rect else {
+    s.pending = None;
+    let Some(rect) = plot_rect else {
         return Some(Err(NOT_IN_VIEW));
     };
     let ppp = ctx.pixels_per_point();
@@ -73,8 +91,7 @@ pub fn take_screenshot(
             rgba.extend_from_slice(&px.to_srgba_unmultiplied());
         }
     }
-    Some(Ok(PageRequest::DownloadImage {
-        file_name: "camera-image.png".into(),
+    Some(Ok(Image {
         width: x1 - x0,
         height: y1 - y0,
         rgba,
@@ -94,9 +111,16 @@ mod tests {
     }
 
     /// Runs one pass in which the app drives the screenshot; whether a frame was asked for.
-    fn pass_asks_for_a_frame(ctx: &egui::Context, s: &mut UiState) -> bool {
+    fn pass_asks_for_a_frame(
+        ctx: &egui::Context,
+        s: &mut Screenshot,
+        plot_rect: Option<egui::Rect>,
+    ) -> bool {
         run(ctx, |c| {
-            assert!(take_screenshot(c, s).is_none(), "nothing to save yet")
+            assert!(
+                take_screenshot(c, s, plot_rect).is_none(),
+                "nothing to save yet"
+            )
         });
         ctx.has_requested_repaint()
     }
@@ -112,33 +136,41 @@ mod tests {
             !ctx.has_requested_repaint(),
             "an idle context asks for frames"
         );
-        let mut s = UiState {
-            screenshot_requested: true,
-            plot_rect: Some(egui::Rect::from_min_size(
-                egui::Pos2::ZERO,
-                egui::vec2(4.0, 4.0),
-            )),
-            ..UiState::default()
+        let mut s = Screenshot {
+            requested: true,
+            ..Screenshot::default()
         };
-        assert!(pass_asks_for_a_frame(&ctx, &mut s), "the request's frame");
-        assert!(s.screenshot.is_some());
+        let rect = Some(egui::Rect::from_min_size(
+            egui::Pos2::ZERO,
+            egui::vec2(4.0, 4.0),
+        ));
+        assert!(
+            pass_asks_for_a_frame(&ctx, &mut s, rect),
+            "the request's frame"
+        );
+        assert!(s.pending.is_some());
         // The painter has not delivered: every pass asks for the next one.
         for _ in 0..3 {
-            assert!(pass_asks_for_a_frame(&ctx, &mut s), "a frame while waiting");
+            assert!(
+                pass_asks_for_a_frame(&ctx, &mut s, rect),
+                "a frame while waiting"
+            );
         }
         // Delivered: the next pass cuts the image and asks for nothing more.
         let image = egui::ColorImage::new([8, 8], vec![egui::Color32::RED; 64]);
-        *s.screenshot.as_ref().unwrap().lock().unwrap() = Some(std::sync::Arc::new(image));
+        *s.pending.as_ref().unwrap().lock().unwrap() = Some(std::sync::Arc::new(image));
         let mut saved = None;
-        run(&ctx, |c| saved = take_screenshot(c, &mut s));
+        run(&ctx, |c| saved = take_screenshot(c, &mut s, rect));
         match saved {
-            Some(Ok(PageRequest::DownloadImage { width, height, .. })) => {
+            Some(Ok(Image { width, height, .. })) => {
                 assert_eq!((width, height), (4, 4));
             }
             _ => panic!("no image to save"),
         }
-        assert!(s.screenshot.is_none());
-        run(&ctx, |c| assert!(take_screenshot(c, &mut s).is_none()));
+        assert!(s.pending.is_none());
+        run(&ctx, |c| {
+            assert!(take_screenshot(c, &mut s, rect).is_none())
+        });
         assert!(
             !ctx.has_requested_repaint(),
             "frames asked for after the save"

@@ -7,7 +7,6 @@ use wvp_core::glam::DVec3;
 use wvp_core::views::arcs::axis_angle;
 use wvp_core::views::world_axes;
 
-use crate::state::Views;
 use crate::theme;
 use crate::views3d::{self, Gpu, OrbitView, Scene3d};
 use crate::widgets;
@@ -24,7 +23,7 @@ pub fn ui(
     ui: &mut Ui,
     q: Quaternion,
     v: DVec3,
-    views: &mut Views,
+    orbit: &mut OrbitView,
     gpu: Option<&mut Gpu>,
     width: f32,
     editable: bool,
@@ -50,7 +49,7 @@ pub fn ui(
         .iter()
         .flat_map(|p| p.points.iter().copied())
         .collect();
-    let cam = views.axis_angle.camera(&points, aspect);
+    let cam = orbit.camera(&points, aspect);
     match cam.clip_from_world(aspect) {
         Ok(clip) => {
             let shown = views3d::show(
@@ -62,7 +61,7 @@ pub fn ui(
                     figure: &figure,
                     clip_from_world: clip,
                 },
-                editable.then_some((&mut views.axis_angle, DEFAULT_VIEW)),
+                editable.then_some((&mut *orbit, DEFAULT_VIEW)),
             );
             shown
                 .response
@@ -72,13 +71,7 @@ pub fn ui(
     }
     ui.add_enabled_ui(editable, |ui| {
         ui.horizontal_wrapped(|ui| {
-            views3d::reset_button(
-                ui,
-                true,
-                &mut views.axis_angle,
-                DEFAULT_VIEW,
-                views3d::RESET_HINT,
-            );
+            views3d::reset_button(ui, true, &mut *orbit, DEFAULT_VIEW, views3d::RESET_HINT);
             widgets::tag(ui, "axis n", pal.note);
             widgets::tag(ui, "v", pal.text);
             widgets::tag(ui, "q·v·q* and the arc to it", pal.vertex);

@@ -9,7 +9,6 @@ use wvp_core::views::{Body, Figure, Role};
 use wvp_core::{EulerAngles, Quaternion};
 
 use crate::format::{num, quaternion};
-use crate::state::Views;
 use crate::theme;
 use crate::views3d::{self, Gpu, OrbitView, Scene3d};
 use crate::widgets;
@@ -100,7 +99,8 @@ pub fn ui(
     ui: &mut Ui,
     from_deg: &mut [f64; 3],
     to_deg: &mut [f64; 3],
-    views: &mut Views,
+    orbit: &mut OrbitView,
+    slerp_t: &mut f64,
     t: &mut Transient,
     mut gpu: Option<&mut Gpu>,
     p: usize,
@@ -108,7 +108,7 @@ pub fn ui(
 ) {
     let pal = theme::of(ui);
     if editable {
-        animate(ui, &mut views.slerp_t, t);
+        animate(ui, &mut *slerp_t, t);
     } else {
         t.playing = false;
     }
@@ -119,13 +119,13 @@ pub fn ui(
             let r = ui
                 .add(
                     // No steps: a stepped slider rounds the moving t, which reads as an edit.
-                    egui::Slider::new(&mut views.slerp_t, 0.0..=1.0).show_value(false),
+                    egui::Slider::new(&mut *slerp_t, 0.0..=1.0).show_value(false),
                 )
                 .labelled_by(l.id);
             if r.changed() {
                 t.playing = false;
             }
-            ui.label(RichText::new(num(views.slerp_t, 3)).monospace());
+            ui.label(RichText::new(num(*slerp_t, 3)).monospace());
             let label = if t.playing { "Pause" } else { "Play" };
             if ui
                 .button(label)
@@ -144,7 +144,7 @@ pub fn ui(
             return;
         }
     };
-    let tt = views.slerp_t;
+    let tt = *slerp_t;
     let (blend, mut figure) = match (interp.at(tt), interp.figure(tt, LENGTH, SEGMENTS)) {
         (Ok(b), Ok(f)) => (b, f),
         (Err(e), _) | (_, Err(e)) => {
@@ -160,7 +160,7 @@ pub fn ui(
     let size = egui::vec2(width, (width * 0.75).clamp(200.0, 460.0));
     let aspect = f64::from(size.x / size.y);
     // Every frame and path stays within the sphere of the axes' length.
-    let cam = views.slerp.camera_around(DVec3::ZERO, LENGTH, aspect);
+    let cam = orbit.camera_around(DVec3::ZERO, LENGTH, aspect);
     let clip = match cam.clip_from_world(aspect) {
         Ok(m) => m,
         Err(e) => {
@@ -186,7 +186,7 @@ pub fn ui(
                     figure: &side(&figure, body),
                     clip_from_world: clip,
                 },
-                editable.then_some((&mut views.slerp, DEFAULT_VIEW)),
+                editable.then_some((&mut *orbit, DEFAULT_VIEW)),
             );
             shown
                 .response
@@ -212,7 +212,7 @@ pub fn ui(
             views3d::reset_button(
                 ui,
                 true,
-                &mut views.slerp,
+                &mut *orbit,
                 DEFAULT_VIEW,
                 "Or press 0 with a view focused; drag or arrow keys turn both, wheel, pinch or +/− \
                  zoom",

@@ -4,40 +4,65 @@
 //! [`Layout`]: three columns when wide, the inputs in a side panel that can be closed when
 //! medium, one column (inputs, views, tables) when narrow.
 
+pub mod camera_image;
+pub mod editor;
+pub mod export;
+pub mod observer;
+pub mod stages;
+
 use egui::{RichText, Ui};
+use wvp_core::Scene;
 use wvp_core::notes::Topic;
 use wvp_core::pipeline::{MatrixInfo, Trace};
 use wvp_core::seed::Comparison;
-use wvp_core::{Scene, SceneError};
 
-use super::UiState;
+use super::PanelCx;
+use crate::computed::Computed;
+use crate::display::Display;
 use crate::layout::{self, Layout};
-use crate::state::{Display, Views};
-use crate::views3d::Gpu;
+use crate::page;
+use crate::views3d::OrbitView;
 use crate::widgets::{self, error, matrix};
-use crate::{Computed, page};
+
+/// The tab's 3D views' state, lent from the app state (it is part of the link).
+pub struct Views<'a> {
+    /// The observer view of world, camera and frustum.
+    pub observer: &'a mut OrbitView,
+    /// The journey's stop: 0 object, 1 world, 2 view, 3 clip, 4 NDC.
+    pub stop: &'a mut f64,
+    /// Whether the camera image shows the part of the screen around the ship.
+    pub zoom_to_ship: &'a mut bool,
+}
+
+/// What the tab remembers between frames (not part of the link).
+#[derive(Debug, Clone, Default)]
+pub struct Transient {
+    /// Whether the inputs' side panel is closed (medium layout).
+    pub inputs_closed: bool,
+    /// The camera image's rect in this frame, in points, when it is wholly on screen (for "Save
+    /// camera image"); `None` when it is not.
+    pub plot_rect: Option<egui::Rect>,
+    /// The stop the journey through the spaces is moving to.
+    pub journey_target: Option<f64>,
+    /// "Save camera image" on its way.
+    pub screenshot: export::Screenshot,
+}
 
 /// What the panel reads and edits.
 pub struct Cx<'a> {
+    /// Display settings, notes, editability and the GPU.
+    pub panel: PanelCx<'a>,
     /// The scene, edited by the inputs.
     pub scene: &'a mut Scene,
-    /// How things are shown.
-    pub display: Display,
     /// The trace of the scene and its comparison with the slide, brought up to date after the
     /// inputs, so that the frame in which an input changes shows its trace.
     pub computed: &'a mut Computed,
-    /// The seed notes, shown beside the tables they concern.
-    pub notes: &'a crate::notes::Notes,
     /// A failed conversion between representations (e.g. quaternion to Euler angles).
     pub conversion_problem: &'a mut Option<String>,
-    /// Whether the inputs can be edited (not in a read-only embed).
-    pub editable: bool,
     /// What the panel remembers between frames.
-    pub ui_state: &'a mut UiState,
+    pub ui_state: &'a mut Transient,
     /// The 3D views' state (orbit, journey stop).
-    pub views: &'a mut Views,
-    /// The GPU side of the 3D views, when eframe runs on wgpu.
-    pub gpu: Option<&'a mut Gpu>,
+    pub views: Views<'a>,
 }
 
 /// The comparisons with the slide, or none when comparing is off; borrows only `computed`.
@@ -138,7 +163,7 @@ fn inputs(ui: &mut Ui, cx: &mut Cx<'_>, compact: bool) {
 }
 
 fn edit_inputs(ui: &mut Ui, cx: &mut Cx<'_>, compact: bool) {
-    ui.add_enabled_ui(cx.editable, |ui| {
+    ui.add_enabled_ui(cx.panel.editable, |ui| {
         ui.horizontal_wrapped(|ui| {
             if ui.button("Reset to the slide's values").clicked() {
                 *cx.scene = Scene::starship();
@@ -146,7 +171,7 @@ fn edit_inputs(ui: &mut Ui, cx: &mut Cx<'_>, compact: bool) {
             }
         });
         let err = cx.computed.trace.as_ref().err();
-        if let Some(p) = super::editor::ui(ui, cx.scene, err, compact) {
+        if let Some(p) = editor::ui(ui, cx.scene, err, compact) {
             *cx.conversion_problem = Some(p);
         }
         if let Some(p) = cx.conversion_problem.as_ref() {
@@ -204,8 +229,8 @@ fn product_row(
 }
 
 fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
-    let p = cx.display.decimals;
-    let cmp = comparisons(cx.display, cx.computed);
+    let p = cx.panel.display.decimals;
+    let cmp = comparisons(cx.panel.display, cx.computed);
     let t = match &cx.computed.trace {
         Err(e) => {
             error(ui, &format!("The scene cannot be traced: {e}"));
@@ -218,7 +243,7 @@ fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
         Ok(t) => t,
     };
     let m = &t.matrices;
-    let notes = cx.notes;
+    let notes = cx.panel.notes;
     page::section(ui, "step 1", |ui| {
         widgets::heading(ui, "Step I · World matrix");
         let world: Vec<&MatrixInfo> = m.world_factors.iter().collect();
@@ -250,15 +275,15 @@ fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
         widgets::notes_about(ui, notes, Topic::Wvp);
     });
     ui.separator();
-    let highlight = super::observer::SPACES
+    let highlight = observer::SPACES
         .iter()
-        .find(|s| (s.stop() - cx.views.stop).abs() < 0.5)
+        .find(|s| (s.stop() - *cx.views.stop).abs() < 0.5)
         .map(|s| s.stage_key());
     let vertices = &cx.computed.vertices;
     let clicked = page::section(ui, "stages", |ui| {
         widgets::heading(ui, "Every vertex through every stage");
-        let clicked = super::stages::ui(ui, t, vertices, p, cmp, highlight);
-        super::stages::pixel_comparison(ui, t, cmp);
+        let clicked = stages::ui(ui, t, vertices, p, cmp, highlight);
+        stages::pixel_comparison(ui, t, cmp);
         for key in ["clip", "ndc"] {
             widgets::comparison(ui, cmp, key, &format!("{key} values"));
         }
@@ -267,7 +292,7 @@ fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
     })
     .flatten();
     if let Some(key) = clicked
-        && let Some(space) = super::observer::space_of_stage(key)
+        && let Some(space) = observer::space_of_stage(key)
     {
         cx.ui_state.journey_target = Some(space.stop());
     }
@@ -284,27 +309,28 @@ fn views(ui: &mut Ui, cx: &mut Cx<'_>) {
     };
     page::section(ui, "observer", |ui| {
         widgets::heading(ui, "Observer: world, camera and view volume");
-        super::observer::ui(
+        observer::ui(
             ui,
             t,
             &cx.computed.vertices,
-            cx.views,
+            &mut *cx.views.observer,
+            &mut *cx.views.stop,
             &mut cx.ui_state.journey_target,
-            cx.gpu.as_deref_mut(),
-            cx.editable,
+            cx.panel.gpu.as_deref_mut(),
+            cx.panel.editable,
         );
     });
     ui.separator();
     let camera = page::section(ui, "camera image", |ui| {
         widgets::heading(ui, "Camera image: the GPU's drawing and the tables' pixels");
-        let plot = super::camera_image::ui(
+        let plot = camera_image::ui(
             ui,
             t,
             &cx.computed.vertices,
-            cx.views,
-            cx.gpu.as_deref_mut(),
+            &mut *cx.views.zoom_to_ship,
+            cx.panel.gpu.as_deref_mut(),
         );
-        widgets::notes_about(ui, cx.notes, Topic::Screen);
+        widgets::notes_about(ui, cx.panel.notes, Topic::Screen);
         widgets::caption(
             ui,
             &format!(
@@ -312,34 +338,10 @@ fn views(ui: &mut Ui, cx: &mut Cx<'_>) {
                 t.gpu.conversion.formula
             ),
         );
-        matrix(ui, &t.gpu.conversion, cx.display.decimals, &[]);
+        matrix(ui, &t.gpu.conversion, cx.panel.display.decimals, &[]);
         plot
     });
     // Saved from the painted page, so only when it is wholly in sight.
     let visible = ui.clip_rect();
     cx.ui_state.plot_rect = camera.flatten().filter(|r| visible.contains_rect(*r));
-}
-
-/// Whether an error concerns the field at `path` (the near/far pair is shown on both fields).
-#[must_use]
-pub fn error_concerns(e: &SceneError, path: &str) -> bool {
-    let Some(field) = e.field() else {
-        return false;
-    };
-    let under = |f: &str, p: &str| {
-        f == p
-            || f.strip_prefix(p)
-                .is_some_and(|rest| rest.starts_with(['[', '.']))
-    };
-    if under(&field, path) {
-        return true;
-    }
-    let near_far = matches!(
-        e,
-        SceneError::Invalid {
-            error: wvp_core::MathError::NearNotLessThanFar { .. },
-            ..
-        }
-    );
-    near_far && field.ends_with(".near") && path == format!("{}.far", &field[..field.len() - 5])
 }

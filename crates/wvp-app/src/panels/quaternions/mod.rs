@@ -9,12 +9,14 @@ use wvp_core::notes::Topic;
 use wvp_core::quaternion::Basis;
 use wvp_core::steps;
 
-use super::UiState;
+pub mod axis_angle;
+pub mod slerp;
+
+use super::PanelCx;
 use crate::format::{num, quaternion, tuple};
 use crate::layout::Layout;
-use crate::state::{Display, Views};
 use crate::theme;
-use crate::views3d::Gpu;
+use crate::views3d::OrbitView;
 use crate::widgets::{self, caption, grid, number, vec3};
 
 /// The panel's inputs.
@@ -104,27 +106,35 @@ fn m3(m: DMat3) -> Vec<Vec<f64>> {
         .collect()
 }
 
+/// The tab's 3D views' state, lent from the app state (it is part of the link).
+pub struct Views<'a> {
+    /// The axis-angle picture of q · v · q*.
+    pub axis_angle: &'a mut OrbitView,
+    /// Slerp and matrix lerp (both views look from here).
+    pub slerp: &'a mut OrbitView,
+    /// The interpolation parameter t ∈ [0, 1] of slerp and matrix lerp.
+    pub slerp_t: &'a mut f64,
+}
+
+/// What the tab remembers between frames (not part of the link): whether slerp and matrix
+/// lerp are playing.
+pub type Transient = slerp::Transient;
+
 /// What the panel reads and edits.
 pub struct Cx<'a> {
+    /// Display settings, notes, editability and the GPU.
+    pub panel: PanelCx<'a>,
     /// The panel's inputs.
     pub state: &'a mut State,
-    /// How things are shown.
-    pub display: Display,
-    /// The seed notes, shown beside what they concern.
-    pub notes: &'a crate::notes::Notes,
-    /// Whether the inputs can be edited (not in a read-only embed).
-    pub editable: bool,
     /// The 3D views' state (orbits, t).
-    pub views: &'a mut Views,
-    /// What the panels remember between frames.
-    pub ui_state: &'a mut UiState,
-    /// The GPU side of the 3D views, when eframe runs on wgpu.
-    pub gpu: Option<&'a mut Gpu>,
+    pub views: Views<'a>,
+    /// What the tab remembers between frames.
+    pub ui_state: &'a mut Transient,
 }
 
 /// Shows the panel: the algebra beside the rotations in 3D when there is room, else one column.
 pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
-    let p = cx.display.decimals.max(3);
+    let p = cx.panel.display.decimals.max(3);
     let width = ui.available_width();
     match Layout::for_width(width) {
         Layout::Narrow => {
@@ -154,7 +164,7 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
 
 /// The algebra of two quaternions and the products of the basis.
 fn algebra(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
-    let (s, notes, editable) = (&mut *cx.state, cx.notes, cx.editable);
+    let (s, notes, editable) = (&mut *cx.state, cx.panel.notes, cx.panel.editable);
     widgets::heading(ui, "Quaternion algebra");
     ui.label("q = a + ib + jc + kd, with i² = j² = k² = ijk = −1");
     ui.add_enabled_ui(editable, |ui| {
@@ -210,7 +220,7 @@ fn algebra(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
 
 /// A rotation from axis and angle, drawn and computed, and slerp against matrix lerp.
 fn rotations(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
-    let (s, notes, editable) = (&mut *cx.state, cx.notes, cx.editable);
+    let (s, notes, editable) = (&mut *cx.state, cx.panel.notes, cx.panel.editable);
     widgets::heading(ui, "Rotation from axis and angle");
     ui.add_enabled_ui(editable, |ui| {
         vec3(ui, "Axis", ["x", "y", "z"], &mut s.axis, 0.01);
@@ -237,12 +247,12 @@ fn rotations(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
             let v = DVec3::from_array(s.vector);
             let avail = ui.available_width();
             let mut view = |ui: &mut Ui, width: f32| {
-                super::axis_angle::ui(
+                axis_angle::ui(
                     ui,
                     aa.q,
                     v,
-                    cx.views,
-                    cx.gpu.as_deref_mut(),
+                    &mut *cx.views.axis_angle,
+                    cx.panel.gpu.as_deref_mut(),
                     width,
                     editable,
                 );
@@ -278,9 +288,9 @@ fn rotations(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
     }
 
     ui.separator();
-    let views = &mut *cx.views;
-    let slerp_state = &mut cx.ui_state.slerp;
-    let gpu = cx.gpu.as_deref_mut();
+    let views = &mut cx.views;
+    let slerp_state = &mut *cx.ui_state;
+    let gpu = cx.panel.gpu.as_deref_mut();
     // Off screen, the animation waits (nothing asks for frames for it).
     crate::page::section(ui, "slerp", |ui| {
         widgets::heading(ui, "Slerp versus matrix lerp");
@@ -291,11 +301,12 @@ fn rotations(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
             )
             .wrap(),
         );
-        super::slerp::ui(
+        slerp::ui(
             ui,
             &mut s.slerp_from_deg,
             &mut s.slerp_to_deg,
-            views,
+            &mut *views.slerp,
+            &mut *views.slerp_t,
             slerp_state,
             gpu,
             p,

@@ -164,9 +164,9 @@ pub fn decode(query: &str, fragment: &str) -> Decoded {
             ),
             reason: format!(
                 "out of range: the scale is kept within {}–{} and decimals at most {}",
-                crate::state::Display::SCALE_RANGE.start(),
-                crate::state::Display::SCALE_RANGE.end(),
-                crate::state::Display::MAX_DECIMALS
+                crate::display::Display::SCALE_RANGE.start(),
+                crate::display::Display::SCALE_RANGE.end(),
+                crate::display::Display::MAX_DECIMALS
             ),
         });
         state.display = clamped;
@@ -532,7 +532,8 @@ mod tests {
     #![allow(clippy::unwrap_used)]
 
     use super::*;
-    use crate::state::{Tab, ThemeChoice};
+    use crate::display::ThemeChoice;
+    use crate::state::Tab;
     use wvp_core::Quaternion;
     use wvp_core::scene::{Projection, Rotation};
 
@@ -654,7 +655,7 @@ mod tests {
         assert_eq!(d.state.scene, expected, "only near changed");
         assert_eq!(
             d.state.display.decimals,
-            crate::state::Display::MAX_DECIMALS
+            crate::display::Display::MAX_DECIMALS
         );
         let all = reasons.join("\n");
         for expected in [

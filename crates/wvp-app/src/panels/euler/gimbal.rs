@@ -11,11 +11,9 @@ use wvp_core::views::gimbal::{Gimbal, gimbal};
 use wvp_core::views::orbit::OrbitCamera;
 use wvp_core::views::{EulerOrder, Figure, RingLevel, Role, screen};
 
-use super::euler::Ship;
 use crate::format::num;
-use crate::state::Views;
 use crate::theme;
-use crate::views3d::{self, Gpu, OrbitView, Scene3d};
+use crate::views3d::{self, Gpu, OrbitView, Scene3d, Ship};
 use crate::widgets;
 
 /// Where the ring views look from at first (and after "Reset view").
@@ -135,7 +133,8 @@ pub fn lock_button(ui: &mut Ui, label: &str, index: usize, t: &mut Transient) {
 pub fn ui(
     ui: &mut Ui,
     angles_deg: &mut [f64; 3],
-    views: &mut Views,
+    orbit: &mut OrbitView,
+    glm_rings: &mut bool,
     t: &mut Transient,
     mut gpu: Option<&mut Gpu>,
     ship: Option<Ship<'_>>,
@@ -145,7 +144,7 @@ pub fn ui(
     let e = EulerAngles::from_degrees(angles_deg[0], angles_deg[1], angles_deg[2]);
     let avail = ui.available_width();
     let gap = ui.spacing().item_spacing.x * 2.0;
-    let orders: &[EulerOrder] = if views.glm_rings {
+    let orders: &[EulerOrder] = if *glm_rings {
         &EulerOrder::ALL
     } else {
         &EulerOrder::ALL[..1]
@@ -161,7 +160,7 @@ pub fn ui(
                 order,
                 e,
                 angles_deg,
-                views,
+                &mut *orbit,
                 t,
                 gpu.as_deref_mut(),
                 ship,
@@ -188,12 +187,12 @@ pub fn ui(
             views3d::reset_button(
                 ui,
                 true,
-                &mut views.gimbal,
+                orbit,
                 DEFAULT_VIEW,
                 "Or press 0 with a view focused; drag beside the rings or use the arrow keys to \
                  turn it, the wheel, a pinch or +/− to zoom",
             );
-            ui.checkbox(&mut views.glm_rings, "GLM's order beside");
+            ui.checkbox(glm_rings, "GLM's order beside");
         });
     });
     ui.horizontal_wrapped(|ui| {
@@ -235,7 +234,7 @@ fn ring_view(
     order: EulerOrder,
     e: EulerAngles,
     angles_deg: &mut [f64; 3],
-    views: &mut Views,
+    orbit: &mut OrbitView,
     t: &mut Transient,
     gpu: Option<&mut Gpu>,
     ship: Option<Ship<'_>>,
@@ -255,7 +254,7 @@ fn ring_view(
     if let Some(s) = ship {
         figure.push(g.body(s.vertices, s.edges, SHIP_SIZE));
     }
-    let cam = camera(&views.gimbal, size);
+    let cam = camera(orbit, size);
     let clip = match cam.clip_from_world(f64::from(size.x / size.y)) {
         Ok(m) => m,
         Err(err) => {
@@ -263,7 +262,7 @@ fn ring_view(
             return;
         }
     };
-    let before = views.gimbal;
+    let before = *orbit;
     let shown = views3d::show(
         ui,
         gpu,
@@ -273,7 +272,7 @@ fn ring_view(
             figure: &figure,
             clip_from_world: clip,
         },
-        editable.then_some((&mut views.gimbal, DEFAULT_VIEW)),
+        editable.then_some((&mut *orbit, DEFAULT_VIEW)),
     );
     shown
         .response
@@ -299,7 +298,7 @@ fn ring_view(
         }
         if let Some(drag) = t.drag.as_mut().filter(|d| d.order == order) {
             // The drag turns the ring, not the view.
-            views.gimbal = before;
+            *orbit = before;
             if let Some(pos) = shown.response.interact_pointer_pos() {
                 let px = to_px(pos);
                 let ring = g.ring(drag.level);

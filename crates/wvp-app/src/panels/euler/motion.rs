@@ -11,11 +11,10 @@ use wvp_core::views::motion::{MotionPair, MotionState};
 use wvp_core::views::world_axes;
 use wvp_core::{EulerAngles, Quaternion};
 
-use super::euler::{Ship, State};
+use super::state::State;
 use crate::format::{num, quaternion, tuple};
-use crate::state::Views;
 use crate::theme;
-use crate::views3d::{self, Gpu, OrbitView, Scene3d};
+use crate::views3d::{self, Gpu, OrbitView, Scene3d, Ship};
 use crate::widgets::{self, number};
 
 /// Where the view looks from at first (and after "Reset view").
@@ -93,7 +92,7 @@ pub fn ui(
     ui: &mut Ui,
     s: &mut State,
     start: EulerAngles,
-    views: &mut Views,
+    orbit: &mut OrbitView,
     t: &mut Transient,
     gpu: Option<&mut Gpu>,
     ship: Option<Ship<'_>>,
@@ -162,7 +161,7 @@ pub fn ui(
     // them: the camera holds still while they turn.
     let [left, right] = MotionPair::centres(SEPARATION);
     let framed = [(left, REACH), (right, REACH), (DVec3::ZERO, WORLD_AXES)];
-    let cam = views.motion.camera_around_spheres(&framed, aspect);
+    let cam = orbit.camera_around_spheres(&framed, aspect);
     match cam.clip_from_world(aspect) {
         Ok(clip) => {
             let shown = views3d::show(
@@ -174,7 +173,7 @@ pub fn ui(
                     figure: &figure,
                     clip_from_world: clip,
                 },
-                editable.then_some((&mut views.motion, DEFAULT_VIEW)),
+                editable.then_some((&mut *orbit, DEFAULT_VIEW)),
             );
             shown
                 .response
@@ -184,13 +183,7 @@ pub fn ui(
     }
     ui.add_enabled_ui(editable, |ui| {
         ui.horizontal_wrapped(|ui| {
-            views3d::reset_button(
-                ui,
-                true,
-                &mut views.motion,
-                DEFAULT_VIEW,
-                views3d::RESET_HINT,
-            );
+            views3d::reset_button(ui, true, &mut *orbit, DEFAULT_VIEW, views3d::RESET_HINT);
             widgets::tag(ui, "world space, left", pal.ok);
             widgets::tag(ui, "local space, right", pal.warn);
             widgets::tag(ui, "arrows: the axis each turns about", pal.text);

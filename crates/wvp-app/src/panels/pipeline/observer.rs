@@ -8,7 +8,6 @@ use wvp_core::views::morph::{Journey, PipelineSpace};
 use wvp_core::views::observer::observer;
 use wvp_core::views::{Role, screen};
 
-use crate::state::Views;
 use crate::theme;
 use crate::views3d::{self, Gpu, OrbitView, Scene3d};
 use crate::widgets;
@@ -64,15 +63,15 @@ pub fn space_of_stage(key: &str) -> Option<PipelineSpace> {
 }
 
 /// Moves the journey towards `target`, if one is set; asks for the next frame until there.
-pub fn animate(ui: &Ui, views: &mut Views, target: &mut Option<f64>) {
+pub fn animate(ui: &Ui, stop: &mut f64, target: &mut Option<f64>) {
     let Some(to) = *target else { return };
     let dt = f64::from(ui.input(|i| i.stable_dt)).clamp(0.0, 0.1);
     let step = SPEED * dt;
-    if (to - views.stop).abs() <= step {
-        views.stop = to;
+    if (to - *stop).abs() <= step {
+        *stop = to;
         *target = None;
     } else {
-        views.stop += step.copysign(to - views.stop);
+        *stop += step.copysign(to - *stop);
         ui.ctx().request_repaint();
     }
 }
@@ -93,12 +92,12 @@ fn flags_text(v: &VertexTrace) -> String {
 }
 
 /// The journey control: a button per space and a slider between them.
-fn journey_control(ui: &mut Ui, views: &mut Views, target: &mut Option<f64>, editable: bool) {
+fn journey_control(ui: &mut Ui, stop: &mut f64, target: &mut Option<f64>, editable: bool) {
     ui.horizontal_wrapped(|ui| {
         ui.label("Space");
-        let here = PipelineSpace::nearest(views.stop);
+        let here = PipelineSpace::nearest(*stop);
         for space in SPACES {
-            let on = here == space && (views.stop - space.stop()).abs() < 1e-9;
+            let on = here == space && (*stop - space.stop()).abs() < 1e-9;
             if ui
                 .add_enabled(editable, egui::Button::selectable(on, space.label()))
                 .on_hover_text(description(space))
@@ -114,13 +113,13 @@ fn journey_control(ui: &mut Ui, views: &mut Views, target: &mut Option<f64>, edi
             .add_enabled(
                 editable,
                 // No step_by: a rounded value would count as a change and stop the animation.
-                egui::Slider::new(&mut views.stop, 0.0..=4.0).show_value(false),
+                egui::Slider::new(stop, 0.0..=4.0).show_value(false),
             )
             .labelled_by(l.id);
         if r.changed() {
             *target = None;
         }
-        let (from, to, t) = PipelineSpace::segment(views.stop).unwrap_or((
+        let (from, to, t) = PipelineSpace::segment(*stop).unwrap_or((
             PipelineSpace::World,
             PipelineSpace::World,
             0.0,
@@ -137,18 +136,20 @@ fn journey_control(ui: &mut Ui, views: &mut Views, target: &mut Option<f64>, edi
 }
 
 /// The whole observer section.
+#[allow(clippy::too_many_arguments)] // one section of the panel; the tab's Cx holds them
 pub fn ui(
     ui: &mut Ui,
     t: &Trace,
     vertices: &[VertexTrace],
-    views: &mut Views,
+    orbit: &mut OrbitView,
+    stop: &mut f64,
     target: &mut Option<f64>,
     gpu: Option<&mut Gpu>,
     editable: bool,
 ) {
-    animate(ui, views, target);
-    journey_control(ui, views, target, editable);
-    let space = PipelineSpace::nearest(views.stop);
+    animate(ui, stop, target);
+    journey_control(ui, stop, target, editable);
+    let space = PipelineSpace::nearest(*stop);
     widgets::caption(ui, description(space));
     let scene = match observer(t) {
         Ok(s) => s,
@@ -157,7 +158,7 @@ pub fn ui(
             return;
         }
     };
-    let figure = match Journey::new(t).figure(&scene.figure, views.stop) {
+    let figure = match Journey::new(t).figure(&scene.figure, *stop) {
         Ok(f) => f,
         Err(e) => {
             widgets::error(
@@ -184,7 +185,7 @@ pub fn ui(
     let width = ui.available_width().max(200.0);
     let height = (width * 0.75).clamp(180.0, 720.0);
     let aspect = f64::from(width / height);
-    let cam = views.observer.camera(&subject, aspect);
+    let cam = orbit.camera(&subject, aspect);
     let clip = match cam.clip_from_world(aspect) {
         Ok(m) => m,
         Err(e) => {
@@ -201,7 +202,7 @@ pub fn ui(
             figure: &figure,
             clip_from_world: clip,
         },
-        editable.then_some((&mut views.observer, OrbitView::default())),
+        editable.then_some((&mut *orbit, OrbitView::default())),
     );
     // Hover a vertex: its flags, with the planes named.
     if let Some(px) = views3d::pointer_px(ui, &shown)
@@ -219,7 +220,7 @@ pub fn ui(
         views3d::reset_button(
             ui,
             editable,
-            &mut views.observer,
+            orbit,
             OrbitView::default(),
             views3d::RESET_HINT,
         );

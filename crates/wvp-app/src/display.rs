@@ -1,0 +1,71 @@
+//! How things are shown (decimals, theme, scale, embed modes): settings that change no number.
+
+use serde::{Deserialize, Serialize};
+
+/// How things are shown; none of it changes a number.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Display {
+    /// Decimals shown (the slides show 2).
+    pub decimals: usize,
+    /// Whether matrices and tables are compared with the slide's printed values.
+    pub compare: bool,
+    /// Light, dark, or whatever the system prefers.
+    pub theme: ThemeChoice,
+    /// Text and widget size, 1 = 100 % (for projectors).
+    pub scale: f32,
+    /// No tab bar and no menus: one panel, for a small embed (`ui=compact` in a link).
+    pub compact: bool,
+    /// Inputs shown but not editable: a fixed illustration (`ui=readonly` in a link).
+    pub readonly: bool,
+}
+
+impl Default for Display {
+    fn default() -> Self {
+        Self {
+            decimals: 2,
+            compare: true,
+            theme: ThemeChoice::System,
+            scale: 1.0,
+            compact: false,
+            readonly: false,
+        }
+    }
+}
+
+impl Display {
+    /// The smallest and largest [`Self::scale`].
+    pub const SCALE_RANGE: std::ops::RangeInclusive<f32> = 0.5..=3.0;
+    /// The largest [`Self::decimals`].
+    pub const MAX_DECIMALS: usize = 8;
+
+    /// The same settings with every value inside its range: a link or a script may ask for
+    /// anything.
+    #[must_use]
+    pub fn clamped(self) -> Self {
+        let scale = if self.scale.is_finite() {
+            self.scale
+                .clamp(*Self::SCALE_RANGE.start(), *Self::SCALE_RANGE.end())
+        } else {
+            1.0
+        };
+        Self {
+            decimals: self.decimals.min(Self::MAX_DECIMALS),
+            scale,
+            ..self
+        }
+    }
+}
+
+/// Which colours the page uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ThemeChoice {
+    /// Follow the system's (or browser's) light/dark preference.
+    #[default]
+    System,
+    /// Dark text on a light background.
+    Light,
+    /// Light text on a dark background.
+    Dark,
+}
