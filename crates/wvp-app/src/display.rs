@@ -13,6 +13,7 @@ pub struct Display {
     /// Light, dark, or whatever the system prefers.
     pub theme: ThemeChoice,
     /// Text and widget size, 1 = 100 % (for projectors).
+    #[serde(serialize_with = "shortest_f32")]
     pub scale: f32,
     /// No tab bar and no menus: one panel, for a small embed (`ui=compact` in a link).
     pub compact: bool,
@@ -68,4 +69,13 @@ pub enum ThemeChoice {
     Light,
     /// Light text on a dark background.
     Dark,
+}
+
+/// An `f32` written as the shortest decimal that reads back as it (`1.1`, not the
+/// `1.100000023841858` that its exact value as an `f64` prints), so that links and the state's
+/// JSON carry no float noise. Deserializing that decimal as an `f32` gives the same value.
+fn shortest_f32<S: serde::Serializer>(v: &f32, s: S) -> Result<S::Ok, S::Error> {
+    // `f32`'s Display is the shortest round-trip decimal; read as an f64 it is the nearest f64.
+    let decimal: f64 = v.to_string().parse().unwrap_or_else(|_| f64::from(*v));
+    s.serialize_f64(decimal)
 }

@@ -14,9 +14,9 @@ pub mod state;
 
 pub use state::State;
 
-use super::PanelCx;
 use crate::computed::Computed;
 use crate::format::{num, quaternion};
+use crate::panels::context::PanelCx;
 use crate::theme;
 use crate::views3d::{OrbitView, Ship};
 use crate::widgets::{self, grid, number};

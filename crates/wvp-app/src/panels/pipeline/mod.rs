@@ -16,11 +16,11 @@ use wvp_core::notes::Topic;
 use wvp_core::pipeline::{MatrixInfo, Trace};
 use wvp_core::seed::Comparison;
 
-use super::PanelCx;
 use crate::computed::Computed;
 use crate::display::Display;
 use crate::layout::{self, Layout};
 use crate::page;
+use crate::panels::context::PanelCx;
 use crate::views3d::OrbitView;
 use crate::widgets::{self, error, matrix};
 

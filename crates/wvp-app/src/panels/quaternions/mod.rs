@@ -12,9 +12,9 @@ use wvp_core::steps;
 pub mod axis_angle;
 pub mod slerp;
 
-use super::PanelCx;
 use crate::format::{num, quaternion, tuple};
 use crate::layout::Layout;
+use crate::panels::context::PanelCx;
 use crate::theme;
 use crate::views3d::OrbitView;
 use crate::widgets::{self, caption, grid, number, vec3};
