@@ -15,6 +15,7 @@ pub mod host;
 pub mod layout;
 pub mod link;
 pub mod notes;
+pub mod number_input;
 pub mod page;
 pub mod panels;
 pub mod state;

@@ -8,6 +8,7 @@ use wvp_core::pipeline::MatrixInfo;
 use wvp_core::seed::Comparison;
 
 use crate::format::{num, short};
+use crate::number_input::{self, Watch};
 use crate::theme;
 
 /// How a cell compares with the slide's printed value.
@@ -313,24 +314,39 @@ pub const INPUT_WIDTH: f32 = 76.0;
 
 /// A drag-or-type number field of fixed width that accepts `1e-3`, `−2` and the like.
 pub fn drag<'a>(value: &'a mut f64, speed: f64, suffix: &str) -> egui::DragValue<'a> {
+    drag_watched(value, speed, suffix, &Watch::default())
+}
+
+fn drag_watched<'a>(
+    value: &'a mut f64,
+    speed: f64,
+    suffix: &str,
+    watch: &Watch,
+) -> egui::DragValue<'a> {
     let suffix = suffix.to_string();
     egui::DragValue::new(value)
         .speed(speed)
         .custom_formatter(move |v, _| format!("{}{suffix}", short(v)))
-        .custom_parser(|text| {
-            let t = text.trim().trim_end_matches('°').replace('−', "-");
-            t.trim().parse::<f64>().ok()
-        })
+        .custom_parser(watch.parser())
 }
 
+/// Adds the input for `value`; with it, the message for text it refused, if any.
 fn add_input(
     ui: &mut Ui,
-    input: egui::DragValue<'_>,
+    value: &mut f64,
+    (speed, suffix): (f64, &str),
     width: f32,
     label: egui::Id,
-) -> egui::Response {
+) -> (egui::Response, Option<String>) {
     let h = ui.spacing().interact_size.y;
-    ui.add_sized([width, h], input).labelled_by(label)
+    let watch = Watch::default();
+    let response = ui
+        .add_sized([width, h], drag_watched(value, speed, suffix, &watch))
+        .labelled_by(label);
+    let refused = watch
+        .refused(ui, &response, *value)
+        .map(|text| number_input::not_a_number(&text, &format!("{}{suffix}", short(*value))));
+    (response, refused)
 }
 
 /// A number input with a label that screen readers and UI tests can find.
@@ -354,11 +370,16 @@ pub fn number(
             ui.end_row();
         }
     }
-    ui.horizontal(|ui| {
-        let l = ui.label(label);
-        add_input(ui, drag(value, speed, suffix), INPUT_WIDTH, l.id)
-    })
-    .inner
+    let (response, refused) = ui
+        .horizontal(|ui| {
+            let l = ui.label(label);
+            add_input(ui, value, (speed, suffix), INPUT_WIDTH, l.id)
+        })
+        .inner;
+    if let Some(m) = refused {
+        error(ui, &format!("{label}: {m}"));
+    }
+    response
 }
 
 /// A section heading that wraps (never a column of letters in a narrow panel).
@@ -390,21 +411,30 @@ pub fn number_row(
     speed: f64,
     suffix: &str,
 ) -> egui::Response {
-    ui.horizontal(|ui| {
-        let l = ui.label(label);
-        let pad = label_width - l.rect.width();
-        if pad > 0.0 {
-            ui.add_space(pad);
-        }
-        add_input(ui, drag(value, speed, suffix), INPUT_WIDTH, l.id)
-    })
-    .inner
+    let (response, refused) = ui
+        .horizontal(|ui| {
+            let l = ui.label(label);
+            let pad = label_width - l.rect.width();
+            if pad > 0.0 {
+                ui.add_space(pad);
+            }
+            add_input(ui, value, (speed, suffix), INPUT_WIDTH, l.id)
+        })
+        .inner;
+    if let Some(m) = refused {
+        ui.horizontal(|ui| {
+            ui.add_space(label_width);
+            error(ui, &m);
+        });
+    }
+    response
 }
 
 /// Three labelled inputs, e.g. x, y, z of a position: the label on its own line, the three
 /// inputs below it sharing the width, so they fit a narrow side panel.
 pub fn vec3(ui: &mut Ui, label: &str, names: [&str; 3], v: &mut [f64; 3], speed: f64) -> bool {
     let mut changed = false;
+    let mut refused = None;
     ui.label(label);
     ui.horizontal(|ui| {
         let font = egui::TextStyle::Body.resolve(ui.style());
@@ -421,9 +451,16 @@ pub fn vec3(ui: &mut Ui, label: &str, names: [&str; 3], v: &mut [f64; 3], speed:
         let width = ((ui.available_width() - names_w - gaps) / 3.0).clamp(44.0, INPUT_WIDTH + 10.0);
         for (name, c) in names.iter().zip(v.iter_mut()) {
             let l = ui.label(RichText::new(*name).weak());
-            changed |= add_input(ui, drag(c, speed, ""), width, l.id).changed();
+            let (response, m) = add_input(ui, c, (speed, ""), width, l.id);
+            changed |= response.changed();
+            if refused.is_none() {
+                refused = m.map(|m| format!("{name}: {m}"));
+            }
         }
     });
+    if let Some(m) = refused {
+        error(ui, &m);
+    }
     changed
 }
 

@@ -1,0 +1,72 @@
+//! Errors in the user's words: text that is not a number, fields named as their labels read,
+//! plain notices, messages shown whole.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)] // a panic in a test is a failed assertion
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use wvp_app::{ExplorerApp, Hooks, StartOptions};
+use wvp_core::scene::Projection;
+
+/// The app without a GPU (nothing here looks at the 3D views), at a laptop's size.
+fn harness(fragment: &str) -> Harness<'static, ExplorerApp> {
+    let start = StartOptions {
+        query: String::new(),
+        fragment: fragment.into(),
+    };
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1500.0, 1300.0))
+        .build_eframe(move |cc| ExplorerApp::new(cc, Hooks::default(), &start));
+    h.run();
+    h
+}
+
+fn near(app: &ExplorerApp) -> f64 {
+    let Projection::Perspective { near, .. } = app.state.scene.camera.projection else {
+        panic!("the starship has a perspective projection")
+    };
+    near
+}
+
+#[test]
+fn text_that_is_not_a_number_is_reported_under_its_field() {
+    let mut h = harness("");
+    let before = near(h.state());
+    h.get_by_label("Near").focus();
+    h.run();
+    h.get_by_label("Near").type_text("abc");
+    h.run();
+    assert!(
+        h.query_all_by_label_contains("is not a number")
+            .next()
+            .is_none(),
+        "nothing is said while the user is typing"
+    );
+    h.key_press(egui::Key::Enter);
+    h.run();
+    h.run();
+    assert_eq!(
+        near(h.state()).to_bits(),
+        before.to_bits(),
+        "the value stays"
+    );
+    assert!(
+        h.query_all_by_label_contains("“abc” is not a number, so the value stays 0.5")
+            .next()
+            .is_some(),
+        "the refusal is said under the field"
+    );
+    // A number typed next clears it.
+    h.get_by_label("Near").focus();
+    h.run();
+    h.get_by_label("Near").type_text("0.25");
+    h.key_press(egui::Key::Enter);
+    h.run();
+    h.run();
+    assert!((near(h.state()) - 0.25).abs() < 1e-12);
+    assert!(
+        h.query_all_by_label_contains("is not a number")
+            .next()
+            .is_none()
+    );
+}
