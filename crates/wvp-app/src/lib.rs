@@ -120,7 +120,7 @@ impl ExplorerApp {
         install_fonts(ctx);
         theme::install(ctx);
         let decoded = link::decode(&start.query, &start.fragment);
-        let notice = link::describe(&decoded.ignored).map(|text| Notice {
+        let notice = link::describe(&decoded).map(|text| Notice {
             text,
             problem: true,
         });
@@ -201,11 +201,11 @@ impl ExplorerApp {
     /// ignored (also as the page's notice).
     pub fn load_fragment(&mut self, fragment: &str) -> Vec<link::Ignored> {
         let decoded = link::decode("", fragment);
-        self.state = decoded.state;
-        self.notice = link::describe(&decoded.ignored).map(|text| Notice {
+        self.notice = link::describe(&decoded).map(|text| Notice {
             text,
             problem: true,
         });
+        self.state = decoded.state;
         self.refresh();
         decoded.ignored
     }

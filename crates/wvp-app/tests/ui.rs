@@ -148,7 +148,7 @@ fn a_link_opens_its_state_and_reports_what_it_ignored() {
         app.state_fragment()
     );
     assert!(
-        h.query_all_by_label_contains("unknown field `bogus`")
+        h.query_all_by_label_contains("bogus is not a setting of the explorer")
             .next()
             .is_some(),
         "the notice says what was ignored"

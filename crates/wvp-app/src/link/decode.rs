@@ -3,6 +3,8 @@
 use percent_encoding::percent_decode_str;
 use serde_json::{Map, Value};
 
+use super::words::plain;
+use crate::display::Display;
 use crate::state::AppState;
 
 /// A pair of a link that was not applied, and why.
@@ -21,6 +23,8 @@ pub struct Decoded {
     pub state: AppState,
     /// The pairs that were not applied.
     pub ignored: Vec<Ignored>,
+    /// The settings that were applied but brought into their range, and to what.
+    pub clamped: Vec<Ignored>,
 }
 
 /// The first keys of scene paths, which a link writes without `scene.`.
@@ -50,6 +54,7 @@ pub fn decode(query: &str, fragment: &str) -> Decoded {
         return Decoded {
             state,
             ignored: Vec::new(),
+            clamped: Vec::new(),
         };
     }
     let mut tree = serde_json::to_value(&state).unwrap_or(Value::Null);
@@ -71,7 +76,10 @@ pub fn decode(query: &str, fragment: &str) -> Decoded {
                                 state = s;
                                 pending = None;
                             }
-                            Err(e) => group.error = sanitize(&e.to_string()),
+                            Err(e) => {
+                                group.error =
+                                    sanitize(&plain(&e.to_string(), &shown_pair(pair), state.tab));
+                            }
                         }
                     }
                     Err(reason) => ignored.push(Ignored {
@@ -93,7 +101,7 @@ pub fn decode(query: &str, fragment: &str) -> Decoded {
                         state = s;
                     }
                     Err(e) => {
-                        let error = sanitize(&e.to_string());
+                        let error = sanitize(&plain(&e.to_string(), &shown_pair(pair), state.tab));
                         match switched {
                             Some(prefix) => {
                                 pending = Some(Pending {
@@ -120,23 +128,47 @@ pub fn decode(query: &str, fragment: &str) -> Decoded {
     if let Some(group) = pending.take() {
         group.reject(&mut ignored);
     }
-    let clamped = state.display.clamped();
-    if clamped != state.display {
-        ignored.push(Ignored {
-            pair: format!(
-                "scale={}, decimals={}",
-                state.display.scale, state.display.decimals
-            ),
-            reason: format!(
-                "out of range: the scale is kept within {}–{} and decimals at most {}",
-                crate::display::Display::SCALE_RANGE.start(),
-                crate::display::Display::SCALE_RANGE.end(),
-                crate::display::Display::MAX_DECIMALS
-            ),
-        });
-        state.display = clamped;
+    let clamped = clamped_settings(&state.display);
+    state.display = state.display.clamped();
+    Decoded {
+        state,
+        ignored,
+        clamped,
     }
-    Decoded { state, ignored }
+}
+
+/// The pair as the user wrote it, for a message (decoded, control characters escaped).
+fn shown_pair(pair: &str) -> String {
+    sanitize(&unescape(pair))
+}
+
+/// Each display setting outside its range, and what it was clamped to.
+fn clamped_settings(d: &Display) -> Vec<Ignored> {
+    let to = d.clamped();
+    let (lo, hi) = (Display::SCALE_RANGE.start(), Display::SCALE_RANGE.end());
+    let mut out = Vec::new();
+    if to.scale.to_bits() != d.scale.to_bits() {
+        let pair = format!("scale={}", d.scale);
+        out.push(Ignored {
+            reason: format!(
+                "{pair} was clamped to {} (the scale is {lo} to {hi})",
+                to.scale
+            ),
+            pair,
+        });
+    }
+    if to.decimals != d.decimals {
+        let pair = format!("decimals={}", d.decimals);
+        out.push(Ignored {
+            reason: format!(
+                "{pair} was clamped to {} (at most {} decimals are shown)",
+                to.decimals,
+                Display::MAX_DECIMALS
+            ),
+            pair,
+        });
+    }
+    out
 }
 
 /// Pairs that switch a variant and are applied together.
@@ -162,21 +194,32 @@ impl Pending {
     }
 }
 
-/// A one-line summary of what a link left out, for the page's notice.
+/// One line on what a link left out and what it clamped, for the page's notice; `None` when
+/// it was applied as written.
 #[must_use]
-pub fn describe(ignored: &[Ignored]) -> Option<String> {
-    if ignored.is_empty() {
-        return None;
+pub fn describe(decoded: &Decoded) -> Option<String> {
+    // A reason that names its pair is a sentence of its own.
+    let item = |i: &Ignored| {
+        if i.reason.starts_with(&i.pair) {
+            i.reason.clone()
+        } else {
+            format!("“{}”: {}", i.pair, i.reason)
+        }
+    };
+    let mut parts = Vec::new();
+    if !decoded.ignored.is_empty() {
+        let items: Vec<String> = decoded.ignored.iter().map(item).collect();
+        parts.push(format!(
+            "The link was opened without {} of its settings: {}",
+            decoded.ignored.len(),
+            items.join("; ")
+        ));
     }
-    let items: Vec<String> = ignored
-        .iter()
-        .map(|i| format!("“{}”: {}", i.pair, i.reason))
-        .collect();
-    Some(format!(
-        "The link was opened without {} of its settings: {}",
-        ignored.len(),
-        items.join("; ")
-    ))
+    if !decoded.clamped.is_empty() {
+        let items: Vec<String> = decoded.clamped.iter().map(item).collect();
+        parts.push(items.join("; "));
+    }
+    (!parts.is_empty()).then(|| parts.join(". "))
 }
 
 /// Undoes [`super::encode::escape`]; a malformed `%` sequence is kept as it is, bytes that are

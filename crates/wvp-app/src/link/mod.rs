@@ -14,6 +14,7 @@
 
 mod decode;
 mod encode;
+mod words;
 
 pub use decode::{Decoded, Ignored, decode, describe};
 pub use encode::encode;
@@ -153,21 +154,47 @@ mod tests {
         let all = reasons.join("\n");
         for expected in [
             "ship.position=1,2,x → “x” is not a number",
-            "tab=nowhere → unknown variant",
-            "wobble=3 → unknown field `wobble`",
+            "tab=nowhere → tab=nowhere is not a tab of the explorer",
+            "wobble=3 → wobble is not a setting of the explorer",
             "novalue → expected key=value",
             // A variant needs all its fields: a lone `a` is refused, the Euler angles stay.
-            "ship.rotation.quaternion.a=1 → missing field",
-            "screen.width=-5 → invalid value",
+            "ship.rotation.quaternion.a=1 → ship.rotation.quaternion.a needs the other settings",
+            "screen.width=-5 → screen.width=-5 is not accepted: expected a whole number from 0 up",
             "scale=1e999 → “1e999” is not a finite number",
-            "decimals=99",
         ] {
             assert!(all.contains(expected), "missing “{expected}” in:\n{all}");
         }
+        // Clamped, not dropped: it applies, brought into its range.
+        assert_eq!(d.clamped.len(), 1, "{:?}", d.clamped);
+        assert_eq!(
+            d.clamped[0].reason,
+            "decimals=99 was clamped to 8 (at most 8 decimals are shown)"
+        );
+        let notice = describe(&d).unwrap();
+        assert!(notice.contains("without 7 of its settings"), "{notice}");
+        assert!(notice.contains("decimals=99 was clamped to 8"), "{notice}");
+    }
+
+    #[test]
+    fn notices_speak_plainly() {
+        let notice = describe(&decode("", "tab=bogus")).unwrap();
         assert!(
-            describe(&d.ignored)
-                .unwrap()
-                .contains("without 8 of its settings")
+            notice.contains("tab=bogus is not a tab of the explorer")
+                && notice.contains("opened Starship pipeline"),
+            "{notice}"
+        );
+        let notice = describe(&decode("", "theme=pink&panel=nowhere&tab=euler")).unwrap();
+        assert!(
+            notice.contains("theme=pink is not system, light or dark"),
+            "{notice}"
+        );
+        for serde_words in ["unknown variant", "unknown field", "`"] {
+            assert!(!notice.contains(serde_words), "{notice}");
+        }
+        let notice = describe(&decode("", "scale=9")).unwrap();
+        assert!(
+            notice.contains("scale=9 was clamped to 3") && !notice.contains("without"),
+            "{notice}"
         );
     }
 
