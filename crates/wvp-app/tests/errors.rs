@@ -70,3 +70,25 @@ fn text_that_is_not_a_number_is_reported_under_its_field() {
             .is_none()
     );
 }
+
+#[test]
+fn a_zero_q1_says_each_problem_whole_under_the_table() {
+    let h = harness("tab=quaternions&quaternions.q1.a=0&quaternions.q1.b=0&quaternions.q1.c=0");
+    assert_eq!(
+        h.state().state.quaternions.q1,
+        wvp_core::Quaternion::new(0.0, 0.0, 0.0, 0.0)
+    );
+    let beside = h.get_by_label("Rotation from axis and angle").rect().left();
+    for whole in [
+        "inverse q1⁻¹: the zero quaternion has no inverse (its norm is 0)",
+        "normalize(q1): the zero quaternion cannot be normalized (its norm is 0)",
+        "phase θ of q1: the zero quaternion has no phase",
+    ] {
+        let message = h.get_by_label(whole);
+        assert!(
+            message.rect().right() <= beside,
+            "{whole} runs under the next panel: {:?}",
+            message.rect()
+        );
+    }
+}

@@ -93,11 +93,20 @@ fn table(ui: &mut Ui, id: &str, add: impl FnOnce(&mut Ui)) {
     });
 }
 
-fn q_text(r: Result<Quaternion, wvp_core::MathError>, p: usize) -> String {
-    match r {
-        Ok(q) => quaternion(q, p),
-        Err(e) => format!("Error: {e}"),
-    }
+/// The cell of a result: its value, or a pointer to its message, which is kept for under the
+/// table (a cell does not wrap, so a long message would be cut off at the panel's edge).
+fn cell(r: Result<String, wvp_core::MathError>, label: &str, errors: &mut Vec<String>) -> String {
+    r.unwrap_or_else(|e| {
+        errors.push(format!("{label}: {e}"));
+        "undefined (see below)".into()
+    })
+}
+
+fn q_text(
+    r: Result<Quaternion, wvp_core::MathError>,
+    p: usize,
+) -> Result<String, wvp_core::MathError> {
+    r.map(|q| quaternion(q, p))
 }
 
 fn m3(m: DMat3) -> Vec<Vec<f64>> {
@@ -176,26 +185,29 @@ fn algebra(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
         });
     });
     let (q1, q2) = (s.q1, s.q2);
+    let mut errors = Vec::new();
     table(ui, "algebra", |ui| {
+        let mut row = |ui: &mut Ui, label: &str, r| row(ui, label, cell(r, label, &mut errors));
         row(ui, "q1 + q2", q_text(Ok(q1 + q2), p));
         row(ui, "s · q1", q_text(Ok(q1.scale(s.scalar)), p));
         row(ui, "q1 · q2", q_text(Ok(q1 * q2), p));
         row(ui, "q2 · q1 (not commutative)", q_text(Ok(q2 * q1), p));
-        row(ui, "‖q1‖", num(q1.norm(), p));
+        row(ui, "‖q1‖", Ok(num(q1.norm(), p)));
         row(
             ui,
             "phase θ of q1",
-            q1.phase().map_or_else(
-                |e| format!("Error: {e}"),
-                |t| format!("{} rad = {}°", num(t, p), num(t.to_degrees(), p)),
-            ),
+            q1.phase()
+                .map(|t| format!("{} rad = {}°", num(t, p), num(t.to_degrees(), p))),
         );
         row(ui, "q1^α", q_text(q1.powf(s.alpha), p));
         row(ui, "conjugate q1*", q_text(Ok(q1.conjugate()), p));
         row(ui, "inverse q1⁻¹", q_text(q1.try_inverse(), p));
         row(ui, "normalize(q1)", q_text(q1.try_normalize(), p));
-        row(ui, "dot(q1, q2)", num(q1.dot(q2), p));
+        row(ui, "dot(q1, q2)", Ok(num(q1.dot(q2), p)));
     });
+    for e in &errors {
+        widgets::error(ui, e);
+    }
     widgets::notes_about(ui, notes, Topic::Algebra);
 
     ui.separator();
