@@ -268,7 +268,11 @@ impl ExplorerApp {
     /// Loads a scene file's text (or reports why it could not be read) and says so in the
     /// notice: for the page's file picker and dropped files.
     pub fn scene_file_loaded(&mut self, name: &str, text: Result<String, String>) {
-        let result = text.and_then(|t| self.load_scene_text(&t).map_err(|e| e.to_string()));
+        // The error is about the file, whose vertices may not be the current scene's.
+        let result = text.and_then(|t| {
+            self.load_scene_text(&t)
+                .map_err(|e| panels::pipeline::labels::in_words(&e, None))
+        });
         self.notice = Some(match result {
             Ok(()) => Notice {
                 text: format!("Loaded the scene {name}"),

@@ -92,3 +92,21 @@ fn a_zero_q1_says_each_problem_whole_under_the_table() {
         );
     }
 }
+
+#[test]
+fn an_error_names_the_field_as_its_label_reads() {
+    let mut h = harness("");
+    h.get_by_label("Near").set_value_accesskit(0.0);
+    h.run();
+    let said = "Near (Projection): near must be greater than 0 (got 0)";
+    assert!(
+        h.query_all_by_label_contains(said).count() >= 2,
+        "under the field and in place of the tables"
+    );
+    assert!(
+        h.query_all_by_label_contains("camera.projection")
+            .next()
+            .is_none(),
+        "no dotted path on the page"
+    );
+}

@@ -5,15 +5,30 @@ use egui::{RichText, Ui};
 use wvp_core::scene::{PixelY, Projection, Rotation, View};
 use wvp_core::{DepthRange, Scene, SceneError};
 
+use super::labels::{self, CAMERA, MODEL, PROJECTION, SCREEN, SHIP};
 use crate::widgets::{caption, error, label_width, number_row, vec3};
 
+/// The scene's error and its message in the editor's words.
+struct Problem<'a> {
+    error: &'a SceneError,
+    words: String,
+}
+
 /// Shows the error under the input at `path`, if it concerns it.
-fn field_error(ui: &mut Ui, err: Option<&SceneError>, path: &str) {
+fn field_error(ui: &mut Ui, err: Option<&Problem<'_>>, path: &str) {
     if let Some(e) = err
-        && error_concerns(e, path)
+        && error_concerns(e.error, path)
     {
-        error(ui, &e.to_string());
+        error(ui, &e.words);
     }
+}
+
+/// Three inputs of the vector at `path`, labelled as [`labels::FIELDS`] has it.
+fn vec3_field(ui: &mut Ui, path: &'static str, v: &mut [f64; 3], speed: f64) {
+    match labels::field_at(path) {
+        Some(f) => vec3(ui, f.label, f.components, v, speed),
+        None => vec3(ui, path, ["x", "y", "z"], v, speed),
+    };
 }
 
 fn section(ui: &mut Ui, title: &str, open: bool, add: impl FnOnce(&mut Ui)) {
@@ -26,8 +41,9 @@ fn section(ui: &mut Ui, title: &str, open: bool, add: impl FnOnce(&mut Ui)) {
     );
 }
 
-/// A projection input: label, value, drag speed, suffix and the field's key in the scene.
-type ProjectionField<'a> = (&'static str, &'a mut f64, f64, &'static str, &'static str);
+/// A projection input: the field's path in the scene (its label is in [`labels::FIELDS`]),
+/// value, drag speed and suffix.
+type ProjectionField<'a> = (&'static str, &'a mut f64, f64, &'static str);
 
 /// Label and input rows, aligned in two columns; `add` gets the width of the labels' column,
 /// the widest of `labels`. (Not an `egui::Grid`: a new grid measures itself in an extra pass
@@ -45,16 +61,16 @@ fn number_field(
     ui: &mut Ui,
     label_width: f32,
     (label, value, speed, suffix): (&str, &mut f64, f64, &str),
-    err: Option<&SceneError>,
+    err: Option<&Problem<'_>>,
     path: &str,
 ) {
     number_row(ui, label, label_width, value, speed, suffix);
     if let Some(e) = err
-        && error_concerns(e, path)
+        && error_concerns(e.error, path)
     {
         ui.horizontal(|ui| {
             ui.add_space(label_width);
-            error(ui, &e.to_string());
+            error(ui, &e.words);
         });
     }
 }
@@ -69,7 +85,12 @@ pub fn ui(
 ) -> Option<String> {
     let mut problem = None;
     let open = !compact;
-    section(ui, "Model (local coordinates)", false, |ui| {
+    let problem_in_words = err.map(|error| Problem {
+        error,
+        words: labels::in_words(error, Some(scene)),
+    });
+    let err = problem_in_words.as_ref();
+    section(ui, MODEL.title, false, |ui| {
         for (i, v) in scene.model.vertices.iter_mut().enumerate() {
             vec3(ui, &v.name, ["x", "y", "z"], &mut v.position, 0.05);
             field_error(ui, err, &format!("model.vertices[{i}]"));
@@ -83,20 +104,14 @@ pub fn ui(
         caption(ui, &format!("Edges {}", edges.join(", ")));
         field_error(ui, err, "model.edges");
         if let Some(e) = err
-            && e.field().as_deref() == Some("model.vertices")
+            && e.error.field().as_deref() == Some("model.vertices")
         {
-            error(ui, &e.to_string());
+            error(ui, &e.words);
         }
     });
 
-    section(ui, "Ship (world matrix)", true, |ui| {
-        vec3(
-            ui,
-            "Position",
-            ["px", "py", "pz"],
-            &mut scene.ship.position,
-            0.1,
-        );
+    section(ui, SHIP.title, true, |ui| {
+        vec3_field(ui, "ship.position", &mut scene.ship.position, 0.1);
         field_error(ui, err, "ship.position");
         ui.horizontal_wrapped(|ui| {
             ui.label("Rotation");
@@ -117,14 +132,14 @@ pub fn ui(
                 pitch_deg,
                 roll_deg,
             } => {
-                rows(ui, &["Yaw", "Pitch", "Roll"], |ui, w| {
-                    for (label, v, key) in [
-                        ("Yaw", yaw_deg, "yaw_deg"),
-                        ("Pitch", pitch_deg, "pitch_deg"),
-                        ("Roll", roll_deg, "roll_deg"),
-                    ] {
-                        let path = format!("ship.rotation.euler.{key}");
-                        number_field(ui, w, (label, v, 1.0, "°"), err, &path);
+                let paths = [
+                    "ship.rotation.euler.yaw_deg",
+                    "ship.rotation.euler.pitch_deg",
+                    "ship.rotation.euler.roll_deg",
+                ];
+                rows(ui, &paths.map(labels::label), |ui, w| {
+                    for (path, v) in paths.into_iter().zip([yaw_deg, pitch_deg, roll_deg]) {
+                        number_field(ui, w, (labels::label(path), v, 1.0, "°"), err, path);
                     }
                 });
                 caption(ui, "R = Ry(yaw) · Rx(pitch) · Rz(roll)");
@@ -144,11 +159,11 @@ pub fn ui(
                 caption(ui, "normalized before use; R = R(q)");
             }
         }
-        vec3(ui, "Scale", ["sx", "sy", "sz"], &mut scene.ship.scale, 0.05);
+        vec3_field(ui, "ship.scale", &mut scene.ship.scale, 0.05);
         field_error(ui, err, "ship.scale");
     });
 
-    section(ui, "Camera (view matrix)", open, |ui| {
+    section(ui, CAMERA.title, open, |ui| {
         ui.horizontal_wrapped(|ui| {
             let lid = matches!(scene.camera.view, View::LookInDirection { .. });
             if ui.selectable_label(lid, "Look-in-direction").clicked() && !lid {
@@ -171,44 +186,43 @@ pub fn ui(
                 pitch_deg,
                 roll_deg,
             } => {
-                let base = "camera.view.look_in_direction";
-                vec3(ui, "Position", ["cx", "cy", "cz"], position, 0.1);
-                field_error(ui, err, &format!("{base}.position"));
-                let labels = ["Alpha (yaw)", "Beta (pitch)", "Rho (roll)"];
-                rows(ui, &labels, |ui, w| {
-                    for (label, v, key) in [
-                        (labels[0], yaw_deg, "yaw_deg"),
-                        (labels[1], pitch_deg, "pitch_deg"),
-                        (labels[2], roll_deg, "roll_deg"),
-                    ] {
-                        let path = format!("{base}.{key}");
-                        number_field(ui, w, (label, v, 1.0, "°"), err, &path);
+                vec3_field(ui, "camera.view.look_in_direction.position", position, 0.1);
+                field_error(ui, err, "camera.view.look_in_direction.position");
+                let paths = [
+                    "camera.view.look_in_direction.yaw_deg",
+                    "camera.view.look_in_direction.pitch_deg",
+                    "camera.view.look_in_direction.roll_deg",
+                ];
+                rows(ui, &paths.map(labels::label), |ui, w| {
+                    for (path, v) in paths.into_iter().zip([yaw_deg, pitch_deg, roll_deg]) {
+                        number_field(ui, w, (labels::label(path), v, 1.0, "°"), err, path);
                     }
                 });
                 caption(ui, "M_V = Rz(−ρ) · Rx(−β) · Ry(−α) · T(−c)");
             }
             View::LookAt { eye, target, up } => {
-                let base = "camera.view.look_at";
-                vec3(ui, "Eye", ["x", "y", "z"], eye, 0.1);
-                field_error(ui, err, &format!("{base}.eye"));
-                vec3(ui, "Target", ["x", "y", "z"], target, 0.1);
-                field_error(ui, err, &format!("{base}.target"));
-                vec3(ui, "Up", ["x", "y", "z"], up, 0.05);
-                field_error(ui, err, &format!("{base}.up"));
+                for (path, v, speed) in [
+                    ("camera.view.look_at.eye", eye, 0.1),
+                    ("camera.view.look_at.target", target, 0.1),
+                    ("camera.view.look_at.up", up, 0.05),
+                ] {
+                    vec3_field(ui, path, v, speed);
+                    field_error(ui, err, path);
+                }
             }
         }
         // Errors about the view as a whole (e.g. up parallel to the viewing direction).
         if let Some(e) = err
             && matches!(
-                e.field().as_deref(),
+                e.error.field().as_deref(),
                 Some("camera.view.look_at" | "camera.view.look_in_direction")
             )
         {
-            error(ui, &e.to_string());
+            error(ui, &e.words);
         }
     });
 
-    section(ui, "Projection", open, |ui| {
+    section(ui, PROJECTION.title, open, |ui| {
         ui.horizontal_wrapped(|ui| {
             let persp = matches!(scene.camera.projection, Projection::Perspective { .. });
             if ui.selectable_label(persp, "Perspective").clicked() && !persp {
@@ -218,41 +232,44 @@ pub fn ui(
                 scene.camera.projection = scene.camera.projection.as_parallel();
             }
         });
-        let (kind, fields): (&str, Vec<ProjectionField<'_>>) = match &mut scene.camera.projection {
+        let fields: Vec<ProjectionField<'_>> = match &mut scene.camera.projection {
             Projection::Perspective {
                 fov_y_deg,
                 aspect,
                 near,
                 far,
-            } => (
-                "perspective",
-                vec![
-                    ("FovY", fov_y_deg, 0.5, "°", "fov_y_deg"),
-                    ("Aspect", aspect, 0.01, "", "aspect"),
-                    ("Near", near, 0.01, "", "near"),
-                    ("Far", far, 0.1, "", "far"),
-                ],
-            ),
+            } => vec![
+                (
+                    "camera.projection.perspective.fov_y_deg",
+                    fov_y_deg,
+                    0.5,
+                    "°",
+                ),
+                ("camera.projection.perspective.aspect", aspect, 0.01, ""),
+                ("camera.projection.perspective.near", near, 0.01, ""),
+                ("camera.projection.perspective.far", far, 0.1, ""),
+            ],
             Projection::Parallel {
                 half_height,
                 aspect,
                 near,
                 far,
-            } => (
-                "parallel",
-                vec![
-                    ("Half height", half_height, 0.05, "", "half_height"),
-                    ("Aspect", aspect, 0.01, "", "aspect"),
-                    ("Near", near, 0.01, "", "near"),
-                    ("Far", far, 0.1, "", "far"),
-                ],
-            ),
+            } => vec![
+                (
+                    "camera.projection.parallel.half_height",
+                    half_height,
+                    0.05,
+                    "",
+                ),
+                ("camera.projection.parallel.aspect", aspect, 0.01, ""),
+                ("camera.projection.parallel.near", near, 0.01, ""),
+                ("camera.projection.parallel.far", far, 0.1, ""),
+            ],
         };
-        let labels: Vec<&str> = fields.iter().map(|f| f.0).collect();
-        rows(ui, &labels, |ui, w| {
-            for (label, v, speed, suffix, key) in fields {
-                let path = format!("camera.projection.{kind}.{key}");
-                number_field(ui, w, (label, v, speed, suffix), err, &path);
+        let names: Vec<&str> = fields.iter().map(|f| labels::label(f.0)).collect();
+        rows(ui, &names, |ui, w| {
+            for (path, v, speed, suffix) in fields {
+                number_field(ui, w, (labels::label(path), v, speed, suffix), err, path);
             }
         });
         ui.vertical(|ui| {
@@ -270,12 +287,12 @@ pub fn ui(
         });
     });
 
-    section(ui, "Screen", open, |ui| {
+    section(ui, SCREEN.title, open, |ui| {
         ui.horizontal_wrapped(|ui| {
-            let l = ui.label("Width");
+            let l = ui.label(labels::label("screen.width"));
             ui.add(egui::DragValue::new(&mut scene.screen.width).range(0..=16384))
                 .labelled_by(l.id);
-            let l = ui.label("Height");
+            let l = ui.label(labels::label("screen.height"));
             ui.add(egui::DragValue::new(&mut scene.screen.height).range(0..=16384))
                 .labelled_by(l.id);
         });

@@ -7,6 +7,7 @@
 pub mod camera_image;
 pub mod editor;
 pub mod export;
+pub mod labels;
 pub mod observer;
 pub mod stages;
 
@@ -233,7 +234,8 @@ fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
     let cmp = comparisons(cx.panel.display, cx.computed);
     let t = match &cx.computed.trace {
         Err(e) => {
-            error(ui, &format!("The scene cannot be traced: {e}"));
+            let words = labels::in_words(e, Some(cx.scene));
+            error(ui, &format!("The scene cannot be traced: {words}"));
             ui.add(
                 egui::Label::new("Change the highlighted input, or reset to the slide's values")
                     .wrap(),
