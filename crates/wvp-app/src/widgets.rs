@@ -312,17 +312,9 @@ pub fn error(ui: &mut Ui, text: &str) {
 /// widens the panel.
 pub const INPUT_WIDTH: f32 = 76.0;
 
-/// A drag-or-type number field of fixed width that accepts `1e-3`, `−2` and the like.
-pub fn drag<'a>(value: &'a mut f64, speed: f64, suffix: &str) -> egui::DragValue<'a> {
-    drag_watched(value, speed, suffix, &Watch::default())
-}
-
-fn drag_watched<'a>(
-    value: &'a mut f64,
-    speed: f64,
-    suffix: &str,
-    watch: &Watch,
-) -> egui::DragValue<'a> {
+/// A drag-or-type number field that accepts `1e-3`, `−2` and the like, and tells `watch`
+/// what it could not read.
+fn drag<'a>(value: &'a mut f64, speed: f64, suffix: &str, watch: &Watch) -> egui::DragValue<'a> {
     let suffix = suffix.to_string();
     egui::DragValue::new(value)
         .speed(speed)
@@ -330,8 +322,9 @@ fn drag_watched<'a>(
         .custom_parser(watch.parser())
 }
 
-/// Adds the input for `value`; with it, the message for text it refused, if any.
-fn add_input(
+/// Adds the input for `value`, `width` wide and labelled by `label`; with it, the message for
+/// text it refused, if any, for the caller to show under it.
+pub fn add_input(
     ui: &mut Ui,
     value: &mut f64,
     (speed, suffix): (f64, &str),
@@ -341,7 +334,7 @@ fn add_input(
     let h = ui.spacing().interact_size.y;
     let watch = Watch::default();
     let response = ui
-        .add_sized([width, h], drag_watched(value, speed, suffix, &watch))
+        .add_sized([width, h], drag(value, speed, suffix, &watch))
         .labelled_by(label);
     let refused = watch
         .refused(ui, &response, *value)

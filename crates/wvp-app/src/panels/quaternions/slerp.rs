@@ -233,6 +233,7 @@ pub fn ui(
 /// per angle; each input is named by its row and column ("Start q₀ yaw").
 fn ends(ui: &mut Ui, from_deg: &mut [f64; 3], to_deg: &mut [f64; 3]) {
     let width = ((ui.available_width() - 110.0) / 3.0).clamp(44.0, widgets::INPUT_WIDTH);
+    let mut refused = None;
     egui::Grid::new("slerp_ends")
         .spacing([6.0, 4.0])
         .show(ui, |ui| {
@@ -243,14 +244,18 @@ fn ends(ui: &mut Ui, from_deg: &mut [f64; 3], to_deg: &mut [f64; 3]) {
             for (name, angles) in [("Start q₀", from_deg), ("End q₁", to_deg)] {
                 let row = ui.label(name).id;
                 for (value, column) in angles.iter_mut().zip(columns) {
-                    let h = ui.spacing().interact_size.y;
-                    ui.add_sized([width, h], widgets::drag(value, 1.0, "°"))
-                        .labelled_by(row)
-                        .labelled_by(column);
+                    let (input, m) = widgets::add_input(ui, value, (1.0, "°"), width, row);
+                    input.labelled_by(column);
+                    if refused.is_none() {
+                        refused = m.map(|m| format!("{name}: {m}"));
+                    }
                 }
                 ui.end_row();
             }
         });
+    if let Some(m) = refused {
+        widgets::error(ui, &m);
+    }
 }
 
 fn slerp_numbers(ui: &mut Ui, b: &Blend, p: usize) {
