@@ -7,6 +7,18 @@
 //!
 //! It runs natively (`cargo run -p wvp-app`) and on the web through the `wvp-web` crate, which
 //! bridges [`Hooks`] and [`PageInput`] to the browser.
+//!
+//! ## Modules, from the top down
+//! - this file: [`ExplorerApp`], one frame of the page, and what it does for the toolbar;
+//!   [`state`] composes the one [`AppState`] from the tabs' own state types; [`link`] writes
+//!   and reads it as a URL fragment; `toolbar` is the tab bar and menus.
+//! - [`panels`]: a parent module per tab, its sections as children
+//!   (`pipeline/{editor, labels, stages, observer, camera_image, export}`,
+//!   `euler/{gimbal, motion, state}`, `quaternions/{axis_angle, slerp}`, `notes`); each takes
+//!   the shared [`panels::PanelCx`] plus its own state, and imports nothing above it.
+//! - leaves that anything may use: [`display`] (settings that change no number), [`computed`]
+//!   (the trace of the scene), [`host`] (what the app tells and asks of its page), [`widgets`],
+//!   [`number_input`], [`format`](mod@format), [`theme`], [`layout`], [`page`], [`views3d`], [`notes`].
 
 pub mod computed;
 pub mod display;
