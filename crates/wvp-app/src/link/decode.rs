@@ -7,7 +7,7 @@ use super::words::plain;
 use crate::display::Display;
 use crate::state::AppState;
 
-/// A pair of a link that was not applied, and why.
+/// A pair of a link that was not applied as written (left out, or clamped), and why.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Ignored {
     /// The pair as it appeared (decoded, control characters escaped).

@@ -10,7 +10,8 @@
 //!
 //! Reading never fails: a pair that is malformed, names an unknown key (a typo, or a link from
 //! another version) or holds an invalid value is left out, and the reason is returned beside the
-//! state so the page can say what it ignored.
+//! state so the page can say what it ignored, in words about the pair rather than serde's; a
+//! display setting out of its range is clamped, and said to be.
 
 mod decode;
 mod encode;
