@@ -50,9 +50,26 @@ impl Watch {
     /// A parser for `DragValue::custom_parser` that reads as [`parse`] does and records what
     /// it saw.
     pub fn parser(&self) -> impl Fn(&str) -> Option<f64> + 'static {
+        self.parser_of(parse)
+    }
+
+    /// A parser that reads as egui's own does (whitespace anywhere ignored, U+2212 a minus),
+    /// for whole-number inputs, and records what it saw.
+    pub fn integer_parser(&self) -> impl Fn(&str) -> Option<f64> + 'static {
+        self.parser_of(|text| {
+            let t: String = text
+                .chars()
+                .filter(|c| !c.is_whitespace())
+                .map(|c| if c == '−' { '-' } else { c })
+                .collect();
+            t.parse().ok()
+        })
+    }
+
+    fn parser_of(&self, read: fn(&str) -> Option<f64>) -> impl Fn(&str) -> Option<f64> + 'static {
         let seen = self.0.clone();
         move |text| {
-            let v = parse(text);
+            let v = read(text);
             *seen.borrow_mut() = match v {
                 Some(_) => Seen::Number,
                 None => Seen::Refused(text.to_string()),

@@ -110,3 +110,23 @@ fn an_error_names_the_field_as_its_label_reads() {
         "no dotted path on the page"
     );
 }
+
+#[test]
+fn a_whole_number_field_says_so_too() {
+    let mut h = harness("");
+    let before = h.state().state.scene.screen.width;
+    h.get_by_label("Width").focus();
+    h.run();
+    h.get_by_label("Width").type_text("wide");
+    h.key_press(egui::Key::Enter);
+    h.run();
+    h.run();
+    assert_eq!(h.state().state.scene.screen.width, before);
+    assert!(
+        h.query_all_by_label_contains(&format!(
+            "Width: “wide” is not a number, so the value stays {before}"
+        ))
+        .next()
+        .is_some()
+    );
+}

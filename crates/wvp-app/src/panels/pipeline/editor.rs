@@ -6,6 +6,7 @@ use wvp_core::scene::{PixelY, Projection, Rotation, View};
 use wvp_core::{DepthRange, Scene, SceneError};
 
 use super::labels::{self, CAMERA, MODEL, PROJECTION, SCREEN, SHIP};
+use crate::number_input::{Watch, not_a_number};
 use crate::widgets::{caption, error, label_width, number_row, vec3};
 
 /// The scene's error and its message in the editor's words.
@@ -288,14 +289,27 @@ pub fn ui(
     });
 
     section(ui, SCREEN.title, open, |ui| {
+        let mut refused = None;
         ui.horizontal_wrapped(|ui| {
-            let l = ui.label(labels::label("screen.width"));
-            ui.add(egui::DragValue::new(&mut scene.screen.width).range(0..=16384))
-                .labelled_by(l.id);
-            let l = ui.label(labels::label("screen.height"));
-            ui.add(egui::DragValue::new(&mut scene.screen.height).range(0..=16384))
-                .labelled_by(l.id);
+            for (path, v) in [
+                ("screen.width", &mut scene.screen.width),
+                ("screen.height", &mut scene.screen.height),
+            ] {
+                let l = ui.label(labels::label(path));
+                let watch = Watch::default();
+                let input = egui::DragValue::new(v)
+                    .range(0..=16384)
+                    .custom_parser(watch.integer_parser());
+                let r = ui.add(input).labelled_by(l.id);
+                if let Some(text) = watch.refused(ui, &r, f64::from(*v)) {
+                    let m = not_a_number(&text, &v.to_string());
+                    refused = Some(format!("{}: {m}", labels::label(path)));
+                }
+            }
         });
+        if let Some(m) = refused {
+            error(ui, &m);
+        }
         field_error(ui, err, "screen");
         ui.vertical(|ui| {
             ui.label("Pixel y");
