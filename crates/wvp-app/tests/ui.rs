@@ -182,7 +182,7 @@ fn a_link_opens_its_state_and_reports_what_it_ignored() {
         app.state_fragment()
     );
     assert!(
-        h.query_all_by_label_contains("unknown field `bogus`")
+        h.query_all_by_label_contains("bogus is not a setting of the explorer")
             .next()
             .is_some(),
         "the notice says what was ignored"
@@ -603,7 +603,7 @@ fn choose_save_camera_image(h: &mut Harness<'_, ExplorerApp>) {
 
 #[test]
 fn saving_the_camera_image_when_it_is_not_in_view_says_so() {
-    let not_in_view = wvp_app::panels::export::NOT_IN_VIEW;
+    let not_in_view = wvp_app::panels::pipeline::export::NOT_IN_VIEW;
     // Another tab: there is no camera image to cut from the page.
     let mut h = harness_with(egui::Vec2::new(1500.0, 1300.0), "tab=quaternions", true);
     h.run();

@@ -9,7 +9,8 @@ use std::time::Duration;
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use wvp_app::panels::{gimbal, motion, slerp};
+use wvp_app::panels::euler::{gimbal, motion};
+use wvp_app::panels::quaternions::slerp;
 use wvp_app::{ExplorerApp, Hooks, StartOptions};
 use wvp_core::glam::{DMat3, DQuat, DVec2};
 use wvp_core::views::screen::project_to_pixels;
@@ -595,7 +596,7 @@ fn both_tabs_in_both_themes_at_a_laptop_and_a_phone() {
         motion::VIEW_NAME,
     ];
     let quaternion_views = [
-        wvp_app::panels::axis_angle::VIEW_NAME,
+        wvp_app::panels::quaternions::axis_angle::VIEW_NAME,
         slerp::VIEW_NAMES[0],
         slerp::VIEW_NAMES[1],
     ];
