@@ -165,6 +165,13 @@ impl ExplorerApp {
         self.computed.trace.as_ref()
     }
 
+    /// Steps I, II and III of the current scene, each from its own inputs: those that stand when
+    /// the trace fails.
+    #[must_use]
+    pub fn steps(&self) -> &wvp_core::pipeline::MatrixSteps {
+        &self.computed.steps
+    }
+
     /// The current trace as the export JSON, or a JSON object `{"error": …, "field": …}`.
     #[must_use]
     pub fn trace_json(&self) -> &str {

@@ -238,7 +238,7 @@ impl Scene {
     pub fn from_json(text: &str) -> Result<Self, SceneError> {
         // The plain parse is the fast one (a million-vertex scene is the scale the core is built
         // for); only a failed one is parsed again, tracking the path, to say where it failed.
-        serde_json::from_str(text).map_err(|plain| parse::error(text, &plain))
+        serde_json::from_str(text).map_err(|plain| parse::error::<Self>(text, &plain))
     }
 
     /// The scene as pretty-printed JSON.
@@ -260,7 +260,8 @@ impl Rotation {
                 pitch_deg,
                 roll_deg,
             } => Self::Quaternion(
-                crate::EulerAngles::from_degrees(yaw_deg, pitch_deg, roll_deg).to_quaternion(),
+                crate::euler::EulerAngles::from_degrees(yaw_deg, pitch_deg, roll_deg)
+                    .to_quaternion(),
             ),
             q @ Self::Quaternion(_) => q,
         }
@@ -308,7 +309,7 @@ impl View {
                 pitch_deg,
                 roll_deg,
             } => {
-                let r = crate::EulerAngles::from_degrees(yaw_deg, pitch_deg, roll_deg)
+                let r = crate::euler::EulerAngles::from_degrees(yaw_deg, pitch_deg, roll_deg)
                     .check_finite()?
                     .to_mat3();
                 for c in position {

@@ -2,7 +2,7 @@
 
 use bytemuck::{Pod, Zeroable};
 
-use crate::WireframeFrame;
+use crate::frame::WireframeFrame;
 
 /// The shader's `FrameUniforms`, byte for byte (112 bytes, 16-byte aligned as WGSL's uniform
 /// address space requires); a test checks each field's offset against naga's layout of the WGSL.

@@ -3,35 +3,12 @@
 use glam::DMat4;
 
 use super::factors::{projection_matrix, view_matrices, world_matrices};
+use super::failure::{Failure, Step};
 use super::keys::MatrixKey;
 use super::matrices::{GpuStep, MatrixInfo, ViewStep, WorldStep};
-use super::overflow::{Step, overflow_error};
 use super::projector::Projector;
-use crate::error::SceneError;
 use crate::projection::{DepthRange, zero_to_one_from};
 use crate::scene::Scene;
-
-/// Why the matrices could not be built: a rejected field, or a product beyond f64.
-pub(super) enum Failure {
-    Scene(SceneError),
-    Overflow(Step),
-}
-
-impl From<SceneError> for Failure {
-    fn from(e: SceneError) -> Self {
-        Self::Scene(e)
-    }
-}
-
-impl Failure {
-    /// The error for the user: the rejected field, or the inputs that drive `scene` beyond f64.
-    pub(super) fn into_scene_error(self, scene: &Scene) -> SceneError {
-        match self {
-            Self::Scene(e) => e,
-            Self::Overflow(step) => overflow_error(scene, step, None),
-        }
-    }
-}
 
 fn finite_matrix(m: MatrixInfo, step: Step) -> Result<MatrixInfo, Failure> {
     if m.matrix.is_finite() {

@@ -1,9 +1,8 @@
 //! The elementary matrices of Steps I, II and III, built from the scene's inputs and labelled.
 
-use super::build::Failure;
+use super::failure::{Failure, Step};
 use super::keys::MatrixKey;
-use super::matrices::MatrixInfo;
-use super::overflow::Step;
+use super::matrices::{MatrixInfo, text};
 use super::validate::{check_num, check_vec};
 use crate::camera::{look_at, look_in_direction};
 use crate::error::{MathError, SceneError};
@@ -16,12 +15,6 @@ use crate::transform::{rotation_x, rotation_y, rotation_z, scaling, translation}
 
 fn deg(v: f64) -> String {
     format!("{}°", FORMULA.format(v))
-}
-
-/// The text `f` builds, or nothing when no labels are wanted (the overflow search rebuilds the
-/// matrices many times and reads only their numbers).
-pub(super) fn text(labels: bool, f: impl FnOnce() -> String) -> String {
-    if labels { f() } else { String::new() }
 }
 
 fn vec_text(v: [f64; 3]) -> String {

@@ -41,7 +41,7 @@ impl MatrixInfo {
         let matrix = factors
             .iter()
             .fold(DMat4::IDENTITY, |acc, f| acc * f.matrix);
-        let formula = super::factors::text(labels, || {
+        let formula = text(labels, || {
             factors
                 .iter()
                 .map(|f| f.symbol)
@@ -146,4 +146,10 @@ pub struct ViewStep {
     pub factors: Vec<MatrixInfo>,
     /// M_V, their product.
     pub view_from_world: MatrixInfo,
+}
+
+/// The text `f` builds, or nothing when no labels are wanted (the overflow search rebuilds the
+/// matrices many times and reads only their numbers).
+pub(super) fn text(labels: bool, f: impl FnOnce() -> String) -> String {
+    if labels { f() } else { String::new() }
 }

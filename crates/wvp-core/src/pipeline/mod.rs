@@ -16,6 +16,7 @@
 
 mod build;
 mod factors;
+mod failure;
 mod json;
 mod keys;
 mod matrices;
@@ -32,6 +33,7 @@ pub use keys::{MatrixKey, StageKey};
 pub use matrices::{GpuStep, Matrices, MatrixInfo, ViewStep, WorldStep, rows};
 pub use partial::{MatrixSteps, PartialTrace, StepError, trace_partial};
 pub use planes::{Plane, Planes, outside_planes};
+pub use projector::ProjectedVertex;
 pub use screen::{perspective_divide, pixel_from_ndc};
 pub use stages::Stage;
-pub use trace::{ProjectedVertex, Trace, VertexTrace, trace, trace_owned};
+pub use trace::{Trace, VertexTrace, trace, trace_owned};

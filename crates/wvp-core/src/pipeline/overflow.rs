@@ -2,41 +2,10 @@
 
 use glam::DVec4;
 
-use super::build::{Failure, build};
+use super::build::build;
+use super::failure::{Failure, Step};
 use crate::error::{InputValue, SceneError};
 use crate::scene::{Model, NamedVertex, Projection, Scene, View};
-
-/// The steps that can overflow, in the order they are computed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-pub(super) enum Step {
-    WorldMatrix,
-    ViewMatrix,
-    Projection,
-    ViewProjection,
-    ViewWorld,
-    Wvp,
-    Gpu,
-    World,
-    View,
-    Clip,
-}
-
-impl Step {
-    pub(super) fn name(self) -> &'static str {
-        match self {
-            Self::WorldMatrix => "M_W",
-            Self::ViewMatrix => "M_V",
-            Self::Projection => "M_P",
-            Self::ViewProjection => "M_P · M_V",
-            Self::ViewWorld => "M_V · M_W",
-            Self::Wvp => "M_WVP",
-            Self::Gpu => "C_wgpu · M_WVP",
-            Self::World => "p_W = M_W × p_L",
-            Self::View => "p_V = M_V × p_W",
-            Self::Clip => "p_C = M_WVP × p_L",
-        }
-    }
-}
 
 /// Visits the inputs that can drive a matrix or a vertex beyond f64, with their field paths:
 /// positions, scales, the camera position, the projection's parameters, and the coordinates of
@@ -220,5 +189,15 @@ pub(super) fn overflow_error(
     SceneError::Overflow {
         step,
         inputs: named.into_iter().map(|i| inputs[i].clone()).collect(),
+    }
+}
+
+impl Failure {
+    /// The error for the user: the rejected field, or the inputs that drive `scene` beyond f64.
+    pub(super) fn into_scene_error(self, scene: &Scene) -> SceneError {
+        match self {
+            Self::Scene(e) => e,
+            Self::Overflow(step) => overflow_error(scene, step, None),
+        }
     }
 }

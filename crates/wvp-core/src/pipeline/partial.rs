@@ -14,7 +14,8 @@
 
 use thiserror::Error;
 
-use super::build::{Failure, projection_step, view_step, world_step};
+use super::build::{projection_step, view_step, world_step};
+use super::failure::Failure;
 use super::keys::MatrixKey;
 use super::matrices::{MatrixInfo, ViewStep, WorldStep};
 use super::trace::{Trace, trace};

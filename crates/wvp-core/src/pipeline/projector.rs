@@ -4,10 +4,35 @@
 
 use glam::{DMat4, DVec2, DVec3, DVec4};
 
-use super::overflow::Step;
-use super::screen::{half_screen, step_v, y_sign};
-use super::trace::ProjectedVertex;
+use super::failure::Step;
+use super::screen::{half_screen, round_pixel, step_v, y_sign};
 use crate::scene::{NamedVertex, Projection, Scene};
+
+/// What [`trace`](super::trace()) keeps of each vertex, in 16 bytes: its pixel in the screen's convention
+/// (`scene.screen.pixel_y`), which is what drawing a big model needs. Every other stage and the
+/// flags (inside, outside which planes, behind the camera) are computed on demand, for the
+/// vertices shown, by [`Trace::vertex_at`](super::Trace::vertex_at), from the same matrices and with the same
+/// arithmetic, so the numbers agree to the bit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ProjectedVertex {
+    /// Step V, or NaN where there is none (w ≤ 0, or an NDC or pixel coordinate beyond f64).
+    pub(super) pixel: DVec2,
+}
+
+impl ProjectedVertex {
+    /// Step V in the screen's convention; `None` without normalized coordinates (w ≤ 0, or w
+    /// so small that x/w, y/w or z/w overflows) or where the pixel itself would be beyond f64.
+    #[must_use]
+    pub fn pixel(&self) -> Option<DVec2> {
+        self.pixel.is_finite().then_some(self.pixel)
+    }
+
+    /// The closest integer pixel, where the pixel exists and its rounded value fits an `i64`.
+    #[must_use]
+    pub fn pixel_rounded(&self) -> Option<[i64; 2]> {
+        self.pixel().and_then(round_pixel)
+    }
+}
 
 /// The per-vertex part of [`trace()`](super::trace()): what a big model costs per vertex.
 pub(super) struct Projector {

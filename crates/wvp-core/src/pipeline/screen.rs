@@ -68,3 +68,12 @@ pub fn pixel_from_ndc(ndc: DVec3, width: u32, height: u32, y: PixelY) -> DVec2 {
     let (hw, hh) = half_screen(width, height);
     step_v(ndc, hw, hh, y_sign(y))
 }
+
+/// The closest integers, where they fit an `i64`.
+pub(super) fn round_pixel(p: DVec2) -> Option<[i64; 2]> {
+    // 2⁶³: every rounded value in [−2⁶³, 2⁶³) converts exactly.
+    const LIMIT: f64 = 9_223_372_036_854_775_808.0;
+    let r = p.round();
+    let fits = |v: f64| (-LIMIT..LIMIT).contains(&v);
+    (fits(r.x) && fits(r.y)).then_some([r.x as i64, r.y as i64])
+}

@@ -8,40 +8,14 @@ use super::build::build;
 use super::matrices::{GpuStep, Matrices};
 use super::overflow::overflow_error;
 use super::planes::{Plane, Planes, outside_planes};
-use super::projector::Projector;
-use super::screen::{divide, pixel_from_ndc};
+use super::projector::{ProjectedVertex, Projector};
+use super::screen::{divide, pixel_from_ndc, round_pixel};
 use super::stages::{Stage, stages};
 use super::validate::{validate_model, validate_screen};
 use crate::error::{MathError, SceneError};
 use crate::projection::DepthRange;
 use crate::quaternion::Quaternion;
 use crate::scene::{NamedVertex, PixelY, Scene, Screen};
-
-/// What [`trace`] keeps of each vertex, in 16 bytes: its pixel in the screen's convention
-/// (`scene.screen.pixel_y`), which is what drawing a big model needs. Every other stage and the
-/// flags (inside, outside which planes, behind the camera) are computed on demand, for the
-/// vertices shown, by [`Trace::vertex_at`], from the same matrices and with the same
-/// arithmetic, so the numbers agree to the bit.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ProjectedVertex {
-    /// Step V, or NaN where there is none (w ≤ 0, or an NDC or pixel coordinate beyond f64).
-    pub(super) pixel: DVec2,
-}
-
-impl ProjectedVertex {
-    /// Step V in the screen's convention; `None` without normalized coordinates (w ≤ 0, or w
-    /// so small that x/w, y/w or z/w overflows) or where the pixel itself would be beyond f64.
-    #[must_use]
-    pub fn pixel(&self) -> Option<DVec2> {
-        self.pixel.is_finite().then_some(self.pixel)
-    }
-
-    /// The closest integer pixel, where the pixel exists and its rounded value fits an `i64`.
-    #[must_use]
-    pub fn pixel_rounded(&self) -> Option<[i64; 2]> {
-        self.pixel().and_then(round_pixel)
-    }
-}
 
 /// Every stage of one vertex, built on demand by [`Trace::vertex_at`] (with its name and the
 /// intermediate stages, for the vertices that are shown).
@@ -110,15 +84,6 @@ impl VertexTrace {
 }
 
 const STEP_V: &str = "Step V: (S_w − 1)/2 · (1 + x_n), (S_h − 1)/2 · (1 ∓ y_n)";
-
-/// The closest integers, where they fit an `i64`.
-fn round_pixel(p: DVec2) -> Option<[i64; 2]> {
-    // 2⁶³: every rounded value in [−2⁶³, 2⁶³) converts exactly.
-    const LIMIT: f64 = 9_223_372_036_854_775_808.0;
-    let r = p.round();
-    let fits = |v: f64| (-LIMIT..LIMIT).contains(&v);
-    (fits(r.x) && fits(r.y)).then_some([r.x as i64, r.y as i64])
-}
 
 /// The whole trace of a scene.
 #[derive(Debug, Clone, PartialEq)]

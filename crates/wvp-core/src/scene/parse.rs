@@ -1,19 +1,19 @@
 //! The parse errors of a scene file: the JSON path of the value at fault, its line and column,
 //! and serde's message in plain words.
 
+use serde::de::DeserializeOwned;
 use serde_json::error::Category;
 
-use super::Scene;
 use crate::error::SceneError;
 
 /// The longest key shown in a path; a longer one is cut with "…" (the message quotes it whole).
 const MAX_KEY_CHARS: usize = 40;
 
-/// The [`SceneError::Parse`] for `text`, which serde_json rejected with `plain`: parsed again
-/// with the path tracked.
-pub(super) fn error(text: &str, plain: &serde_json::Error) -> SceneError {
+/// The [`SceneError::Parse`] for `text`, which serde_json rejected with `plain` as a `T` (a
+/// scene): parsed again with the path tracked.
+pub(super) fn error<T: DeserializeOwned>(text: &str, plain: &serde_json::Error) -> SceneError {
     let mut de = serde_json::Deserializer::from_str(text);
-    match serde_path_to_error::deserialize::<_, Scene>(&mut de) {
+    match serde_path_to_error::deserialize::<_, T>(&mut de) {
         Err(e) => error_at(text, &path_text(e.path()), e.inner()),
         // Text after the scene (`{…} x`): the document itself is at fault. Both parses see the
         // same text, so `end` fails where the plain parse did; `plain` is only a fallback.

@@ -14,7 +14,10 @@
 
 use glam::{DMat3, DVec3};
 
-use super::{Axis, Body, Figure, Primitive, Role, ViewError, arrow, finite, finite_vec};
+use super::error::{ViewError, finite, finite_vec};
+use super::figure::{Figure, Primitive};
+use super::role::{Axis, Body, Role};
+use super::shapes::arrow;
 use crate::quaternion::Quaternion;
 
 /// The axis-angle picture of a rotation applied to one vector.
@@ -278,7 +281,7 @@ impl Interpolation {
             (Body::MatrixLerp, columns(blend.lerp_matrix)),
         ];
         for (body, cols) in frames {
-            figure.primitives.extend(super::frame_axes(
+            figure.primitives.extend(super::shapes::frame_axes(
                 |a| Role::BodyAxis(body, a),
                 DVec3::ZERO,
                 cols,

@@ -8,7 +8,8 @@
 
 use glam::{DMat4, DVec2, DVec3};
 
-use super::{Figure, Primitive, Role, VertexFlag};
+use super::figure::{Figure, Primitive};
+use super::role::{Role, VertexFlag};
 use crate::pipeline::Trace;
 use crate::scene::Screen;
 
@@ -30,7 +31,7 @@ pub struct CameraImage {
 pub fn camera_image(trace: &Trace) -> CameraImage {
     let object: Vec<DVec3> = trace.vertices().iter().map(|v| v.object).collect();
     let mut figure = Figure::default();
-    figure.push(super::model_edges(
+    figure.push(super::shapes::model_edges(
         Role::ShipEdge,
         &object,
         &trace.edges,
@@ -130,9 +131,9 @@ impl Region {
 /// # Errors
 /// [`super::ViewError::NotPositive`] for a region without area, and
 /// [`super::ViewError::NonFinite`] for non-finite corners.
-pub fn zoom(region: Region, screen: Screen) -> Result<DMat4, super::ViewError> {
+pub fn zoom(region: Region, screen: Screen) -> Result<DMat4, super::error::ViewError> {
     for v in [region.min.x, region.min.y, region.max.x, region.max.y] {
-        super::finite("camera image region", v)?;
+        super::error::finite("camera image region", v)?;
     }
     let whole = Region::whole(screen);
     // Step V: x_n = 2 x_s / (S_w − 1) − 1, y_n = 1 − 2 y_s / (S_h − 1).
@@ -145,7 +146,7 @@ pub fn zoom(region: Region, screen: Screen) -> Result<DMat4, super::ViewError> {
         ("camera image region height", half.y),
     ] {
         if v <= 0.0 {
-            return Err(super::ViewError::NotPositive { what, value: v });
+            return Err(super::error::ViewError::NotPositive { what, value: v });
         }
     }
     Ok(DMat4::from_cols(

@@ -2,7 +2,7 @@
 
 use glam::DVec3;
 
-use super::Role;
+use super::role::Role;
 
 /// How a primitive's points are read.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

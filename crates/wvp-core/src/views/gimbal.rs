@@ -23,10 +23,10 @@
 
 use glam::{DMat3, DMat4, DVec3};
 
-use super::{
-    Axis, Body, EulerOrder, Figure, Primitive, RingLevel, Role, ViewError, circle, finite,
-    finite_vec,
-};
+use super::error::{ViewError, finite, finite_vec};
+use super::figure::{Figure, Primitive};
+use super::role::{Axis, Body, EulerOrder, RingLevel, Role};
+use super::shapes::circle;
 use crate::euler::{EulerAngles, wrap_angle};
 
 /// Radii of the outer, middle and inner rings as fractions of the gimbal's radius.
@@ -333,11 +333,11 @@ impl Gimbal {
     /// placed at the centre. Edges naming a missing vertex are skipped.
     #[must_use]
     pub fn body(&self, vertices: &[DVec3], edges: &[[usize; 2]], size: f64) -> Primitive {
-        let scale = super::model_scale(vertices, size);
+        let scale = super::shapes::model_scale(vertices, size);
         let world_from_object = DMat4::from_translation(self.centre)
             * DMat4::from_mat3(self.rotation)
             * DMat4::from_scale(DVec3::splat(scale));
-        super::model_edges(
+        super::shapes::model_edges(
             Role::BodyEdge(Body::Gimbal(self.order)),
             vertices,
             edges,
@@ -381,7 +381,7 @@ impl Gimbal {
             self.rotation.z_axis,
         ];
         let body = Body::Gimbal(self.order);
-        figure.primitives.extend(super::frame_axes(
+        figure.primitives.extend(super::shapes::frame_axes(
             |a| Role::BodyAxis(body, a),
             self.centre,
             columns,

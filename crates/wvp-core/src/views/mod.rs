@@ -44,8 +44,6 @@ pub mod screen;
 mod shapes;
 
 pub use error::ViewError;
-pub(crate) use error::{finite, finite_vec, inverse};
 pub use figure::{Bounds, Figure, Kind, Label, Primitive};
 pub use role::{Axis, Body, EulerOrder, FrustumEdges, RingLevel, Role, VertexFlag};
 pub use shapes::{arrow, frame_axes, model_edges, nice_step, world_axes};
-pub(crate) use shapes::{circle, model_scale};

@@ -25,7 +25,8 @@
 
 use glam::{DMat4, DVec3, DVec4};
 
-use super::{Figure, Kind, Label, Primitive, ViewError, finite, inverse};
+use super::error::{ViewError, finite, inverse};
+use super::figure::{Figure, Kind, Label, Primitive};
 use crate::pipeline::{StageKey, Trace};
 use crate::projection::DepthRange;
 use crate::scene::Projection;
@@ -245,7 +246,7 @@ impl Journey {
     /// [`ViewError::NonFinite`] for a NaN `s` or a non-finite point, [`ViewError::Singular`] for
     /// s < 1 when M_W is singular, [`ViewError::NotPositive`] for a bad [`Self::min_w`].
     pub fn point(&self, p: DVec3, s: f64) -> Result<Placed, ViewError> {
-        super::finite_vec("the point", p)?;
+        super::error::finite_vec("the point", p)?;
         let map = self.map_at(s)?;
         let w = (self.clip_from_world * p.extend(1.0)).w;
         let (position, undivided) = map.point(p);

@@ -9,7 +9,10 @@
 
 use glam::{DMat4, DVec3};
 
-use super::{Axis, Body, Figure, Role, ViewError, arrow, finite, finite_vec};
+use super::error::{ViewError, finite, finite_vec};
+use super::figure::Figure;
+use super::role::{Axis, Body, Role};
+use super::shapes::arrow;
 use crate::euler::{EulerAngles, EulerExtraction, extract_course_order};
 use crate::incremental::{self, Space};
 use crate::quaternion::Quaternion;
@@ -25,7 +28,7 @@ pub struct MotionState {
     pub rotation_axis: DVec3,
     /// Its course-order Euler angles, both solutions or the lock branch; an error only if R(q)
     /// were not a rotation.
-    pub euler: Result<EulerExtraction, crate::MathError>,
+    pub euler: Result<EulerExtraction, crate::error::MathError>,
 }
 
 /// Two copies of a body stepped in world and in local space.
@@ -172,7 +175,7 @@ impl MotionPair {
         let centres = Self::centres(separation);
         for ((body, q, axis, name), centre) in copies.into_iter().zip(centres) {
             let r = q.to_mat3();
-            figure.primitives.extend(super::frame_axes(
+            figure.primitives.extend(super::shapes::frame_axes(
                 |a: Axis| Role::BodyAxis(body, a),
                 centre,
                 [r.x_axis, r.y_axis, r.z_axis],
@@ -181,7 +184,7 @@ impl MotionPair {
             let world_from_object = DMat4::from_translation(centre)
                 * q.to_mat4()
                 * DMat4::from_scale(DVec3::splat(scale));
-            figure.push(super::model_edges(
+            figure.push(super::shapes::model_edges(
                 Role::BodyEdge(body),
                 vertices,
                 edges,

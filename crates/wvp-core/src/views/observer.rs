@@ -8,9 +8,10 @@
 
 use glam::{DMat4, DVec3};
 
-use super::{
-    Axis, Bounds, Figure, FrustumEdges, Primitive, Role, VertexFlag, ViewError, inverse, nice_step,
-};
+use super::error::{ViewError, inverse};
+use super::figure::{Bounds, Figure, Primitive};
+use super::role::{Axis, FrustumEdges, Role, VertexFlag};
+use super::shapes::nice_step;
 use crate::pipeline::{Plane, Trace};
 use crate::projection::DepthRange;
 

@@ -7,8 +7,9 @@
 
 use glam::{DMat4, DVec2, DVec3};
 
+use super::error::{ViewError, finite, finite_vec};
+use super::figure::Bounds;
 use super::screen::{Ray, ScreenPoint, pixel_ray, project_to_pixels};
-use super::{Bounds, ViewError, finite, finite_vec};
 use crate::camera::look_at;
 use crate::projection::{DepthRange, perspective};
 

@@ -15,7 +15,8 @@
 
 use glam::{DMat4, DVec2, DVec3, DVec4};
 
-use super::{Figure, Kind, ViewError, finite_vec, inverse};
+use super::error::{ViewError, finite_vec, inverse};
+use super::figure::{Figure, Kind};
 
 /// A point on screen.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -193,7 +194,7 @@ pub fn pick(
     size: [u32; 2],
     cursor_px: DVec2,
     max_px: f64,
-    keep: impl Fn(&super::Primitive) -> bool,
+    keep: impl Fn(&super::figure::Primitive) -> bool,
 ) -> Option<Pick> {
     let mut best: Option<Pick> = None;
     let mut consider = |candidate: Pick| {

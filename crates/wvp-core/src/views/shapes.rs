@@ -2,7 +2,8 @@
 
 use glam::{DMat4, DVec3};
 
-use super::{Axis, Figure, Primitive, Role};
+use super::figure::{Figure, Primitive};
+use super::role::{Axis, Role};
 
 /// A model's edges transformed by `world_from_object`, as one line list with `role`.
 ///

@@ -108,7 +108,10 @@ impl Shared {
             };
             let shown = match a.trace() {
                 Ok(t) => Shown::Trace(t),
-                Err(e) => Shown::Error(e),
+                Err(error) => Shown::Error {
+                    error,
+                    steps: a.steps(),
+                },
             };
             view.render(shown, a.state.display.decimals, theme)
         });

@@ -12,7 +12,7 @@ use wasm_bindgen::prelude::{JsCast as _, JsValue};
 use wvp_app::format::num;
 use wvp_core::SceneError;
 use wvp_core::export::stage_values;
-use wvp_core::pipeline::{MatrixInfo, MatrixKey, StageKey, Trace, VertexTrace};
+use wvp_core::pipeline::{MatrixInfo, MatrixKey, MatrixSteps, StageKey, Trace, VertexTrace};
 use wvp_core::scene::PixelY;
 
 use super::dom::{self, Listener, add};
@@ -117,13 +117,14 @@ impl TextView {
         let c = &self.content;
         let trace = match trace {
             Shown::Trace(t) => t,
-            Shown::Error(e) => {
+            Shown::Error { error: e, steps } => {
                 let text = match e.field() {
                     Some(f) => format!("This scene has no trace: {e} (field {f})"),
                     None => format!("This scene has no trace: {e}"),
                 };
                 add(c, "p", Some("text-view-error"), Some(&text))?;
-                return Ok(());
+                // The steps whose inputs are good stand, as in the explorer's tables.
+                return standing_steps(c, steps, decimals);
             }
             Shown::NotYet => {
                 add(
@@ -163,8 +164,13 @@ impl Drop for TextView {
 pub enum Shown<'a> {
     /// The current scene's trace.
     Trace(&'a Trace),
-    /// Why the current scene has none.
-    Error(&'a SceneError),
+    /// Why the current scene has none, and the matrix steps that stand without it.
+    Error {
+        /// The first error, naming its field.
+        error: &'a SceneError,
+        /// Steps I, II and III, each from its own inputs.
+        steps: &'a MatrixSteps,
+    },
     /// Nothing to show yet: the app is not running, or busy in a frame.
     NotYet,
 }
@@ -350,8 +356,51 @@ fn listed(trace: &Trace) -> Vec<Listed<'_>> {
 
 fn matrices(c: &web_sys::Element, trace: &Trace, decimals: usize) -> Result<(), JsValue> {
     add(c, "h2", None, Some("Matrices"))?;
+    matrix_list(c, listed(trace), decimals)
+}
+
+/// Steps I, II and III of a scene without a trace: the matrices of each step that stands, and
+/// why each other one is missing.
+fn standing_steps(
+    c: &web_sys::Element,
+    steps: &MatrixSteps,
+    decimals: usize,
+) -> Result<(), JsValue> {
+    add(c, "h2", None, Some("Matrices"))?;
+    let mut list: Vec<Listed<'_>> = Vec::new();
+    let mut missing = Vec::new();
+    match &steps.world {
+        Ok(w) => {
+            list.extend(w.factors.iter().map(Listed::from));
+            list.push((&w.world_from_object).into());
+        }
+        Err(e) => missing.push(format!("M_W cannot be built: {e}")),
+    }
+    match &steps.view {
+        Ok(v) => {
+            list.extend(v.factors.iter().rev().map(Listed::from));
+            list.push((&v.view_from_world).into());
+        }
+        Err(e) => missing.push(format!("M_V cannot be built: {e}")),
+    }
+    match &steps.projection {
+        Ok(m) => list.push(m.into()),
+        Err(e) => missing.push(format!("M_P cannot be built: {e}")),
+    }
+    for text in &missing {
+        add(c, "p", Some("text-view-error"), Some(text))?;
+    }
+    matrix_list(c, list, decimals)
+}
+
+/// Each matrix as a heading, its formula and a table of its rows.
+fn matrix_list(
+    c: &web_sys::Element,
+    listed: Vec<Listed<'_>>,
+    decimals: usize,
+) -> Result<(), JsValue> {
     let list = add(c, "div", Some("matrices"), None)?;
-    for m in listed(trace) {
+    for m in listed {
         let figure = add(&list, "section", Some("matrix"), None)?;
         let (symbol, name) = (m.symbol, m.name);
         add(&figure, "h3", None, Some(&format!("{symbol} · {name}")))?;
