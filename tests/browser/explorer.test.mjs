@@ -955,7 +955,8 @@ describe('files in and out', () => {
     await until(g.p, () => window.wvp.notice()?.text.startsWith('wrong.json'));
     const named = await g.p.evaluate(() => window.wvp.notice());
     assert.ok(named.problem);
-    assert.match(named.text, /wrong\.json is not a scene file: .*ship\.position\[2\]/);
+    // The page names the field as the editor labels it; the JSON path stays in setScene's `field`.
+    assert.match(named.text, /^wrong\.json is not a scene file: Position pz \(Ship\): expected a number, found the string "far" at line \d+ column \d+$/);
 
     const scene = structuredClone(before);
     scene.ship.position = [5, 5, -5];
