@@ -230,18 +230,7 @@ pub(super) fn unescape(s: &str) -> String {
 
 /// Control characters shown as escapes, so a hostile link cannot write on the page.
 fn sanitize(s: &str) -> String {
-    let mut out = String::new();
-    for c in s.chars().take(200) {
-        if c.is_control() {
-            out.extend(c.escape_default());
-        } else {
-            out.push(c);
-        }
-    }
-    if s.chars().count() > 200 {
-        out.push('…');
-    }
-    out
+    wvp_core::format::escape_within(s, 200)
 }
 
 /// The JSON path a link key stands for.
