@@ -1056,6 +1056,29 @@ describe('text view', () => {
     assert.equal(await g.p.evaluate(() => document.getElementById('wvp-app').inert), false);
   });
 
+  it('shows the matrices that stand when the scene has no trace, and says why the rest are missing', async () => {
+    g.ready();
+    // Another query, so that this is a new page rather than a change of the fragment.
+    await g.p.goto(`${g.app.url}?theme=dark#camera.projection.perspective.near=0`);
+    await waitForFirstFrame(g.p);
+    await settle(g.p);
+    await clickAt(g.p, AT_1280.textView);
+    await until(g.p, () => document.getElementById('wvp-text-view')?.hidden === false);
+    const view = await g.p.evaluate(() => ({
+      errors: [...document.querySelectorAll('#wvp-text-view .text-view-error')].map((e) => e.textContent),
+      titles: [...document.querySelectorAll('#wvp-text-view section.matrix h3')].map((h) => h.textContent),
+    }));
+    assert.match(view.errors[0], /^This scene has no trace: .*near must be greater than 0/);
+    assert.ok(view.errors.some((e) => /^M_P cannot be built: .*near must be greater than 0/.test(e)), view.errors.join(' | '));
+    // Step I's T and Step II's T(−c) are both titled T.
+    assert.equal(view.titles.filter((t) => t.startsWith('T · ')).length, 2, `${view.titles}`);
+    for (const symbol of ['Ry', 'M_W', 'M_V']) {
+      assert.ok(view.titles.some((t) => t.startsWith(`${symbol} · `)), `no ${symbol} among ${view.titles}`);
+    }
+    assert.ok(!view.titles.some((t) => t.startsWith('M_WVP ')), 'M_WVP shown without a projection');
+    await g.p.keyboard.press('Escape');
+  });
+
   it('logs no errors', () => {
     g.ready();
     assert.deepEqual(g.problems, []);
