@@ -14,9 +14,19 @@
 //! Every preset switches to the exponent form from 1e9 up at the latest, so no number is ever
 //! spelled out in 309 digits. A decimal comma is one setting away:
 //! `Format { decimal: Separator::Comma, ..TABLE }` writes `−0,87`.
+//!
+//! The way back: [`parse_number`] reads what a person typed, with either separator, and
+//! [`parse_numbers`] a pasted matrix ([`parse`]); [`decimal_for_language`] says which separator
+//! a reader of a language expects ([`locale`]).
+
+pub mod locale;
+pub mod parse;
 
 use std::borrow::Cow;
 use std::fmt::Write as _;
+
+pub use locale::{decimal_for_language, decimal_for_languages};
+pub use parse::{ParseNumberError, ParseNumbersError, parse_number, parse_numbers};
 
 /// How many digits follow the decimal separator.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -61,10 +71,12 @@ pub enum Minus {
     Unicode,
 }
 
-/// The decimal separator.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// The decimal separator (`point` or `comma` in JSON and links).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Separator {
     /// `0.5`.
+    #[default]
     Point,
     /// `0,5`, as most of Europe writes it.
     Comma,
