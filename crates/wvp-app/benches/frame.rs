@@ -45,6 +45,7 @@ fn measure(fragment: &str, mut change: impl FnMut(&mut ExplorerApp, usize)) -> (
     let start = StartOptions {
         query: String::new(),
         fragment: fragment.into(),
+        languages: Vec::new(),
     };
     let mut app = ExplorerApp::with_context(&ctx, Hooks::default(), &start);
     let mut times = Vec::with_capacity(FRAMES);
@@ -71,6 +72,7 @@ fn triangles(fragment: &str) -> (usize, f64, usize, f64) {
     let start = StartOptions {
         query: String::new(),
         fragment: fragment.into(),
+        languages: Vec::new(),
     };
     let mut app = ExplorerApp::with_context(&ctx, Hooks::default(), &start);
     let size = egui::vec2(1280.0, 800.0);

@@ -1,6 +1,10 @@
-//! How things are shown (decimals, theme, scale, embed modes): settings that change no number.
+//! How things are shown (decimals, decimal comma, theme, scale, embed modes): settings that
+//! change no number.
 
 use serde::{Deserialize, Serialize};
+use wvp_core::format::Separator;
+
+use crate::format::Digits;
 
 /// How things are shown; none of it changes a number.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -8,6 +12,10 @@ use serde::{Deserialize, Serialize};
 pub struct Display {
     /// Decimals shown (the slides show 2).
     pub decimals: usize,
+    /// The decimal separator of every number shown (`decimal=comma` in a link); when a link
+    /// does not say, the browser's language decides (`StartOptions::languages`). Inputs read
+    /// both separators whatever it is; code (Copy as GLM code) always has the point.
+    pub decimal: Separator,
     /// Whether matrices and tables are compared with the slide's printed values.
     pub compare: bool,
     /// Light, dark, or whatever the system prefers.
@@ -25,6 +33,7 @@ impl Default for Display {
     fn default() -> Self {
         Self {
             decimals: 2,
+            decimal: Separator::Point,
             compare: true,
             theme: ThemeChoice::System,
             scale: 1.0,
@@ -39,6 +48,15 @@ impl Display {
     pub const SCALE_RANGE: std::ops::RangeInclusive<f32> = 0.5..=3.0;
     /// The largest [`Self::decimals`].
     pub const MAX_DECIMALS: usize = 8;
+
+    /// How numbers are written: [`Self::decimals`] decimals with [`Self::decimal`].
+    #[must_use]
+    pub const fn digits(&self) -> Digits {
+        Digits {
+            decimals: self.decimals,
+            decimal: self.decimal,
+        }
+    }
 
     /// The same settings with every value inside its range: a link or a script may ask for
     /// anything.

@@ -1,13 +1,70 @@
 //! Rounding for display only, and the texts copied to the clipboard: the core's values are
-//! never changed. The numbers come from the core's one formatter ([`wvp_core::format`]).
+//! never changed. The numbers come from the core's one formatter ([`wvp_core::format`]), with
+//! the page's decimal separator ([`Digits`]); code (Copy as GLM code) always has the point.
 
-use wvp_core::format::{INPUT, TABLE};
+use wvp_core::format::{Format, INPUT, Separator, TABLE};
 
-/// `v` with `precision` decimals and a real minus sign ([`TABLE`]); "−0.00" is shown as "0.00",
+/// How the page writes a number: how many decimals, and which decimal separator
+/// ([`crate::display::Display::digits`]). A bare `usize` converts to it with the point, so
+/// `num(v, 3)` keeps meaning what it meant.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Digits {
+    /// Decimals shown.
+    pub decimals: usize,
+    /// The decimal separator.
+    pub decimal: Separator,
+}
+
+impl Digits {
+    /// The same separator with `decimals` decimals.
+    #[must_use]
+    pub const fn with(self, decimals: usize) -> Self {
+        Self { decimals, ..self }
+    }
+
+    /// The same with `n` more decimals.
+    #[must_use]
+    pub const fn more(self, n: usize) -> Self {
+        self.with(self.decimals + n)
+    }
+
+    /// The same with at least `n` decimals.
+    #[must_use]
+    pub fn at_least(self, n: usize) -> Self {
+        self.with(self.decimals.max(n))
+    }
+
+    /// What separates the values of a list in a text: `, ` with the point, `; ` with the comma
+    /// (where `(0,5, 1)` could not be read).
+    #[must_use]
+    pub const fn list_separator(self) -> &'static str {
+        match self.decimal {
+            Separator::Point => ", ",
+            Separator::Comma => "; ",
+        }
+    }
+}
+
+impl From<usize> for Digits {
+    fn from(decimals: usize) -> Self {
+        Self {
+            decimals,
+            decimal: Separator::Point,
+        }
+    }
+}
+
+/// `v` with `digits` decimals and a real minus sign ([`TABLE`]); "−0.00" is shown as "0.00",
 /// and magnitudes from 1e9 up in exponent form (`1e308`, not 309 digits).
 #[must_use]
-pub fn num(v: f64, precision: usize) -> String {
-    TABLE.with_decimals(precision).format(v)
+pub fn num(v: f64, digits: impl Into<Digits>) -> String {
+    let d = digits.into();
+    Format {
+        decimal: d.decimal,
+        ..TABLE
+    }
+    .with_decimals(d.decimals)
+    .format(v)
 }
 
 /// A number short enough for an input field ([`INPUT`]): up to six decimals, trailing zeros
@@ -17,30 +74,62 @@ pub fn short(v: f64) -> String {
     INPUT.format(v)
 }
 
-/// "(x, y, z)" with each component rounded.
+/// [`short`] with `decimal` as the decimal separator (`-0,5`): what an input shows, and reads
+/// back ([`crate::number_input::parse`] takes either separator).
 #[must_use]
-pub fn tuple(v: &[f64], precision: usize) -> String {
-    let parts: Vec<String> = v.iter().map(|x| num(*x, precision)).collect();
-    format!("({})", parts.join(", "))
+pub fn short_in(v: f64, decimal: Separator) -> String {
+    Format { decimal, ..INPUT }.format(v)
+}
+
+/// "(x, y, z)" with each component rounded; "(x; y; z)" with the decimal comma.
+#[must_use]
+pub fn tuple(v: &[f64], digits: impl Into<Digits>) -> String {
+    let d = digits.into();
+    let parts: Vec<String> = v.iter().map(|x| num(*x, d)).collect();
+    format!("({})", parts.join(d.list_separator()))
 }
 
 /// "a + bi − cj + dk" with each component rounded and signs folded in.
 #[must_use]
-pub fn quaternion(q: wvp_core::Quaternion, precision: usize) -> String {
+pub fn quaternion(q: wvp_core::Quaternion, digits: impl Into<Digits>) -> String {
+    let d = digits.into();
     let term = |v: f64| {
         if v < 0.0 {
-            format!(" − {}", num(-v, precision))
+            format!(" − {}", num(-v, d))
         } else {
-            format!(" + {}", num(v, precision))
+            format!(" + {}", num(v, d))
         }
     };
-    format!(
-        "{}{}i{}j{}k",
-        num(q.a, precision),
-        term(q.b),
-        term(q.c),
-        term(q.d)
-    )
+    format!("{}{}i{}j{}k", num(q.a, d), term(q.b), term(q.c), term(q.d))
+}
+
+/// `text`, a formula or value that the core wrote with the point (`T(0.5, −1, 2)`,
+/// `cos 30° = 0.866`), with `decimal`: under the comma a point between two digits becomes a
+/// comma, and a comma and space between two numbers becomes `; ` so that the list stays
+/// readable (`T(0,5; −1; 2)`). With the point, `text` itself.
+#[must_use]
+pub fn localize(text: &str, decimal: Separator) -> std::borrow::Cow<'_, str> {
+    if decimal == Separator::Point || !text.contains(['.', ',']) {
+        return std::borrow::Cow::Borrowed(text);
+    }
+    let chars: Vec<char> = text.chars().collect();
+    let at = |i: usize| chars.get(i).copied();
+    let mut out = String::with_capacity(text.len() + 4);
+    for (i, &c) in chars.iter().enumerate() {
+        let before = i.checked_sub(1).and_then(at);
+        let digit_before = before.is_some_and(|b| b.is_ascii_digit());
+        match c {
+            '.' if digit_before && at(i + 1).is_some_and(|a| a.is_ascii_digit()) => out.push(','),
+            ',' if (digit_before || before == Some('°'))
+                && at(i + 1) == Some(' ')
+                && at(i + 2).is_some_and(|n| n.is_ascii_digit() || n == '−' || n == '-') =>
+            {
+                out.push(';');
+            }
+            _ => out.push(c),
+        }
+    }
+    std::borrow::Cow::Owned(out)
 }
 
 /// A number as a spreadsheet or a compiler reads it: ASCII minus, full precision (the shortest
@@ -52,27 +141,57 @@ pub fn plain(v: f64) -> String {
     if s == "-0" { "0".into() } else { s.into() }
 }
 
-/// The rows of a matrix separated by tabs and line breaks: pastes into a spreadsheet as
-/// sixteen number cells.
+/// [`plain`] with `decimal` as the decimal separator: what a spreadsheet set to that language
+/// reads as a number (`-0,5`).
 #[must_use]
-pub fn copy_plain(rows: &[[f64; 4]; 4]) -> String {
+pub fn plain_in(v: f64, decimal: Separator) -> String {
+    let s = plain(v);
+    match decimal {
+        Separator::Point => s,
+        Separator::Comma => s.replace('.', ","),
+    }
+}
+
+/// What separates the cells of a CSV line: `,` with the decimal point, `;` with the decimal
+/// comma (as spreadsheets in decimal-comma languages write and read CSV).
+#[must_use]
+pub const fn csv_separator(decimal: Separator) -> u8 {
+    match decimal {
+        Separator::Point => b',',
+        Separator::Comma => b';',
+    }
+}
+
+/// The rows of a matrix separated by tabs and line breaks, each number with `decimal`: pastes
+/// into a spreadsheet as sixteen number cells.
+#[must_use]
+pub fn copy_plain(rows: &[[f64; 4]; 4], decimal: Separator) -> String {
     rows.iter()
-        .map(|r| r.iter().map(|v| plain(*v)).collect::<Vec<_>>().join("\t"))
+        .map(|r| {
+            let cells: Vec<String> = r.iter().map(|v| plain_in(*v, decimal)).collect();
+            cells.join("\t")
+        })
         .collect::<Vec<_>>()
         .join("\n")
 }
 
-/// The rows of a matrix as CSV.
+/// The rows of a matrix as CSV: `0.5,1` with the decimal point, `0,5;1` with the comma.
 #[must_use]
-pub fn copy_csv(rows: &[[f64; 4]; 4]) -> String {
+pub fn copy_csv(rows: &[[f64; 4]; 4], decimal: Separator) -> String {
+    let sep = char::from(csv_separator(decimal)).to_string();
     rows.iter()
-        .map(|r| r.iter().map(|v| plain(*v)).collect::<Vec<_>>().join(","))
+        .map(|r| {
+            let cells: Vec<String> = r.iter().map(|v| plain_in(*v, decimal)).collect();
+            cells.join(&sep)
+        })
         .collect::<Vec<_>>()
         .join("\n")
 }
 
 /// A `glm::mat4` initializer of the matrix: GLM's constructor takes the sixteen values column
-/// by column, so the rows as printed are transposed here.
+/// by column, so the rows as printed are transposed here. It is C++ code, so its numbers have
+/// the decimal point and the comma between them whatever the page's decimal separator is:
+/// there is deliberately no separator to pass.
 #[must_use]
 pub fn copy_glm(name: &str, symbol: &str, rows: &[[f64; 4]; 4]) -> String {
     let ident: String = symbol
@@ -95,6 +214,8 @@ pub fn copy_glm(name: &str, symbol: &str, rows: &[[f64; 4]; 4]) -> String {
 
 #[cfg(test)]
 mod tests {
+    #![allow(clippy::unwrap_used)]
+
     use super::*;
 
     #[test]
@@ -200,16 +321,71 @@ mod tests {
             [1e-20, 0.0, 1.0, -5.0],
             [0.0, 0.0, 0.0, 1.0],
         ];
-        let t = copy_plain(&rows);
+        let t = copy_plain(&rows, Separator::Point);
         assert!(t.is_ascii());
         assert_eq!(t.lines().next(), Some("-0.5\t0.25\t0\t3"));
-        let csv = copy_csv(&rows);
+        let csv = copy_csv(&rows, Separator::Point);
         assert_eq!(csv.lines().nth(2), Some("1e-20,0,1,-5"));
         for line in csv.lines() {
             for cell in line.split(',') {
                 assert!(cell.parse::<f64>().is_ok(), "{cell}");
             }
         }
+    }
+
+    #[test]
+    fn copies_follow_the_decimal_comma_but_code_does_not() {
+        let rows = [
+            [-0.5, 0.25, 0.0, 3.0],
+            [0.0, 1.0, 0.0, -1.0],
+            [1.5e-20, 0.0, 1.0, -5.0],
+            [0.0, 0.0, 0.0, 1.0],
+        ];
+        let t = copy_plain(&rows, Separator::Comma);
+        assert_eq!(t.lines().next(), Some("-0,5\t0,25\t0\t3"));
+        let csv = copy_csv(&rows, Separator::Comma);
+        assert_eq!(csv.lines().next(), Some("-0,5;0,25;0;3"));
+        assert_eq!(csv.lines().nth(2), Some("1,5e-20;0;1;-5"));
+        let back = wvp_core::format::parse_numbers(&csv, Separator::Comma).unwrap();
+        assert_eq!(back[0], [-0.5, 0.25, 0.0, 3.0]);
+        // GLM code is C++: the point, whatever the page shows.
+        let code = copy_glm("Scale", "S", &rows);
+        assert!(code.contains("    -0.5, 0, 1.5e-20, 0,\n"), "{code}");
+        assert!(!code.contains("0,5"), "{code}");
+    }
+
+    #[test]
+    fn formulas_of_the_core_follow_the_comma() {
+        let f = "T(0.5, −1, 2) · R(30°, 0, 1) = 0.866";
+        assert_eq!(localize(f, Separator::Point), f);
+        assert_eq!(
+            localize(f, Separator::Comma),
+            "T(0,5; −1; 2) · R(30°; 0; 1) = 0,866"
+        );
+        // Prose commas and full stops are not numbers.
+        assert_eq!(
+            localize("needs M_V, which. Rows 1.", Separator::Comma),
+            "needs M_V, which. Rows 1."
+        );
+    }
+
+    #[test]
+    fn the_decimal_comma_reaches_every_number_text() {
+        let comma = Digits {
+            decimals: 2,
+            decimal: Separator::Comma,
+        };
+        assert_eq!(num(343.156, comma), "343,16");
+        assert_eq!(num(-0.8731, comma), "−0,87");
+        assert_eq!(num(-0.8731, 2), "−0.87");
+        assert_eq!(num(1.0, comma.more(1)), "1,000");
+        assert_eq!(tuple(&[0.5, -1.0], comma), "(0,50; −1,00)");
+        assert_eq!(tuple(&[0.5, -1.0], 2), "(0.50, −1.00)");
+        let q = wvp_core::Quaternion::new(0.5, -0.26, 0.0, 1.0);
+        assert_eq!(quaternion(q, comma.with(1)), "0,5 − 0,3i + 0,0j + 1,0k");
+        assert_eq!(short_in(-0.5, Separator::Comma), "-0,5");
+        assert_eq!(short_in(-2.5e-7, Separator::Comma), "-2,5e-7");
+        assert_eq!(short_in(-0.5, Separator::Point), short(-0.5));
     }
 
     #[test]

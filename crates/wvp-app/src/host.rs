@@ -66,13 +66,17 @@ pub struct Hooks {
 }
 
 /// How the app was opened: the page address's query and fragment (`location.search`,
-/// `location.hash`), with or without their `?` and `#`.
+/// `location.hash`), with or without their `?` and `#`, and the reader's languages.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
 pub struct StartOptions {
     /// E.g. `panel=quaternions&ui=compact`.
     pub query: String,
     /// E.g. `ship.rotation.euler.yaw_deg=90`.
     pub fragment: String,
+    /// The reader's languages, most preferred first (the browser's `navigator.languages`,
+    /// e.g. `["de-DE", "en"]`): the first decides the decimal separator when the link does not
+    /// say ([`wvp_core::format::decimal_for_languages`]). Empty: the decimal point.
+    pub languages: Vec<String>,
 }
 
 /// A message shown under the tab bar until dismissed.

@@ -58,6 +58,8 @@ pub struct ExplorerApp {
     frames: u64,
     ui_state: panels::UiState,
     gpu: Option<views3d::Gpu>,
+    /// The decimal separator of the reader's language: what a link that does not say gets.
+    reader_decimal: wvp_core::format::Separator,
 }
 
 /// The eframe options the app needs on the web (the 3D views draw into textures of their
@@ -105,6 +107,14 @@ fn install_fonts(ctx: &egui::Context) {
     ctx.set_fonts(fonts);
 }
 
+/// The state a link is read over and written against: the defaults, with the reader's decimal
+/// separator (so that a link that does not name one shows each reader their own).
+fn defaults(decimal: wvp_core::format::Separator) -> AppState {
+    let mut state = AppState::default();
+    state.display.decimal = decimal;
+    state
+}
+
 fn theme_preference(choice: ThemeChoice) -> egui::ThemePreference {
     match choice {
         ThemeChoice::System => egui::ThemePreference::System,
@@ -131,13 +141,15 @@ impl ExplorerApp {
     pub fn with_context(ctx: &egui::Context, hooks: Hooks, start: &StartOptions) -> Self {
         install_fonts(ctx);
         theme::install(ctx);
-        let decoded = link::decode(&start.query, &start.fragment);
+        let reader_decimal = wvp_core::format::decimal_for_languages(&start.languages);
+        let decoded = link::decode_over(&start.query, &start.fragment, &defaults(reader_decimal));
         let notice = link::describe(&decoded).map(|text| Notice {
             text,
             problem: true,
         });
         let mut app = Self::with_state(decoded.state, hooks);
         app.notice = notice;
+        app.reader_decimal = reader_decimal;
         app.apply_display(ctx);
         app
     }
@@ -154,7 +166,13 @@ impl ExplorerApp {
             frames: 0,
             ui_state: panels::UiState::default(),
             gpu: None,
+            reader_decimal: wvp_core::format::Separator::Point,
         }
+    }
+
+    /// The link of the current state: what differs from the reader's defaults.
+    fn fragment(&self) -> String {
+        link::encode_over(&self.state, &defaults(self.reader_decimal))
     }
 
     /// The trace of the current scene.
@@ -187,7 +205,7 @@ impl ExplorerApp {
     /// The link fragment (without `#`) of the current state.
     #[must_use]
     pub fn state_fragment(&self) -> String {
-        link::encode(&self.state)
+        self.fragment()
     }
 
     /// The message shown under the tab bar, if any.
@@ -219,7 +237,7 @@ impl ExplorerApp {
     /// Replaces the whole state with the one a link fragment describes, and says what of it was
     /// ignored (also as the page's notice).
     pub fn load_fragment(&mut self, fragment: &str) -> Vec<link::Ignored> {
-        let decoded = link::decode("", fragment);
+        let decoded = link::decode_over("", fragment, &defaults(self.reader_decimal));
         self.notice = link::describe(&decoded).map(|text| Notice {
             text,
             problem: true,
@@ -261,7 +279,7 @@ impl ExplorerApp {
         if scene_changed && let Some(cb) = self.hooks.scene_changed.as_mut() {
             cb(&self.state.scene.to_json());
         }
-        let fragment = link::encode(&self.state);
+        let fragment = self.fragment();
         if let Some(cb) = self.hooks.state_changed.as_mut() {
             cb(&fragment);
         }
@@ -367,6 +385,9 @@ impl ExplorerApp {
             self.hooks.request.is_some(),
         );
         self.perform(&ctx, actions);
+        // The inputs show (and prefer, where a text could be read either way) the separator
+        // chosen, from this frame on.
+        number_input::set_decimal(&ctx, self.state.display.decimal);
         // Set again below if the camera image is shown, whole, in this frame.
         self.ui_state.pipeline.plot_rect = None;
 
@@ -447,7 +468,7 @@ impl ExplorerApp {
             match action {
                 toolbar::Action::DismissNotice => self.notice = None,
                 toolbar::Action::CopyLink => {
-                    let fragment = link::encode(&self.state);
+                    let fragment = self.fragment();
                     let base = self.hooks.base_url.clone().unwrap_or_default();
                     let url = if fragment.is_empty() {
                         base
@@ -472,8 +493,9 @@ impl ExplorerApp {
                     });
                 }
                 toolbar::Action::ExportCsv => {
+                    let decimal = self.state.display.decimal;
                     let csv = match &self.computed.trace {
-                        Ok(t) => Ok(panels::pipeline::export::trace_csv(t)),
+                        Ok(t) => Ok(panels::pipeline::export::trace_csv_in(t, decimal)),
                         Err(e) => Err(e.to_string()),
                     };
                     match csv {

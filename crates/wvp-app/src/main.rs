@@ -9,6 +9,13 @@ fn main() -> eframe::Result {
             let start = wvp_app::StartOptions {
                 query: String::new(),
                 fragment: std::env::args().nth(1).unwrap_or_default(),
+                // POSIX's order: LC_ALL, then LC_NUMERIC, then LANG decide how numbers read.
+                languages: ["LC_ALL", "LC_NUMERIC", "LANG"]
+                    .iter()
+                    .filter_map(|k| std::env::var(k).ok())
+                    .find(|v| !v.is_empty())
+                    .into_iter()
+                    .collect(),
             };
             Ok(Box::new(wvp_app::ExplorerApp::new(
                 cc,

@@ -3,25 +3,96 @@
 //! egui's `DragValue` keeps its old value when the typed text does not parse, and says nothing.
 //! The parser here also remembers the text it refused, so that the input can say why its value
 //! did not change once the user leaves it.
+//!
+//! Every input reads both "0,87" and "0.87" ([`wvp_core::format::parse_number`]); the page's
+//! decimal separator ([`decimal`], set once a frame by the app from its display settings) is the
+//! one the inputs show, and the one that wins where a text could be read either way.
 
 use std::cell::RefCell;
 use std::rc::Rc;
 
 use egui::{Id, Key, Response, Ui};
+use wvp_core::format::{ParseNumberError, Separator, parse_number};
 
-/// The number `text` reads as: a decimal or exponent form such as `2.5`, `-0.1` or `1e-3`, with
-/// U+2212 accepted for the minus sign and a trailing degree sign ignored.
+/// Where the page's decimal separator is kept in egui's memory for the inputs.
+fn decimal_id() -> Id {
+    Id::unique("wvp.decimal")
+}
+
+/// Tells the inputs drawn on `ctx` from now on which decimal separator the page shows: the app
+/// calls it at the start of each frame with [`crate::display::Display::decimal`].
+pub fn set_decimal(ctx: &egui::Context, decimal: Separator) {
+    ctx.data_mut(|d| d.insert_temp(decimal_id(), decimal));
+}
+
+/// The page's decimal separator, as last given to [`set_decimal`] (the point before that).
+#[must_use]
+pub fn decimal(ctx: &egui::Context) -> Separator {
+    ctx.data(|d| d.get_temp(decimal_id())).unwrap_or_default()
+}
+
+/// The number `text` reads as: a decimal or exponent form such as `2.5`, `-0,1` or `1e-3`, with
+/// either decimal separator, U+2212 accepted for the minus sign and a trailing degree sign
+/// ignored; [`parse_in`] with the point.
 #[must_use]
 pub fn parse(text: &str) -> Option<f64> {
-    let t = text.trim().trim_end_matches('°').replace('−', "-");
-    t.trim().parse::<f64>().ok()
+    parse_in(text, Separator::Point).ok()
+}
+
+/// The number `text` reads as where `decimal` is the page's decimal separator (it decides
+/// "1,250": 1.25 with the comma, refused as ambiguous with the point).
+///
+/// # Errors
+/// Why it is not a number, from [`parse_number`].
+pub fn parse_in(text: &str, decimal: Separator) -> Result<f64, ParseNumberError> {
+    parse_number(text.trim().trim_end_matches('°'), decimal)
 }
 
 /// What the user is told when `text` is not a number and the input keeps `kept` (as shown).
 #[must_use]
 pub fn not_a_number(text: &str, kept: &str) -> String {
-    let text: String = text.chars().filter(|c| !c.is_control()).take(40).collect();
+    let text = printable(text);
     format!("“{text}” is not a number, so the value stays {kept}: type e.g. 2.5, −0.1 or 1e-3")
+}
+
+/// `text` without control characters, cut after 40 characters, for a message.
+fn printable(text: &str) -> String {
+    text.chars().filter(|c| !c.is_control()).take(40).collect()
+}
+
+/// What the user is told when an input refused `text` and keeps `kept` (as shown), with
+/// `decimal` the page's separator: why, and what to type instead. With the point and text
+/// that is no number at all, the same words as [`not_a_number`].
+#[must_use]
+pub fn refusal(text: &str, kept: &str, decimal: Separator) -> String {
+    let shown = printable(text);
+    match parse_in(text, decimal) {
+        Err(ParseNumberError::Ambiguous {
+            as_decimal,
+            as_thousands,
+            ..
+        }) => format!(
+            "“{shown}” could be {as_decimal} or {as_thousands}, so the value stays {kept}: \
+             type {as_decimal} or {as_thousands}"
+        ),
+        Err(ParseNumberError::Grouped(_)) => {
+            let example = match decimal {
+                Separator::Point => "1234.5",
+                Separator::Comma => "1234,5",
+            };
+            format!(
+                "“{shown}” has a thousands separator, so the value stays {kept}: type it \
+                 without, e.g. {example}"
+            )
+        }
+        _ => match decimal {
+            Separator::Point => not_a_number(text, kept),
+            Separator::Comma => format!(
+                "“{shown}” is not a number, so the value stays {kept}: type e.g. 2,5 or −0,1 \
+                 or 1e-3"
+            ),
+        },
+    }
 }
 
 /// What the parser of one input saw in this frame: nothing (it was not called), a number, or
@@ -39,6 +110,14 @@ enum Seen {
 #[derive(Debug, Clone, Default)]
 pub struct Watch(Rc<RefCell<Seen>>);
 
+/// Notes in `seen` what the parser made of `text`.
+fn record(seen: &RefCell<Seen>, text: &str, v: Option<f64>) {
+    *seen.borrow_mut() = match v {
+        Some(_) => Seen::Number,
+        None => Seen::Refused(text.to_string()),
+    };
+}
+
 /// Text an input refused, remembered while the value is the one it kept.
 #[derive(Debug, Clone, Default)]
 struct Refused {
@@ -50,7 +129,17 @@ impl Watch {
     /// A parser for `DragValue::custom_parser` that reads as [`parse`] does and records what
     /// it saw.
     pub fn parser(&self) -> impl Fn(&str) -> Option<f64> + 'static {
-        self.parser_of(parse)
+        self.parser_in(Separator::Point)
+    }
+
+    /// A parser that reads as [`parse_in`] does with `decimal`, and records what it saw.
+    pub fn parser_in(&self, decimal: Separator) -> impl Fn(&str) -> Option<f64> + 'static {
+        let seen = self.0.clone();
+        move |text| {
+            let v = parse_in(text, decimal).ok();
+            record(&seen, text, v);
+            v
+        }
     }
 
     /// A parser that reads as egui's own does (whitespace anywhere ignored, U+2212 a minus),
@@ -70,10 +159,7 @@ impl Watch {
         let seen = self.0.clone();
         move |text| {
             let v = read(text);
-            *seen.borrow_mut() = match v {
-                Some(_) => Seen::Number,
-                None => Seen::Refused(text.to_string()),
-            };
+            record(&seen, text, v);
             v
         }
     }
@@ -123,6 +209,35 @@ mod tests {
         assert_eq!(parse("90°"), Some(90.0));
         assert_eq!(parse("abc"), None);
         assert_eq!(parse(""), None);
+    }
+
+    #[test]
+    fn both_separators_read_and_the_page_decides_what_could_be_either() {
+        for sep in [Separator::Point, Separator::Comma] {
+            assert_eq!(parse_in("0,75", sep), Ok(0.75));
+            assert_eq!(parse_in("0.75", sep), Ok(0.75));
+            assert_eq!(parse_in("−0,5°", sep), Ok(-0.5));
+        }
+        assert_eq!(parse("0,87"), Some(0.87));
+        assert_eq!(parse_in("1,250", Separator::Comma), Ok(1.25));
+        assert_eq!(parse("1,250"), None);
+        assert_eq!(
+            refusal("1,250", "3", Separator::Point),
+            "“1,250” could be 1.250 or 1250, so the value stays 3: type 1.250 or 1250"
+        );
+        assert_eq!(
+            refusal("abc", "0,5", Separator::Comma),
+            "“abc” is not a number, so the value stays 0,5: type e.g. 2,5 or −0,1 or 1e-3"
+        );
+        assert_eq!(
+            refusal("abc", "3", Separator::Point),
+            not_a_number("abc", "3")
+        );
+        assert!(
+            refusal("1.234,5", "3", Separator::Comma).ends_with("without, e.g. 1234,5"),
+            "{}",
+            refusal("1.234,5", "3", Separator::Comma)
+        );
     }
 
     #[test]

@@ -1,7 +1,9 @@
-//! The bar above the panels: the tabs, the file and share menus, the theme and the text size.
+//! The bar above the panels: the tabs, the file and share menus, the theme, the decimal
+//! separator and the text size.
 //! It wraps onto more lines on a narrow screen instead of squeezing its labels.
 
 use egui::{RichText, Ui};
+use wvp_core::format::Separator;
 
 use crate::display::{Display, ThemeChoice};
 use crate::host::Notice;
@@ -79,6 +81,26 @@ fn theme_menu(ui: &mut Ui, d: &mut Display) {
     });
 }
 
+/// The decimal separator of every number on the page (inputs read both whatever it is).
+fn decimal_menu(ui: &mut Ui, d: &mut Display) {
+    let label = match d.decimal {
+        Separator::Point => "Decimal point",
+        Separator::Comma => "Decimal comma",
+    };
+    ui.menu_button(label, |ui| {
+        for (choice, text) in [
+            (Separator::Point, "Point: 0.5"),
+            (Separator::Comma, "Comma: 0,5"),
+        ] {
+            if ui.selectable_value(&mut d.decimal, choice, text).clicked() {
+                ui.close();
+            }
+        }
+    })
+    .response
+    .on_hover_text("How numbers are written; inputs take 0,5 and 0.5 either way");
+}
+
 /// Draws the bar and the notice below it; returns what was asked for. `page` tells whether a
 /// page hosts the app (the browser), which the file items need.
 pub fn ui(ui: &mut Ui, state: &mut AppState, notice: Option<&Notice>, page: bool) -> Vec<Action> {
@@ -141,6 +163,7 @@ pub fn ui(ui: &mut Ui, state: &mut AppState, notice: Option<&Notice>, page: bool
                     ui.separator();
                 }
                 theme_menu(ui, &mut state.display);
+                decimal_menu(ui, &mut state.display);
                 text_size(ui, &mut state.display);
             });
             if let Some(n) = notice {

@@ -7,7 +7,7 @@ use wvp_core::notes::SeedNote;
 use wvp_core::pipeline::MatrixInfo;
 use wvp_core::seed::{Comparison, TableKey};
 
-use crate::format::{num, short};
+use crate::format::{Digits, num, short_in};
 use crate::number_input::{self, Watch};
 use crate::theme;
 
@@ -45,9 +45,10 @@ pub struct Cells {
 }
 
 impl Cells {
-    /// The cells of `rows` at `precision` decimals.
+    /// The cells of `rows` at `precision` decimals (and its decimal separator).
     #[must_use]
-    pub fn new(ui: &Ui, rows: &[Vec<f64>], precision: usize) -> Self {
+    pub fn new(ui: &Ui, rows: &[Vec<f64>], precision: impl Into<Digits>) -> Self {
+        let precision = precision.into();
         let font = egui::TextStyle::Monospace.resolve(ui.style());
         // In the colour [`grid`] paints them in: a galley's colour is part of what egui caches
         // it by, so the galley measured is the one painted.
@@ -83,7 +84,7 @@ impl Cells {
 
 /// A grid of numbers, right-aligned in columns of one fixed width, in a monospace font; cells
 /// marked [`Mark::Differs`] get the palette's "differs" background.
-pub fn grid(ui: &mut Ui, rows: &[Vec<f64>], precision: usize, marks: &[Vec<Mark>]) {
+pub fn grid(ui: &mut Ui, rows: &[Vec<f64>], precision: impl Into<Digits>, marks: &[Vec<Mark>]) {
     let cells = Cells::new(ui, rows, precision);
     grid_of(ui, &cells, marks);
 }
@@ -136,7 +137,7 @@ pub fn matrix_width(cells: &Cells) -> f32 {
 
 /// The cells of a matrix as [`matrix`] shows them.
 #[must_use]
-pub fn matrix_cells(ui: &Ui, m: &MatrixInfo, precision: usize) -> Cells {
+pub fn matrix_cells(ui: &Ui, m: &MatrixInfo, precision: impl Into<Digits>) -> Cells {
     let rows: Vec<Vec<f64>> = m.rows().iter().map(|r| r.to_vec()).collect();
     Cells::new(ui, &rows, precision)
 }
@@ -148,7 +149,7 @@ const CELL_PAD: f32 = 2.0;
 
 /// A matrix with its symbol, name and formula above it, in a block of [`matrix_width`]; with
 /// `cmp`, the cells that differ from the slide are marked and a line says how it compares.
-pub fn matrix(ui: &mut Ui, m: &MatrixInfo, precision: usize, cmp: &[Comparison]) {
+pub fn matrix(ui: &mut Ui, m: &MatrixInfo, precision: impl Into<Digits>, cmp: &[Comparison]) {
     let cells = matrix_cells(ui, m, precision);
     matrix_of(ui, m, &cells, cmp);
 }
@@ -156,32 +157,36 @@ pub fn matrix(ui: &mut Ui, m: &MatrixInfo, precision: usize, cmp: &[Comparison])
 /// [`matrix`] with its cells already laid out (by [`matrix_cells`]).
 pub fn matrix_of(ui: &mut Ui, m: &MatrixInfo, cells: &Cells, cmp: &[Comparison]) {
     let width = matrix_width(cells);
+    let formula = crate::format::localize(&m.formula, number_input::decimal(ui.ctx()));
     ui.allocate_ui(egui::vec2(width, 0.0), |ui| {
         ui.set_width(width);
         ui.vertical(|ui| {
             ui.horizontal(|ui| {
                 ui.label(RichText::new(m.symbol).strong())
-                    .on_hover_text(format!("{}: {}", m.name, m.formula));
+                    .on_hover_text(format!("{}: {formula}", m.name));
                 copy_menu(ui, m);
             });
             let marks = marks(cmp, TableKey::Matrix(m.key), 4, 4);
             grid_of(ui, cells, &marks);
-            ui.add(egui::Label::new(RichText::new(&m.formula).small().weak()).wrap());
+            ui.add(egui::Label::new(RichText::new(formula.as_ref()).small().weak()).wrap());
             comparison(ui, cmp, TableKey::Matrix(m.key), "values");
         });
     });
 }
 
-/// A small menu that copies a matrix as plain numbers, CSV or GLM code.
+/// A small menu that copies a matrix as plain numbers, CSV or GLM code. The numbers and the
+/// CSV follow the page's decimal separator (for a spreadsheet in the reader's language); GLM
+/// code is C++ and keeps the point ([`crate::format::copy_glm`]).
 fn copy_menu(ui: &mut Ui, m: &MatrixInfo) {
     let rows = m.rows();
+    let decimal = number_input::decimal(ui.ctx());
     ui.menu_button(RichText::new("Copy").small(), |ui| {
         let items = [
             (
                 "Copy numbers (for a spreadsheet)",
-                crate::format::copy_plain(&rows),
+                crate::format::copy_plain(&rows, decimal),
             ),
-            ("Copy as CSV", crate::format::copy_csv(&rows)),
+            ("Copy as CSV", crate::format::copy_csv(&rows, decimal)),
             (
                 "Copy as GLM code",
                 crate::format::copy_glm(m.name, m.symbol, &rows),
@@ -287,10 +292,15 @@ pub fn note_body(ui: &mut Ui, n: &SeedNote) {
                     ui.label(RichText::new("Following the slide").strong());
                     ui.label(RichText::new("Correct").strong());
                     ui.end_row();
+                    let decimal = number_input::decimal(ui.ctx());
                     for e in &n.evidence {
+                        let (slide, correct) = (
+                            crate::format::localize(&e.slide, decimal),
+                            crate::format::localize(&e.correct, decimal),
+                        );
                         ui.label(&e.label);
-                        ui.label(RichText::new(&e.slide).monospace());
-                        ui.label(RichText::new(&e.correct).monospace().color(p.ok));
+                        ui.label(RichText::new(slide.as_ref()).monospace());
+                        ui.label(RichText::new(correct.as_ref()).monospace().color(p.ok));
                         ui.end_row();
                     }
                 });
@@ -312,14 +322,20 @@ pub fn error(ui: &mut Ui, text: &str) {
 /// widens the panel.
 pub const INPUT_WIDTH: f32 = 76.0;
 
-/// A drag-or-type number field that accepts `1e-3`, `−2` and the like, and tells `watch`
-/// what it could not read.
-fn drag<'a>(value: &'a mut f64, speed: f64, suffix: &str, watch: &Watch) -> egui::DragValue<'a> {
+/// A drag-or-type number field that accepts `1e-3`, `−2`, `0,5` and the like, shows its value
+/// with the page's decimal separator `decimal`, and tells `watch` what it could not read.
+fn drag<'a>(
+    value: &'a mut f64,
+    speed: f64,
+    suffix: &str,
+    watch: &Watch,
+    decimal: wvp_core::format::Separator,
+) -> egui::DragValue<'a> {
     let suffix = suffix.to_string();
     egui::DragValue::new(value)
         .speed(speed)
-        .custom_formatter(move |v, _| format!("{}{suffix}", short(v)))
-        .custom_parser(watch.parser())
+        .custom_formatter(move |v, _| format!("{}{suffix}", short_in(v, decimal)))
+        .custom_parser(watch.parser_in(decimal))
 }
 
 /// Adds the input for `value`, `width` wide and labelled by `label`; with it, the message for
@@ -333,12 +349,14 @@ pub fn add_input(
 ) -> (egui::Response, Option<String>) {
     let h = ui.spacing().interact_size.y;
     let watch = Watch::default();
+    let decimal = number_input::decimal(ui.ctx());
     let response = ui
-        .add_sized([width, h], drag(value, speed, suffix, &watch))
+        .add_sized([width, h], drag(value, speed, suffix, &watch, decimal))
         .labelled_by(label);
-    let refused = watch
-        .refused(ui, &response, *value)
-        .map(|text| number_input::not_a_number(&text, &format!("{}{suffix}", short(*value))));
+    let refused = watch.refused(ui, &response, *value).map(|text| {
+        let kept = format!("{}{suffix}", short_in(*value, decimal));
+        number_input::refusal(&text, &kept, decimal)
+    });
     (response, refused)
 }
 

@@ -1,5 +1,6 @@
 //! wvp-app's integration tests, one module per file, in one binary.
 
+mod decimal_comma;
 mod errors;
 mod glm_copy;
 mod layout;

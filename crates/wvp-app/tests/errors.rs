@@ -13,6 +13,7 @@ fn harness(fragment: &str) -> Harness<'static, ExplorerApp> {
     let start = StartOptions {
         query: String::new(),
         fragment: fragment.into(),
+        languages: Vec::new(),
     };
     let mut h = Harness::builder()
         .with_size(egui::vec2(1500.0, 1300.0))

@@ -29,6 +29,7 @@ fn open_with(width: f32, height: f32, ppp: f32, fragment: &str, gpu: bool) -> Pa
     let start = StartOptions {
         query: String::new(),
         fragment: fragment.into(),
+        languages: Vec::new(),
     };
     let mut builder = Harness::builder()
         .with_size(egui::Vec2::new(width, height))

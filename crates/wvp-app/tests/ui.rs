@@ -17,6 +17,7 @@ fn harness_with(size: egui::Vec2, fragment: &str, page: bool) -> Harness<'static
     let start = StartOptions {
         query: String::new(),
         fragment: fragment.into(),
+        languages: Vec::new(),
     };
     Harness::builder()
         .with_size(size)
@@ -638,6 +639,7 @@ fn the_page_hears_of_each_change_of_the_scene_but_not_of_the_start() {
     let start = StartOptions {
         query: String::new(),
         fragment: String::new(),
+        languages: Vec::new(),
     };
     let mut h = Harness::builder()
         .with_size(egui::Vec2::new(1280.0, 800.0))

@@ -21,6 +21,7 @@ fn open(size: egui::Vec2, fragment: &str) -> Harness<'static, ExplorerApp> {
     let start = StartOptions {
         query: String::new(),
         fragment: fragment.into(),
+        languages: Vec::new(),
     };
     let mut h = Harness::builder()
         .with_size(size)
@@ -113,6 +114,7 @@ fn pitch_90_locks_the_gimbal_and_names_the_angle_that_survives() {
             let start = StartOptions {
                 query: String::new(),
                 fragment: "tab=euler&theme=dark".into(),
+                languages: Vec::new(),
             };
             ExplorerApp::new(cc, Hooks::default(), &start)
         });
@@ -501,6 +503,7 @@ fn playing_slerp_moves_t_and_pausing_stops_it() {
             let start = StartOptions {
                 query: String::new(),
                 fragment: "tab=quaternions".into(),
+                languages: Vec::new(),
             };
             ExplorerApp::new(cc, Hooks::default(), &start)
         });

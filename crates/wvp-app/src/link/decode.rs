@@ -30,8 +30,8 @@ pub struct Decoded {
 /// The first keys of scene paths, which a link writes without `scene.`.
 const SCENE_FIELDS: [&str; 4] = ["model", "ship", "camera", "screen"];
 /// The keys of display settings, which a link writes without `display.`.
-const DISPLAY_FIELDS: [&str; 6] = [
-    "decimals", "compare", "theme", "scale", "compact", "readonly",
+const DISPLAY_FIELDS: [&str; 7] = [
+    "decimals", "decimal", "compare", "theme", "scale", "compact", "readonly",
 ];
 
 /// The state of a page opened with `query` (`location.search`) and `fragment`
@@ -39,6 +39,13 @@ const DISPLAY_FIELDS: [&str; 6] = [
 /// come after, and so win over, those of the query.
 #[must_use]
 pub fn decode(query: &str, fragment: &str) -> Decoded {
+    decode_over(query, fragment, &AppState::default())
+}
+
+/// [`decode`] with every pair applied to `defaults` instead of [`AppState::default`]: what the
+/// link does not say stays as there (the reader's decimal separator, for one).
+#[must_use]
+pub fn decode_over(query: &str, fragment: &str, defaults: &AppState) -> Decoded {
     let text = [
         query.strip_prefix('?').unwrap_or(query),
         fragment.strip_prefix('#').unwrap_or(fragment),
@@ -48,7 +55,7 @@ pub fn decode(query: &str, fragment: &str) -> Decoded {
         .flat_map(|t| t.split('&'))
         .filter(|p| !p.is_empty())
         .collect();
-    let mut state = AppState::default();
+    let mut state = defaults.clone();
     if pairs.is_empty() {
         // The page opened without a link: the defaults, without a JSON tree.
         return Decoded {

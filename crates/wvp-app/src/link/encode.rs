@@ -9,15 +9,21 @@ use crate::state::AppState;
 /// The default state gives an empty string.
 #[must_use]
 pub fn encode(state: &AppState) -> String {
+    encode_over(state, &AppState::default())
+}
+
+/// [`encode`] of what differs from `defaults`, the state that [`super::decode_over`] starts
+/// from: a reader whose language writes the decimal comma gets no `decimal=comma` in every link,
+/// and one who chose the point against it gets `decimal=point`.
+#[must_use]
+pub fn encode_over(state: &AppState, defaults: &AppState) -> String {
     // The page opened without a link: nothing to write, and no JSON trees to build for it
     // before the first frame.
-    if *state == AppState::default() {
+    if state == defaults {
         return String::new();
     }
-    let (Ok(current), Ok(defaults)) = (
-        serde_json::to_value(state),
-        serde_json::to_value(AppState::default()),
-    ) else {
+    let (Ok(current), Ok(defaults)) = (serde_json::to_value(state), serde_json::to_value(defaults))
+    else {
         return String::new();
     };
     let mut pairs = Vec::new();

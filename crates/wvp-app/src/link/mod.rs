@@ -3,7 +3,7 @@
 //! A link holds only what differs from the starship's defaults, one `key=value` pair per leaf of
 //! the [`crate::AppState`] JSON, in the JSON's order, so it stays short and a person can read and edit
 //! it. Keys are the JSON paths with the `scene.` and `display.` prefixes left out (`ship.position`,
-//! `camera.projection.perspective.near`, `theme`, `scale`), lists of numbers are written with
+//! `camera.projection.perspective.near`, `theme`, `scale`, `decimal=comma`), lists of numbers are written with
 //! commas (`ship.position=3,-1,-5`), and a list of another length than the default's is written
 //! as JSON. Two embed shorthands are read as well: `panel=` for `tab=`, and
 //! `ui=compact`, `ui=readonly` or `ui=compact,readonly`.
@@ -17,8 +17,8 @@ mod decode;
 mod encode;
 mod words;
 
-pub use decode::{Decoded, Ignored, decode, describe};
-pub use encode::encode;
+pub use decode::{Decoded, Ignored, decode, decode_over, describe};
+pub use encode::{encode, encode_over};
 
 #[cfg(test)]
 mod tests {
@@ -224,6 +224,53 @@ mod tests {
             assert!(!i.reason.chars().any(char::is_control), "{i:?}");
         }
         assert_eq!(d.ignored.len(), 2);
+    }
+
+    #[test]
+    fn the_decimal_comma_round_trips_and_a_bad_one_is_named() {
+        use wvp_core::format::Separator;
+        let mut s = AppState::default();
+        s.display.decimal = Separator::Comma;
+        assert_eq!(encode(&s), "decimal=comma");
+        let d = roundtrip(&s);
+        assert!(d.ignored.is_empty(), "{:?}", d.ignored);
+        assert_eq!(d.state, s);
+        assert_eq!(
+            decode("", "decimal=point").state.display.decimal,
+            Separator::Point
+        );
+        let notice = describe(&decode("", "decimal=dot&tab=euler")).unwrap();
+        assert!(
+            notice.contains("decimal=dot is not point or comma"),
+            "{notice}"
+        );
+        assert_eq!(
+            decode("", "decimal=dot").state.display.decimal,
+            Separator::Point
+        );
+        // An old link without the field still loads, with the point.
+        let old: AppState = serde_json::from_str(r#"{"display": {"decimals": 3}}"#).unwrap();
+        assert_eq!(old.display.decimal, Separator::Point);
+    }
+
+    #[test]
+    fn the_readers_separator_is_the_default_a_link_does_not_repeat() {
+        use wvp_core::format::Separator;
+        let mut reader = AppState::default();
+        reader.display.decimal = Separator::Comma;
+        // Opened without a link: the reader's comma, and nothing to write.
+        let d = decode_over("", "", &reader);
+        assert_eq!(d.state.display.decimal, Separator::Comma);
+        assert_eq!(encode_over(&d.state, &reader), "");
+        let d = decode_over("", "tab=euler", &reader);
+        assert_eq!(d.state.display.decimal, Separator::Comma);
+        assert_eq!(encode_over(&d.state, &reader), "tab=euler");
+        // The point chosen against the reader's language is written, and read back.
+        let mut point = d.state.clone();
+        point.display.decimal = Separator::Point;
+        let link = encode_over(&point, &reader);
+        assert_eq!(link, "decimal=point&tab=euler");
+        assert_eq!(decode_over("", &link, &reader).state, point);
     }
 
     #[test]

@@ -65,6 +65,7 @@ impl WebHandle {
         let start = StartOptions {
             query: location.search()?,
             fragment: location.hash()?,
+            languages: languages(&shared.window),
         };
         shared.address.opened_with(strip(&start.fragment, '#'));
         let href = location.href()?;
@@ -128,6 +129,34 @@ impl WebHandle {
     pub fn panic_callstack(&self) -> Option<String> {
         self.runner.panic_summary().map(|s| s.callstack())
     }
+}
+
+/// The reader's languages, most preferred first: `navigator.languages`, or `[navigator.language]`
+/// where a browser has only that. Read through `Reflect`, which needs no more `web-sys`
+/// features; anything missing gives an empty list (the decimal point).
+fn languages(window: &web_sys::Window) -> Vec<String> {
+    let get = |target: &JsValue, key: &str| js_sys::Reflect::get(target, &JsValue::from_str(key));
+    let Ok(navigator) = get(window, "navigator") else {
+        return Vec::new();
+    };
+    let listed: Vec<String> = get(&navigator, "languages")
+        .ok()
+        .filter(|v| js_sys::Array::is_array(v))
+        .map(|v| {
+            js_sys::Array::from(&v)
+                .iter()
+                .filter_map(|l| l.as_string())
+                .collect()
+        })
+        .unwrap_or_default();
+    if !listed.is_empty() {
+        return listed;
+    }
+    get(&navigator, "language")
+        .ok()
+        .and_then(|l| l.as_string())
+        .into_iter()
+        .collect()
 }
 
 /// Whether eframe should keep an event from the page (`preventDefault`, `stopPropagation`): a

@@ -113,9 +113,9 @@ impl Shared {
                     steps: a.steps(),
                 },
             };
-            view.render(shown, a.state.display.decimals, theme)
+            view.render(shown, a.state.display.digits(), theme)
         });
-        filled.unwrap_or_else(|| view.render(Shown::NotYet, 2, "system"))?;
+        filled.unwrap_or_else(|| view.render(Shown::NotYet, 2.into(), "system"))?;
         // With the app released: moving the focus makes eframe's handlers run, and they need it.
         if open {
             view.open();

@@ -3,13 +3,13 @@
 //! The stage table and every matrix, which screen readers read, Ctrl+F finds, the mouse selects
 //! and a printer prints. It reads the app's typed [`Trace`] (the one `window.wvp.trace()`
 //! exports as JSON) and only formats: every number goes through the app's own rounding
-//! ([`wvp_app::format::num`]) with the app's decimals, so the two show the same digits. Text is
+//! ([`wvp_app::format::num`]) with the app's decimals and decimal separator, so the two show the same digits. Text is
 //! always set as text, never parsed as HTML.
 
 use std::rc::Rc;
 
 use wasm_bindgen::prelude::{JsCast as _, JsValue};
-use wvp_app::format::num;
+use wvp_app::format::{Digits, localize, num};
 use wvp_core::SceneError;
 use wvp_core::export::stage_values;
 use wvp_core::pipeline::{MatrixInfo, MatrixKey, MatrixSteps, StageKey, Trace, VertexTrace};
@@ -111,7 +111,7 @@ impl TextView {
     ///
     /// # Errors
     /// When the document refuses an element.
-    pub fn render(&self, trace: Shown<'_>, decimals: usize, theme: &str) -> Result<(), JsValue> {
+    pub fn render(&self, trace: Shown<'_>, digits: Digits, theme: &str) -> Result<(), JsValue> {
         self.section.set_attribute("data-theme", theme)?;
         self.content.set_text_content(None);
         let c = &self.content;
@@ -124,7 +124,7 @@ impl TextView {
                 };
                 add(c, "p", Some("text-view-error"), Some(&text))?;
                 // The steps whose inputs are good stand, as in the explorer's tables.
-                return standing_steps(c, steps, decimals);
+                return standing_steps(c, steps, digits);
             }
             Shown::NotYet => {
                 add(
@@ -136,6 +136,7 @@ impl TextView {
                 return Ok(());
             }
         };
+        let decimals = digits.decimals;
         let plural = if decimals == 1 { "" } else { "s" };
         add(
             c,
@@ -147,8 +148,8 @@ impl TextView {
                  last column"
             )),
         )?;
-        stage_table(c, trace, decimals)?;
-        matrices(c, trace, decimals)?;
+        stage_table(c, trace, digits)?;
+        matrices(c, trace, digits)?;
         Ok(())
     }
 }
@@ -176,9 +177,9 @@ pub enum Shown<'a> {
 }
 
 /// A number as the app shows it, rounded; a dash where there is none (NaN or beyond f64).
-fn cell_text(v: Option<f64>, decimals: usize) -> String {
+fn cell_text(v: Option<f64>, digits: Digits) -> String {
     match v {
-        Some(x) if x.is_finite() => num(x, decimals),
+        Some(x) if x.is_finite() => num(x, digits),
         _ => "—".into(),
     }
 }
@@ -191,7 +192,7 @@ fn selected_pixels(pixel_y: PixelY) -> StageKey {
     }
 }
 
-fn stage_table(c: &web_sys::Element, trace: &Trace, decimals: usize) -> Result<(), JsValue> {
+fn stage_table(c: &web_sys::Element, trace: &Trace, digits: Digits) -> Result<(), JsValue> {
     add(c, "h2", None, Some("Stage table"))?;
     let vertices = trace.vertices();
     let pixel_y = trace.screen.pixel_y;
@@ -252,7 +253,7 @@ fn stage_table(c: &web_sys::Element, trace: &Trace, decimals: usize) -> Result<(
         for (i, comp) in COMPONENTS.iter().take(n).enumerate() {
             let cells = vertices
                 .iter()
-                .map(|v| cell_text(at(v).and_then(|c| c.get(i).copied()), decimals))
+                .map(|v| cell_text(at(v).and_then(|c| c.get(i).copied()), digits))
                 .collect();
             values(&body, comp, cells)?;
         }
@@ -354,9 +355,9 @@ fn listed(trace: &Trace) -> Vec<Listed<'_>> {
     list
 }
 
-fn matrices(c: &web_sys::Element, trace: &Trace, decimals: usize) -> Result<(), JsValue> {
+fn matrices(c: &web_sys::Element, trace: &Trace, digits: Digits) -> Result<(), JsValue> {
     add(c, "h2", None, Some("Matrices"))?;
-    matrix_list(c, listed(trace), decimals)
+    matrix_list(c, listed(trace), digits)
 }
 
 /// Steps I, II and III of a scene without a trace: the matrices of each step that stands, and
@@ -364,7 +365,7 @@ fn matrices(c: &web_sys::Element, trace: &Trace, decimals: usize) -> Result<(), 
 fn standing_steps(
     c: &web_sys::Element,
     steps: &MatrixSteps,
-    decimals: usize,
+    digits: Digits,
 ) -> Result<(), JsValue> {
     add(c, "h2", None, Some("Matrices"))?;
     let mut list: Vec<Listed<'_>> = Vec::new();
@@ -390,14 +391,14 @@ fn standing_steps(
     for text in &missing {
         add(c, "p", Some("text-view-error"), Some(text))?;
     }
-    matrix_list(c, list, decimals)
+    matrix_list(c, list, digits)
 }
 
 /// Each matrix as a heading, its formula and a table of its rows.
 fn matrix_list(
     c: &web_sys::Element,
     listed: Vec<Listed<'_>>,
-    decimals: usize,
+    digits: Digits,
 ) -> Result<(), JsValue> {
     let list = add(c, "div", Some("matrices"), None)?;
     for m in listed {
@@ -405,9 +406,9 @@ fn matrix_list(
         let (symbol, name) = (m.symbol, m.name);
         add(&figure, "h3", None, Some(&format!("{symbol} · {name}")))?;
         let formula = if m.product {
-            format!("{symbol} = {}", m.formula)
+            format!("{symbol} = {}", localize(&m.formula, digits.decimal))
         } else {
-            m.formula.to_owned()
+            localize(&m.formula, digits.decimal).into_owned()
         };
         add(&figure, "p", Some("formula"), Some(&formula))?;
         let table = add(&figure, "table", Some("matrix"), None)?;
@@ -421,7 +422,7 @@ fn matrix_list(
         for r in m.rows {
             let tr = add(&body, "tr", None, None)?;
             for x in r {
-                add(&tr, "td", None, Some(&cell_text(Some(x), decimals)))?;
+                add(&tr, "td", None, Some(&cell_text(Some(x), digits)))?;
             }
         }
     }

@@ -11,7 +11,7 @@ use wvp_core::views::gimbal::{Gimbal, gimbal};
 use wvp_core::views::orbit::OrbitCamera;
 use wvp_core::views::{EulerOrder, Figure, RingLevel, Role, screen};
 
-use crate::format::num;
+use crate::format::{Digits, num};
 use crate::theme;
 use crate::views3d::{self, Gpu, OrbitView, Scene3d, Ship};
 use crate::widgets;
@@ -138,7 +138,7 @@ pub fn ui(
     t: &mut Transient,
     mut gpu: Option<&mut Gpu>,
     ship: Option<Ship<'_>>,
-    precision: usize,
+    precision: Digits,
     editable: bool,
 ) {
     let e = EulerAngles::from_degrees(angles_deg[0], angles_deg[1], angles_deg[2]);
@@ -239,7 +239,7 @@ fn ring_view(
     gpu: Option<&mut Gpu>,
     ship: Option<Ship<'_>>,
     size: Vec2,
-    precision: usize,
+    precision: Digits,
     editable: bool,
 ) {
     ui.add(egui::Label::new(RichText::new(title(order)).strong()).wrap());
@@ -325,11 +325,11 @@ fn ring_view(
 
 /// The lock measure in words: how far the outer and inner axes are from parallel, and at the
 /// lock the angle that is still determined.
-fn lock_status(ui: &mut Ui, g: &Gimbal, p: usize) {
+fn lock_status(ui: &mut Ui, g: &Gimbal, p: Digits) {
     let pal = theme::of(ui);
     let [outer, middle, inner] = g.order.angle_names();
     let lock = g.lock;
-    let at = num(lock.lock_at.to_degrees(), 0);
+    let at = num(lock.lock_at.to_degrees(), p.with(0));
     let apart = lock.axis_angle.to_degrees();
     let text = if lock.axis_angle <= LOCKED {
         let sign = if lock.sign > 0.0 { "+" } else { "−" };

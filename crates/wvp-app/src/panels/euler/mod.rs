@@ -15,7 +15,7 @@ pub mod state;
 pub use state::State;
 
 use crate::computed::Computed;
-use crate::format::{num, quaternion};
+use crate::format::{Digits, num, quaternion};
 use crate::panels::context::PanelCx;
 use crate::theme;
 use crate::views3d::{OrbitView, Ship};
@@ -54,7 +54,7 @@ pub struct Cx<'a> {
     pub computed: &'a Computed,
 }
 
-fn degs(a: EulerAngles, p: usize) -> String {
+fn degs(a: EulerAngles, p: Digits) -> String {
     let [y, x, z] = a.to_degrees();
     format!(
         "yaw {}°, pitch {}°, roll {}°",
@@ -72,7 +72,7 @@ fn m3(m: wvp_core::glam::DMat3) -> Vec<Vec<f64>> {
 
 /// Shows the panel.
 pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
-    let p = cx.panel.display.decimals.max(2);
+    let p = cx.panel.display.digits().at_least(2);
     let editable = cx.panel.editable;
     let vertices: Vec<DVec3> = cx.computed.vertices.iter().map(|v| v.object).collect();
     let ship = cx.computed.trace.as_ref().ok().map(|t| Ship {
@@ -173,25 +173,25 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
 }
 
 /// R, q and GLM's quaternion; the angles back from the matrix.
-fn numbers(ui: &mut Ui, e: EulerAngles, p: usize, notes: &crate::notes::Notes) {
+fn numbers(ui: &mut Ui, e: EulerAngles, p: Digits, notes: &crate::notes::Notes) {
     let q = e.to_quaternion();
     let pal = theme::of(ui);
     let printed = e.to_quaternion_as_printed();
     let g = glm::quat_from_euler_vec3(e.pitch, e.yaw, e.roll);
     let rows = [
-        ("q = qy · qx · qz", quaternion(q, p + 2), Some(pal.ok)),
+        ("q = qy · qx · qz", quaternion(q, p.more(2)), Some(pal.ok)),
         (
             "slide's expanded formula",
             format!(
                 "{} (norm {})",
-                quaternion(printed, p + 2),
-                num(printed.norm(), p + 2)
+                quaternion(printed, p.more(2)),
+                num(printed.norm(), p.more(2))
             ),
             Some(pal.warn),
         ),
         (
             "glm::quat(vec3(pitch, yaw, roll))",
-            format!("{} = qz · qy · qx", quaternion(g, p + 2)),
+            format!("{} = qz · qy · qx", quaternion(g, p.more(2))),
             None,
         ),
     ];

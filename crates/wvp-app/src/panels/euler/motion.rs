@@ -12,7 +12,7 @@ use wvp_core::views::world_axes;
 use wvp_core::{EulerAngles, Quaternion};
 
 use super::state::State;
-use crate::format::{num, quaternion, tuple};
+use crate::format::{Digits, num, quaternion, tuple};
 use crate::theme;
 use crate::views3d::{self, Gpu, OrbitView, Scene3d, Ship};
 use crate::widgets::{self, number};
@@ -96,7 +96,7 @@ pub fn ui(
     t: &mut Transient,
     gpu: Option<&mut Gpu>,
     ship: Option<Ship<'_>>,
-    p: usize,
+    p: Digits,
     editable: bool,
 ) {
     let pal = theme::of(ui);
@@ -216,7 +216,7 @@ pub fn ui(
     }
 }
 
-fn state_block(ui: &mut Ui, st: &MotionState, p: usize) {
+fn state_block(ui: &mut Ui, st: &MotionState, p: Digits) {
     let pal = theme::of(ui);
     let (title, colour) = match st.space {
         Space::World => ("World space: q ← Δq · q", pal.ok),
@@ -224,7 +224,7 @@ fn state_block(ui: &mut Ui, st: &MotionState, p: usize) {
     };
     ui.label(RichText::new(title).strong().color(colour));
     ui.add(
-        egui::Label::new(RichText::new(format!("q = {}", quaternion(st.q, p + 2))).monospace())
+        egui::Label::new(RichText::new(format!("q = {}", quaternion(st.q, p.more(2)))).monospace())
             .wrap(),
     );
     match &st.euler {

@@ -3,6 +3,7 @@
 //! tables computed and their coordinates, so the agreement of GPU and tables shows.
 
 use egui::{FontId, Pos2, RichText, Stroke, Ui};
+use wvp_core::format::Separator;
 use wvp_core::glam::DVec2;
 use wvp_core::pipeline::{Trace, VertexTrace};
 use wvp_core::scene::PixelY;
@@ -117,6 +118,7 @@ fn overlay(
         f64::from(t.screen.height) - 1.0,
     );
     let painter = ui.painter_at(rect);
+    let decimal = crate::number_input::decimal(ui.ctx());
     let to_screen = |px: DVec2| {
         let q = image_from_step_v_in(
             px,
@@ -177,7 +179,14 @@ fn overlay(
             ) else {
                 return None;
             };
-            let text = format!("{} ({:.2}, {:.2})", v.name, shown_px.x, shown_px.y);
+            let text = match decimal {
+                Separator::Point => format!("{} ({:.2}, {:.2})", v.name, shown_px.x, shown_px.y),
+                Separator::Comma => {
+                    let [x, y] =
+                        [shown_px.x, shown_px.y].map(|c| format!("{c:.2}").replace('.', ","));
+                    format!("{} ({x}; {y})", v.name)
+                }
+            };
             Some((to_screen(px), text, rounded))
         })
         .collect();

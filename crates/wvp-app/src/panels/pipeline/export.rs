@@ -2,14 +2,34 @@
 
 use wvp_core::Trace;
 use wvp_core::export::{HEADER, records};
+use wvp_core::format::Separator;
+
+use crate::format::csv_separator;
 
 /// The trace as CSV text: the table `wvp trace --format csv` writes.
 #[must_use]
 pub fn trace_csv(trace: &Trace) -> String {
-    let mut w = csv::Writer::from_writer(Vec::new());
+    trace_csv_in(trace, Separator::Point)
+}
+
+/// The trace as CSV text with `decimal` as the decimal separator: with the point, the table
+/// `wvp trace --format csv` writes (`,` between cells); with the comma, the numbers have a
+/// decimal comma and `;` separates the cells, as spreadsheets in decimal-comma languages read
+/// CSV.
+#[must_use]
+pub fn trace_csv_in(trace: &Trace, decimal: Separator) -> String {
+    let mut w = csv::WriterBuilder::new()
+        .delimiter(csv_separator(decimal))
+        .from_writer(Vec::new());
     // Writing to memory cannot fail on I/O; a failed record is left out rather than panic.
     let _ = w.write_record(HEADER);
-    for r in records(trace) {
+    for mut r in records(trace) {
+        if decimal == Separator::Comma {
+            // The cells after kind, name and stage are numbers ("-0.5", "1e-7") or empty.
+            for cell in &mut r[3..] {
+                *cell = cell.replace('.', ",");
+            }
+        }
         let _ = w.write_record(&r);
     }
     w.into_inner()
@@ -190,5 +210,38 @@ mod tests {
             .unwrap();
         let w: f64 = a_clip[6].parse().unwrap();
         assert!((w - t.vertex("A").unwrap().clip.w).abs() < 1e-15);
+        assert_eq!(trace_csv_in(&t, Separator::Point), text);
+    }
+
+    #[test]
+    fn under_the_decimal_comma_the_csv_has_semicolons_and_commas() {
+        let t = wvp_core::trace(&wvp_core::Scene::starship()).unwrap();
+        let text = trace_csv_in(&t, Separator::Comma);
+        assert_eq!(text.lines().next(), Some("kind;name;stage_or_row;x;y;z;w"));
+        assert!(
+            text.contains("\nvertex;A;local;0,0;0,0;-2,0;1,0\n"),
+            "{text}"
+        );
+        let mut r = csv::ReaderBuilder::new()
+            .delimiter(b';')
+            .from_reader(text.as_bytes());
+        let rows: Vec<csv::StringRecord> = r.records().map(Result::unwrap).collect();
+        let a_pixel = rows
+            .iter()
+            .find(|x| &x[1] == "A" && &x[2] == "pixel")
+            .unwrap();
+        let x = wvp_core::format::parse_number(&a_pixel[3], Separator::Comma).unwrap();
+        assert!((x - t.vertex("A").unwrap().pixel.unwrap().x).abs() < 1e-12);
+        assert!(a_pixel[3].contains(','), "{}", &a_pixel[3]);
+        // Every number cell reads back under the comma, and none holds a point.
+        for row in &rows {
+            for cell in row.iter().skip(3).filter(|c| !c.is_empty()) {
+                assert!(!cell.contains('.'), "{cell}");
+                assert!(
+                    wvp_core::format::parse_number(cell, Separator::Comma).is_ok(),
+                    "{cell}"
+                );
+            }
+        }
     }
 }

@@ -187,7 +187,7 @@ fn product_row(
     ui: &mut Ui,
     factors: &[&MatrixInfo],
     result: &MatrixInfo,
-    precision: usize,
+    precision: crate::format::Digits,
     cmp: &[Comparison],
 ) {
     let sign_width = 16.0;
@@ -230,7 +230,7 @@ fn product_row(
 }
 
 fn tables(ui: &mut Ui, cx: &mut Cx<'_>) {
-    let p = cx.panel.display.decimals;
+    let p = cx.panel.display.digits();
     let cmp = comparisons(cx.panel.display, cx.computed);
     let steps = &cx.computed.steps;
     let notes = cx.panel.notes;
@@ -393,10 +393,10 @@ fn views(ui: &mut Ui, cx: &mut Cx<'_>) {
             ui,
             &format!(
                 "The GPU gets C_wgpu · M_WVP, where C_wgpu is {}",
-                t.gpu.conversion.formula
+                crate::format::localize(&t.gpu.conversion.formula, cx.panel.display.decimal)
             ),
         );
-        matrix(ui, &t.gpu.conversion, cx.panel.display.decimals, &[]);
+        matrix(ui, &t.gpu.conversion, cx.panel.display.digits(), &[]);
         plot
     });
     // Saved from the painted page, so only when it is wholly in sight.

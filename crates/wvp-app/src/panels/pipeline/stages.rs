@@ -33,7 +33,7 @@ pub fn ui(
     ui: &mut Ui,
     t: &Trace,
     vertices: &[VertexTrace],
-    precision: usize,
+    precision: crate::format::Digits,
     cmp: &[Comparison],
     highlight: Option<StageKey>,
 ) -> Option<StageKey> {
@@ -108,7 +108,11 @@ pub fn ui(
                                     )
                                 })
                                 .inner
-                                .on_hover_text(format!("{}\n{}", st.formula, st.convention));
+                                .on_hover_text(format!(
+                                    "{}\n{}",
+                                    crate::format::localize(&st.formula, precision.decimal),
+                                    st.convention
+                                ));
                             if r.clicked() {
                                 clicked = Some(st.key);
                             }

@@ -18,7 +18,9 @@ pub const VIEW_NAME: &str = "Axis-angle picture of q · v · q*";
 /// Points on the arc.
 const SEGMENTS: usize = 64;
 
-/// The view of `q` turning `v`, `width` points wide at most.
+/// The view of `q` turning `v`, `width` points wide at most; its caption's angle written with
+/// the separator of `digits`.
+#[expect(clippy::too_many_arguments, reason = "the view's inputs, each its own")]
 pub fn ui(
     ui: &mut Ui,
     q: Quaternion,
@@ -27,6 +29,7 @@ pub fn ui(
     gpu: Option<&mut Gpu>,
     width: f32,
     editable: bool,
+    digits: crate::format::Digits,
 ) {
     let pal = theme::of(ui);
     let picture = match axis_angle(q, v, SEGMENTS) {
@@ -77,7 +80,7 @@ pub fn ui(
             widgets::tag(ui, "q·v·q* and the arc to it", pal.vertex);
         });
     });
-    let angle = crate::format::num(picture.angle.to_degrees(), 1);
+    let angle = crate::format::num(picture.angle.to_degrees(), digits.with(1));
     widgets::caption(
         ui,
         &format!(

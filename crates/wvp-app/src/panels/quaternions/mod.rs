@@ -12,7 +12,7 @@ use wvp_core::steps;
 pub mod axis_angle;
 pub mod slerp;
 
-use crate::format::{num, quaternion, tuple};
+use crate::format::{Digits, num, quaternion, tuple};
 use crate::layout::Layout;
 use crate::panels::context::PanelCx;
 use crate::theme;
@@ -104,7 +104,7 @@ fn cell(r: Result<String, wvp_core::MathError>, label: &str, errors: &mut Vec<St
 
 fn q_text(
     r: Result<Quaternion, wvp_core::MathError>,
-    p: usize,
+    p: Digits,
 ) -> Result<String, wvp_core::MathError> {
     r.map(|q| quaternion(q, p))
 }
@@ -143,7 +143,7 @@ pub struct Cx<'a> {
 
 /// Shows the panel: the algebra beside the rotations in 3D when there is room, else one column.
 pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
-    let p = cx.panel.display.decimals.max(3);
+    let p = cx.panel.display.digits().at_least(3);
     let width = ui.available_width();
     match Layout::for_width(width) {
         Layout::Narrow => {
@@ -172,7 +172,7 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
 }
 
 /// The algebra of two quaternions and the products of the basis.
-fn algebra(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
+fn algebra(ui: &mut Ui, cx: &mut Cx<'_>, p: Digits) {
     let (s, notes, editable) = (&mut *cx.state, cx.panel.notes, cx.panel.editable);
     widgets::heading(ui, "Quaternion algebra");
     ui.label("q = a + ib + jc + kd, with i² = j² = k² = ijk = −1");
@@ -231,7 +231,7 @@ fn algebra(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
 }
 
 /// A rotation from axis and angle, drawn and computed, and slerp against matrix lerp.
-fn rotations(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
+fn rotations(ui: &mut Ui, cx: &mut Cx<'_>, p: Digits) {
     let (s, notes, editable) = (&mut *cx.state, cx.panel.notes, cx.panel.editable);
     widgets::heading(ui, "Rotation from axis and angle");
     ui.add_enabled_ui(editable, |ui| {
@@ -267,6 +267,7 @@ fn rotations(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
                     cx.panel.gpu.as_deref_mut(),
                     width,
                     editable,
+                    p,
                 );
             };
             // The picture beside the numbers when both fit, else above them.
@@ -293,7 +294,7 @@ fn rotations(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
             egui::Label::new(format!(
                 "M1·M2 ⇔ q1·q2: the largest difference between R(q1·q2) and R(q1)·R(q2) \
                  for the normalized q1, q2 above is {}",
-                num(diff, 12)
+                num(diff, p.with(12))
             ))
             .wrap(),
         );
@@ -327,7 +328,7 @@ fn rotations(ui: &mut Ui, cx: &mut Cx<'_>, p: usize) {
     });
 }
 
-fn axis_angle(ui: &mut Ui, aa: &steps::AxisAngle, v: DVec3, p: usize) {
+fn axis_angle(ui: &mut Ui, aa: &steps::AxisAngle, v: DVec3, p: Digits) {
     let pal = theme::of(ui);
     if aa.normalized() {
         caption(
@@ -368,7 +369,10 @@ fn axis_angle(ui: &mut Ui, aa: &steps::AxisAngle, v: DVec3, p: usize) {
             });
             widgets::tag(
                 ui,
-                &format!("q·v·q* and R(q)·v agree to {}", num(sw.difference(), 15)),
+                &format!(
+                    "q·v·q* and R(q)·v agree to {}",
+                    num(sw.difference(), p.with(15))
+                ),
                 pal.ok,
             );
         }

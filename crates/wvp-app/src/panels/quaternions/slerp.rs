@@ -8,7 +8,7 @@ use wvp_core::views::arcs::{Blend, Interpolation};
 use wvp_core::views::{Body, Figure, Role};
 use wvp_core::{EulerAngles, Quaternion};
 
-use crate::format::{num, quaternion};
+use crate::format::{Digits, num, quaternion};
 use crate::theme;
 use crate::views3d::{self, Gpu, OrbitView, Scene3d};
 use crate::widgets;
@@ -103,7 +103,7 @@ pub fn ui(
     slerp_t: &mut f64,
     t: &mut Transient,
     mut gpu: Option<&mut Gpu>,
-    p: usize,
+    p: Digits,
     editable: bool,
 ) {
     let pal = theme::of(ui);
@@ -125,7 +125,7 @@ pub fn ui(
             if r.changed() {
                 t.playing = false;
             }
-            ui.label(RichText::new(num(*slerp_t, 3)).monospace());
+            ui.label(RichText::new(num(*slerp_t, p.with(3))).monospace());
             let label = if t.playing { "Pause" } else { "Play" };
             if ui
                 .button(label)
@@ -258,7 +258,7 @@ fn ends(ui: &mut Ui, from_deg: &mut [f64; 3], to_deg: &mut [f64; 3]) {
     }
 }
 
-fn slerp_numbers(ui: &mut Ui, b: &Blend, p: usize) {
+fn slerp_numbers(ui: &mut Ui, b: &Blend, p: Digits) {
     let pal = theme::of(ui);
     ui.add(
         egui::Label::new(RichText::new(format!("q(t) = {}", quaternion(b.slerp, p))).monospace())
@@ -277,10 +277,10 @@ fn slerp_numbers(ui: &mut Ui, b: &Blend, p: usize) {
     );
 }
 
-fn lerp_numbers(ui: &mut Ui, b: &Blend, p: usize) {
+fn lerp_numbers(ui: &mut Ui, b: &Blend, p: Digits) {
     let pal = theme::of(ui);
     let [x, y, z] = b.lerp_axis_lengths;
-    let colour = if (b.lerp_determinant - 1.0).abs() < 0.5 * 10f64.powi(-(p as i32)) {
+    let colour = if (b.lerp_determinant - 1.0).abs() < 0.5 * 10f64.powi(-(p.decimals as i32)) {
         pal.ok
     } else {
         pal.warn
@@ -295,10 +295,8 @@ fn lerp_numbers(ui: &mut Ui, b: &Blend, p: usize) {
     );
     ui.add(
         egui::Label::new(format!(
-            "axis lengths {}, {}, {}",
-            num(x, p),
-            num(y, p),
-            num(z, p)
+            "axis lengths {}",
+            [x, y, z].map(|v| num(v, p)).join(p.list_separator())
         ))
         .wrap(),
     );
