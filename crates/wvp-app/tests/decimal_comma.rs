@@ -215,9 +215,12 @@ fn the_readers_language_decides_when_the_link_does_not() {
     assert_eq!(h.state().state.display.decimal, Separator::Point);
 }
 
+/// A file the page was asked to offer: its name and bytes.
+type Download = (String, Vec<u8>);
+
 #[test]
 fn the_csv_export_uses_semicolons_under_the_comma() {
-    let downloads: Rc<RefCell<Vec<(String, Vec<u8>)>>> = Rc::default();
+    let downloads: Rc<RefCell<Vec<Download>>> = Rc::default();
     let into = Rc::clone(&downloads);
     let hooks = Hooks {
         request: Some(Box::new(move |r| {

@@ -141,7 +141,7 @@ fn languages(window: &web_sys::Window) -> Vec<String> {
     };
     let listed: Vec<String> = get(&navigator, "languages")
         .ok()
-        .filter(|v| js_sys::Array::is_array(v))
+        .filter(js_sys::Array::is_array)
         .map(|v| {
             js_sys::Array::from(&v)
                 .iter()

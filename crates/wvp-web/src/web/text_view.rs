@@ -406,9 +406,9 @@ fn matrix_list(
         let (symbol, name) = (m.symbol, m.name);
         add(&figure, "h3", None, Some(&format!("{symbol} · {name}")))?;
         let formula = if m.product {
-            format!("{symbol} = {}", localize(&m.formula, digits.decimal))
+            format!("{symbol} = {}", localize(m.formula, digits.decimal))
         } else {
-            localize(&m.formula, digits.decimal).into_owned()
+            localize(m.formula, digits.decimal).into_owned()
         };
         add(&figure, "p", Some("formula"), Some(&formula))?;
         let table = add(&figure, "table", Some("matrix"), None)?;

@@ -110,7 +110,7 @@ pub fn ui(
                                 .inner
                                 .on_hover_text(format!(
                                     "{}\n{}",
-                                    crate::format::localize(&st.formula, precision.decimal),
+                                    crate::format::localize(st.formula, precision.decimal),
                                     st.convention
                                 ));
                             if r.clicked() {
