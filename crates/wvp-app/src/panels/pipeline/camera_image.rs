@@ -154,7 +154,12 @@ fn overlay(
             if !boundaries || (v / step).round() as i64 % 5 == 0 {
                 // y numbered as the chosen convention counts it.
                 let shown = if axis == 1 && y_up { h - v } else { v };
-                let galley = painter.layout_no_wrap(format!("{shown}"), font.clone(), p.plot_text);
+                // Zoomed in, the step can be a fraction of a pixel (`12.5`).
+                let text = match decimal {
+                    Separator::Point => format!("{shown}"),
+                    Separator::Comma => format!("{shown}").replace('.', ","),
+                };
+                let galley = painter.layout_no_wrap(text, font.clone(), p.plot_text);
                 let at = a + egui::vec2(2.0, 2.0);
                 // Only whole numbers: one cut at the picture's edge would read as another
                 // (500 as 50).
