@@ -3,6 +3,7 @@
 //! tables computed and their coordinates, so the agreement of GPU and tables shows.
 
 use egui::{FontId, Pos2, RichText, Stroke, Ui};
+use wvp_core::format::Separator;
 use wvp_core::glam::DVec2;
 use wvp_core::pipeline::{Trace, VertexTrace};
 use wvp_core::scene::PixelY;
@@ -117,6 +118,7 @@ fn overlay(
         f64::from(t.screen.height) - 1.0,
     );
     let painter = ui.painter_at(rect);
+    let decimal = crate::number_input::decimal(ui.ctx());
     let to_screen = |px: DVec2| {
         let q = image_from_step_v_in(
             px,
@@ -152,7 +154,12 @@ fn overlay(
             if !boundaries || (v / step).round() as i64 % 5 == 0 {
                 // y numbered as the chosen convention counts it.
                 let shown = if axis == 1 && y_up { h - v } else { v };
-                let galley = painter.layout_no_wrap(format!("{shown}"), font.clone(), p.plot_text);
+                // Zoomed in, the step can be a fraction of a pixel (`12.5`).
+                let text = match decimal {
+                    Separator::Point => format!("{shown}"),
+                    Separator::Comma => format!("{shown}").replace('.', ","),
+                };
+                let galley = painter.layout_no_wrap(text, font.clone(), p.plot_text);
                 let at = a + egui::vec2(2.0, 2.0);
                 // Only whole numbers: one cut at the picture's edge would read as another
                 // (500 as 50).
@@ -177,7 +184,14 @@ fn overlay(
             ) else {
                 return None;
             };
-            let text = format!("{} ({:.2}, {:.2})", v.name, shown_px.x, shown_px.y);
+            let text = match decimal {
+                Separator::Point => format!("{} ({:.2}, {:.2})", v.name, shown_px.x, shown_px.y),
+                Separator::Comma => {
+                    let [x, y] =
+                        [shown_px.x, shown_px.y].map(|c| format!("{c:.2}").replace('.', ","));
+                    format!("{} ({x}; {y})", v.name)
+                }
+            };
             Some((to_screen(px), text, rounded))
         })
         .collect();
