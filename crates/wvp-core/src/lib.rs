@@ -36,6 +36,7 @@ pub use glam;
 pub mod camera;
 pub mod error;
 pub mod euler;
+pub mod exercise;
 pub mod export;
 pub mod format;
 pub mod glm;

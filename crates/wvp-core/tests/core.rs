@@ -3,6 +3,7 @@
 mod api_edges;
 mod concerns;
 mod errors;
+mod exercise;
 mod finiteness;
 mod format;
 mod glm_reference;
