@@ -891,3 +891,118 @@ fn check_timing() {
         println!("{:<22} check: {:8.1} µs", topic.id(), per * 1e6);
     }
 }
+
+fn round(v: f64, d: usize) -> f64 {
+    let s = 10f64.powi(d as i32);
+    (v * s).round() / s
+}
+
+fn rounded(v: &[f64], d: usize) -> Vec<f64> {
+    v.iter().map(|x| round(*x, d)).collect()
+}
+
+/// A student who writes every step at the decimals asked and computes the next step from
+/// those written numbers, as the slides do, gets full marks: the tolerance carries the
+/// rounding of the earlier steps.
+#[test]
+fn rounding_each_step_as_asked_gets_full_marks() {
+    let full = |topic: Topic, seed: u64, a: &Answer| {
+        let r = check(topic, seed, a);
+        assert!(close(r.score, r.max), "{topic:?} seed {seed}: {r:?}");
+        assert_eq!(r.first_wrong, None, "{topic:?} seed {seed}: {r:?}");
+    };
+    for seed in 0..SEEDS {
+        // Steps I and II: factors at 2 decimals, their product at 2.
+        for (topic, ids, product) in [
+            (Topic::WorldMatrix, vec!["T", "Ry", "Rx", "Rz", "S"], "M_W"),
+            (Topic::ViewMatrix, vec!["Rz", "Rx", "Ry", "T"], "M_V"),
+        ] {
+            let k = key(topic, seed);
+            let mut a = Answer::new();
+            let mut m = DMat4::IDENTITY;
+            for id in ids {
+                let f = rounded(&numbers(k.values.get(id)), 2);
+                m *= mat(&f);
+                a.insert(id.into(), Value::Numbers(f));
+            }
+            a.insert(product.into(), Value::Numbers(rounded(&cells(m), 2)));
+            full(topic, seed, &a);
+        }
+        // Step III: tan(fovy/2) at 2 decimals.
+        let ex = generate(Topic::Projection, seed);
+        let k = key(Topic::Projection, seed);
+        let mut m = rounded(&numbers(k.values.get("M_P")), 2);
+        if let Some(Projection::Perspective {
+            fov_y_deg, aspect, ..
+        }) = ex.scene.as_ref().map(|s| s.camera.projection)
+        {
+            let t = round((fov_y_deg / 2.0).to_radians().tan(), 2);
+            m[0] = round(1.0 / (aspect * t), 2);
+            m[5] = round(1.0 / t, 2);
+        }
+        full(
+            Topic::Projection,
+            seed,
+            &Answer::from([("M_P".to_string(), Value::Numbers(m))]),
+        );
+        // Euler angles: factors at 3 decimals, their product at 3.
+        let k = key(Topic::EulerToQuaternion, seed);
+        let f: Vec<Vec<f64>> = ["q_y", "q_x", "q_z"]
+            .iter()
+            .map(|id| rounded(&numbers(k.values.get(*id)), 3))
+            .collect();
+        let q = q_of(&f[0]) * q_of(&f[1]) * q_of(&f[2]);
+        let a = Answer::from([
+            ("q_y".to_string(), Value::Numbers(f[0].clone())),
+            ("q_x".to_string(), Value::Numbers(f[1].clone())),
+            ("q_z".to_string(), Value::Numbers(f[2].clone())),
+            ("q".to_string(), Value::Numbers(rounded(&q.to_array(), 3))),
+        ]);
+        full(Topic::EulerToQuaternion, seed, &a);
+        // Axis and angle: the unit axis at 3 decimals, then q from it.
+        let ex = generate(Topic::AxisAngle, seed);
+        let k = key(Topic::AxisAngle, seed);
+        let n = rounded(&numbers(k.values.get("axis_unit")), 3);
+        let h = given(&ex, "angle_deg")[0].to_radians() / 2.0;
+        let q = [h.cos(), h.sin() * n[0], h.sin() * n[1], h.sin() * n[2]];
+        let a = Answer::from([
+            ("axis_unit".to_string(), Value::Numbers(n)),
+            ("q".to_string(), Value::Numbers(rounded(&q, 3))),
+        ]);
+        full(Topic::AxisAngle, seed, &a);
+        // The norm at 2 decimals, the inverse from it.
+        let k = key(Topic::QuaternionAlgebra, seed);
+        let mut a = k.answer();
+        let n = round(numbers(k.values.get("norm"))[0], 2);
+        let conj = numbers(k.values.get("conjugate"));
+        a.insert("norm".into(), Value::Numbers(vec![n]));
+        a.insert(
+            "inverse".into(),
+            Value::Numbers(conj.iter().map(|c| round(c / (n * n), 3)).collect()),
+        );
+        full(Topic::QuaternionAlgebra, seed, &a);
+        // One vertex: each step at its decimals, the next from the written one.
+        let ex = generate(Topic::VertexPipeline, seed);
+        let s = ex.scene.as_ref().expect("scene");
+        let p = given(&ex, "vertex");
+        let p_w = DVec4::from_slice(&rounded(
+            &(mat(&given(&ex, "M_W")) * DVec4::new(p[0], p[1], p[2], 1.0)).to_array(),
+            2,
+        ));
+        let p_v = DVec4::from_slice(&rounded(&(mat(&given(&ex, "M_V")) * p_w).to_array(), 2));
+        let p_c = DVec4::from_slice(&rounded(&(mat(&given(&ex, "M_P")) * p_v).to_array(), 2));
+        let ndc = DVec3::from_slice(&rounded(&(p_c.truncate() / p_c.w).to_array(), 4));
+        let pixel = rounded(
+            &pixel_from_ndc(ndc, s.screen.width, s.screen.height, PixelY::Down).to_array(),
+            1,
+        );
+        let a = Answer::from([
+            ("p_W".to_string(), Value::Numbers(p_w.to_array().to_vec())),
+            ("p_V".to_string(), Value::Numbers(p_v.to_array().to_vec())),
+            ("p_C".to_string(), Value::Numbers(p_c.to_array().to_vec())),
+            ("ndc".to_string(), Value::Numbers(ndc.to_array().to_vec())),
+            ("pixel".to_string(), Value::Numbers(pixel)),
+        ]);
+        full(Topic::VertexPipeline, seed, &a);
+    }
+}

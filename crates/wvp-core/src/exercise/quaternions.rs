@@ -62,6 +62,28 @@ fn exact(q: Quaternion, decimals: usize, mistakes: Vec<(Mistake, Vec<f64>)>) -> 
     }
 }
 
+/// Decimals of the norm, and of the inverse.
+const ND: usize = 2;
+const ID: usize = 3;
+
+/// The tolerance of q* / n² where n may be the norm written at ND decimals (the student
+/// divides by the square of what they wrote): |d(x/n²)/dn| = 2|x|/|n|³.
+fn inverse_tol(conj: Quaternion, n: f64) -> Vec<f64> {
+    let e_n = half_unit(ND);
+    let low = n.abs() - e_n;
+    conj.to_array()
+        .iter()
+        .map(|x| {
+            let carried = if low > 0.0 {
+                2.0 * x.abs() / low.powi(3) * e_n
+            } else {
+                0.0
+            };
+            half_unit(ID) + carried + FLOOR
+        })
+        .collect()
+}
+
 /// Sum, both products, conjugate, norm and inverse.
 pub(super) fn algebra(seed: u64) -> Variant {
     let topic = Topic::QuaternionAlgebra;
@@ -73,8 +95,6 @@ pub(super) fn algebra(seed: u64) -> Variant {
         return Variant::unavailable(topic, seed);
     };
     let (p12, p21) = (q1 * q2, q2 * q1);
-    const ND: usize = 2;
-    const ID: usize = 3;
     let q = Shape::Quaternion;
     let mut inverse_spec = numbers(
         part(
@@ -86,8 +106,7 @@ pub(super) fn algebra(seed: u64) -> Variant {
         ),
         Expected {
             values: inverse.to_array().to_vec(),
-            // ‖q₁‖² is an integer: the inverse is exact up to its own rounding.
-            tol: plain(4, ID),
+            tol: inverse_tol(q1.conjugate(), norm),
             mistakes: Vec::new(),
         },
         false,
@@ -100,17 +119,9 @@ pub(super) fn algebra(seed: u64) -> Variant {
             if n.abs() <= half_unit(ND) {
                 return None;
             }
-            let values = conj.scale(1.0 / (n * n)).to_array().to_vec();
-            // x / n² with n written at ND decimals: |d(x/n²)/dn| = 2|x|/|n|³.
-            let e_n = half_unit(ND);
-            let tol = conj
-                .to_array()
-                .iter()
-                .map(|x| half_unit(ID) + 2.0 * x.abs() / (n.abs() - e_n).powi(3) * e_n + FLOOR)
-                .collect();
             Some(Expected {
-                values,
-                tol,
+                values: conj.scale(1.0 / (n * n)).to_array().to_vec(),
+                tol: inverse_tol(conj, n),
                 mistakes: Vec::new(),
             })
         }),
@@ -226,6 +237,17 @@ pub(super) fn algebra(seed: u64) -> Variant {
     }
 }
 
+/// The tolerance of cos(θ/2) + sin(θ/2) · n with n written at `d` decimals.
+fn axis_angle_tol(half: f64, d: usize) -> Vec<f64> {
+    let carried = half.sin().abs() * half_unit(d);
+    vec![
+        half_unit(d) + FLOOR,
+        half_unit(d) + carried + FLOOR,
+        half_unit(d) + carried + FLOOR,
+        half_unit(d) + carried + FLOOR,
+    ]
+}
+
 /// The unit quaternion of θ about an axis.
 pub(super) fn axis_angle(seed: u64) -> Variant {
     let topic = Topic::AxisAngle;
@@ -255,14 +277,14 @@ pub(super) fn axis_angle(seed: u64) -> Variant {
             D,
             "q = cos(θ/2) + sin(θ/2) · (i·nx + j·ny + k·nz), with n the unit axis",
         ),
-        exact(
-            q,
-            D,
-            vec![
+        Expected {
+            values: q.to_array().to_vec(),
+            tol: axis_angle_tol(half, D),
+            mistakes: vec![
                 (Mistake::FullAngle, q_full.to_array().to_vec()),
                 (Mistake::DegreesForRadians, q_deg.to_array().to_vec()),
             ],
-        ),
+        },
         true,
     );
     q_spec.chain = Some(Chain {
@@ -270,14 +292,9 @@ pub(super) fn axis_angle(seed: u64) -> Variant {
         derive: Box::new(move |cells: &[&[f64]]| {
             let n = vec3(cells.first()?)?;
             let with = |h: f64| Quaternion::from_scalar_vector(h.cos(), n * h.sin());
-            let e = half_unit(D);
-            let tol = [0.0, 1.0, 1.0, 1.0]
-                .iter()
-                .map(|k| half_unit(D) + k * half.sin().abs() * e + FLOOR)
-                .collect();
             Some(Expected {
                 values: with(half).to_array().to_vec(),
-                tol,
+                tol: axis_angle_tol(half, D),
                 mistakes: vec![
                     (Mistake::FullAngle, with(2.0 * half).to_array().to_vec()),
                     (
@@ -396,6 +413,12 @@ pub(super) fn to_matrix(seed: u64) -> Variant {
     }
 }
 
+/// The tolerance of the vector part of (q · v) · q* with q · v written at `d` decimals.
+fn rotated_tol(qv: Quaternion, q: Quaternion, d: usize) -> Vec<f64> {
+    let e = hamilton_bound(qv, written_quaternion(qv, d), q.conjugate(), [0.0; 4]);
+    e[1..].iter().map(|e| e + half_unit(d) + FLOOR).collect()
+}
+
 /// q · v · q*, through the intermediate q · v.
 pub(super) fn rotate_vector(seed: u64) -> Variant {
     let topic = Topic::RotateVector;
@@ -422,7 +445,7 @@ pub(super) fn rotate_vector(seed: u64) -> Variant {
         ),
         Expected {
             values: vec3_cells(rotated),
-            tol: plain(3, D),
+            tol: rotated_tol(qv, q, D),
             mistakes: vec![(Mistake::ReversedOrder, vec3_cells(reversed))],
         },
         false,
@@ -431,11 +454,9 @@ pub(super) fn rotate_vector(seed: u64) -> Variant {
         previous: vec!["q_v"],
         derive: Box::new(move |cells: &[&[f64]]| {
             let s = quaternion(cells.first()?)?;
-            let out = s * q.conjugate();
-            let e = hamilton_bound(s, written_quaternion(s, D), q.conjugate(), [0.0; 4]);
             Some(Expected {
-                values: vec3_cells(out.vector()),
-                tol: e[1..].iter().map(|e| e + half_unit(D) + FLOOR).collect(),
+                values: vec3_cells((s * q.conjugate()).vector()),
+                tol: rotated_tol(s, q, D),
                 mistakes: Vec::new(),
             })
         }),

@@ -102,7 +102,9 @@ impl Variant {
             .iter()
             .map(|s| {
                 let v = match &s.expect {
-                    Expect::Numbers { expected, .. } => Value::Numbers(expected.values.clone()),
+                    Expect::Numbers { expected, .. } => {
+                        Value::Numbers(expected.values.iter().map(|v| tidy(*v)).collect())
+                    }
                     Expect::Choice { right, .. } => Value::Choice(right.clone()),
                     Expect::Set { right, .. } => Value::Set(right.clone()),
                 };
@@ -119,6 +121,14 @@ impl Variant {
     pub(super) fn spec(&self, id: &str) -> Option<&PartSpec> {
         self.specs.iter().find(|s| s.part.id == id)
     }
+}
+
+/// `v` without the noise of floating-point rounding where a short decimal lies within
+/// 10⁻¹² (0.6000000000000001 is 0.6, 6e-17 is 0, −0 is 0), so that a key prints as the
+/// numbers it means; far inside every tolerance.
+fn tidy(v: f64) -> f64 {
+    let r = (v * 1e9).round() / 1e9;
+    if (r - v).abs() < 1e-12 { r + 0.0 } else { v }
 }
 
 /// A given.

@@ -401,12 +401,12 @@ pub(super) fn vertex_pipeline(seed: u64) -> Variant {
         step(
             "Step V: the pixel",
             format!(
-                "x_s = {} · (1 + {}) = {}\ny_s = {} · (1 − {}) = {}",
+                "x_s = {} · (1 {}) = {}\ny_s = {} · (1 {}) = {}",
                 num((f64::from(width) - 1.0) / 2.0),
-                fixed(ndc.x, DN),
+                signed(ndc.x),
                 fixed(pixel.x, DP),
                 num((f64::from(height) - 1.0) / 2.0),
-                fixed(ndc.y, DN),
+                signed(-ndc.y),
                 fixed(pixel.y, DP)
             ),
         ),
@@ -419,6 +419,15 @@ pub(super) fn vertex_pipeline(seed: u64) -> Variant {
         specs,
         solution,
         scene: Some(c.scene),
+    }
+}
+
+/// "+ 0.1234" or "− 0.1234", a term after a sign.
+fn signed(v: f64) -> String {
+    if v < 0.0 {
+        format!("− {}", fixed(-v, DN))
+    } else {
+        format!("+ {}", fixed(v, DN))
     }
 }
 
