@@ -68,7 +68,7 @@ fn read_numbers(value: Option<&Value>, n: usize) -> Result<Option<Vec<f64>>, Str
             Some(v) => vec![v],
             None => {
                 return Err(format!(
-                    "expected {n} number{}, got the text “{}”",
+                    "Expected {n} number{}, got the text “{}”",
                     if n == 1 { "" } else { "s" },
                     crate::format::escape_within(t, 40)
                 ));
@@ -77,13 +77,13 @@ fn read_numbers(value: Option<&Value>, n: usize) -> Result<Option<Vec<f64>>, Str
     };
     if numbers.len() != n {
         return Err(format!(
-            "expected {n} number{}, got {}",
+            "Expected {n} number{}, got {}",
             if n == 1 { "" } else { "s" },
             numbers.len()
         ));
     }
     if let Some(i) = numbers.iter().position(|v| !v.is_finite()) {
-        return Err(format!("cell {} is not a finite number", i + 1));
+        return Err(format!("Cell {} is not a finite number", i + 1));
     }
     Ok(Some(numbers))
 }
@@ -257,7 +257,7 @@ fn mark_choice(
     let picked = match value {
         None => return unanswered(spec, 1),
         Some(Value::Choice(c)) => c,
-        Some(_) => return malformed(spec, 1, "expected one of the options".into()),
+        Some(_) => return malformed(spec, 1, "Expected one of the options".into()),
     };
     if !options(spec).iter().any(|o| normal(o) == normal(picked)) {
         return malformed(
@@ -323,7 +323,7 @@ fn mark_set(
         Some(Value::Numbers(v)) if v.is_empty() => Vec::new(),
         Some(Value::Choice(c)) => vec![c.clone()],
         Some(Value::Numbers(_)) => {
-            return malformed(spec, opts.len(), "expected a set of options".into());
+            return malformed(spec, opts.len(), "Expected a set of options".into());
         }
     };
     if let Some(bad) = picked

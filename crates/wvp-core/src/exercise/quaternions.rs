@@ -485,7 +485,7 @@ pub(super) fn rotate_vector(seed: u64) -> Variant {
         quat(q, None)
     );
     let solution = vec![
-        step("q* ", quat(q.conjugate(), None)),
+        step("q*", quat(q.conjugate(), None)),
         step("q · v", quat(qv, Some(D))),
         step("(q · v) · q*", quat(qv * q.conjugate(), Some(D))),
         step("v'", tuple(&rotated.to_array())),
