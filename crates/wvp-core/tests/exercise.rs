@@ -471,7 +471,7 @@ fn gimbal_lock_mistakes_are_named() {
 #[test]
 fn vertex_pipeline_mistakes_are_named() {
     let t = Topic::VertexPipeline;
-    expect_named(t, "p_W", Mistake::Transposed, |ex, _| {
+    expect_named(t, "p_world", Mistake::Transposed, |ex, _| {
         let p = given(ex, "vertex");
         Some(
             cells(mat(&given(ex, "M_W")).transpose())
@@ -480,11 +480,11 @@ fn vertex_pipeline_mistakes_are_named() {
                 .collect(),
         )
     });
-    expect_named(t, "ndc", Mistake::NoDivide, |_, k| {
-        Some(numbers(k.values.get("p_C"))[..3].to_vec())
+    expect_named(t, "p_ndc", Mistake::NoDivide, |_, k| {
+        Some(numbers(k.values.get("p_clip"))[..3].to_vec())
     });
-    expect_named(t, "ndc", Mistake::DepthRange, |ex, k| {
-        let mut n = numbers(k.values.get("ndc"));
+    expect_named(t, "p_ndc", Mistake::DepthRange, |ex, k| {
+        let mut n = numbers(k.values.get("p_ndc"));
         n[2] = match ex.scene.as_ref()?.camera.depth {
             DepthRange::NegativeOneToOne => (n[2] + 1.0) / 2.0,
             DepthRange::ZeroToOne => 2.0 * n[2] - 1.0,
@@ -497,7 +497,7 @@ fn vertex_pipeline_mistakes_are_named() {
     };
     expect_named(t, "pixel", Mistake::PixelY, |ex, k| {
         let (w, h) = screen(ex)?;
-        let n = numbers(k.values.get("ndc"));
+        let n = numbers(k.values.get("p_ndc"));
         Some(
             pixel_from_ndc(DVec3::new(n[0], n[1], n[2]), w, h, PixelY::Up)
                 .to_array()
@@ -509,7 +509,7 @@ fn vertex_pipeline_mistakes_are_named() {
     for seed in 0..SEEDS {
         let (ex, k) = (generate(t, seed), key(t, seed));
         let Some((w, h)) = screen(&ex) else { continue };
-        let n = numbers(k.values.get("ndc"));
+        let n = numbers(k.values.get("p_ndc"));
         let pixel = vec![
             f64::from(w) / 2.0 * (1.0 + n[0]),
             f64::from(h) / 2.0 * (1.0 - n[1]),
@@ -533,7 +533,7 @@ fn clip_plane_mistakes_are_named() {
     let mut shown = 0;
     for seed in 0..SEEDS {
         let ex = generate(t, seed);
-        let p = given(&ex, "p_C");
+        let p = given(&ex, "p_clip");
         let depth = ex.scene.as_ref().map(|s| s.camera.depth).expect("a scene");
         let other = match depth {
             DepthRange::NegativeOneToOne => DepthRange::ZeroToOne,
@@ -710,20 +710,29 @@ fn an_error_is_carried_forward_through_the_vertex_pipeline() {
         };
         let pixel = pixel_from_ndc(ndc, s.screen.width, s.screen.height, PixelY::Down);
         let a = Answer::from([
-            ("p_W".to_string(), Value::Numbers(p_w.to_array().to_vec())),
-            ("p_V".to_string(), Value::Numbers(p_v.to_array().to_vec())),
-            ("p_C".to_string(), Value::Numbers(p_c.to_array().to_vec())),
-            ("ndc".to_string(), Value::Numbers(ndc.to_array().to_vec())),
+            (
+                "p_world".to_string(),
+                Value::Numbers(p_w.to_array().to_vec()),
+            ),
+            (
+                "p_view".to_string(),
+                Value::Numbers(p_v.to_array().to_vec()),
+            ),
+            (
+                "p_clip".to_string(),
+                Value::Numbers(p_c.to_array().to_vec()),
+            ),
+            ("p_ndc".to_string(), Value::Numbers(ndc.to_array().to_vec())),
             (
                 "pixel".to_string(),
                 Value::Numbers(pixel.to_array().to_vec()),
             ),
         ]);
         let r = check(t, seed, &a);
-        assert_eq!(r.first_wrong, Some("p_W"), "seed {seed}: {r:?}");
-        let first = report_of(&r, "p_W");
+        assert_eq!(r.first_wrong, Some("p_world"), "seed {seed}: {r:?}");
+        let first = report_of(&r, "p_world");
         assert_eq!(first.cells, [false, true, true, true]);
-        for id in ["p_V", "p_C", "ndc", "pixel"] {
+        for id in ["p_view", "p_clip", "p_ndc", "pixel"] {
             let part = report_of(&r, id);
             assert!(part.consistent_with_previous, "seed {seed} {id}: {part:?}");
             assert!(close(part.score, 1.0));
@@ -733,11 +742,14 @@ fn an_error_is_carried_forward_through_the_vertex_pipeline() {
         // student's own p_C.
         let mut b = a.clone();
         let undivided = p_c.truncate();
-        b.insert("ndc".into(), Value::Numbers(undivided.to_array().to_vec()));
+        b.insert(
+            "p_ndc".into(),
+            Value::Numbers(undivided.to_array().to_vec()),
+        );
         let pixel = pixel_from_ndc(undivided, s.screen.width, s.screen.height, PixelY::Down);
         b.insert("pixel".into(), Value::Numbers(pixel.to_array().to_vec()));
         let r = check(t, seed, &b);
-        let part = report_of(&r, "ndc");
+        let part = report_of(&r, "p_ndc");
         if (p_c.w - 1.0).abs() > 0.1 {
             assert!(
                 part.mistakes.contains(&Mistake::NoDivide),
@@ -997,10 +1009,19 @@ fn rounding_each_step_as_asked_gets_full_marks() {
             1,
         );
         let a = Answer::from([
-            ("p_W".to_string(), Value::Numbers(p_w.to_array().to_vec())),
-            ("p_V".to_string(), Value::Numbers(p_v.to_array().to_vec())),
-            ("p_C".to_string(), Value::Numbers(p_c.to_array().to_vec())),
-            ("ndc".to_string(), Value::Numbers(ndc.to_array().to_vec())),
+            (
+                "p_world".to_string(),
+                Value::Numbers(p_w.to_array().to_vec()),
+            ),
+            (
+                "p_view".to_string(),
+                Value::Numbers(p_v.to_array().to_vec()),
+            ),
+            (
+                "p_clip".to_string(),
+                Value::Numbers(p_c.to_array().to_vec()),
+            ),
+            ("p_ndc".to_string(), Value::Numbers(ndc.to_array().to_vec())),
             ("pixel".to_string(), Value::Numbers(pixel)),
         ]);
         full(Topic::VertexPipeline, seed, &a);

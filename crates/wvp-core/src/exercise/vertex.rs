@@ -213,7 +213,7 @@ pub(super) fn vertex_pipeline(seed: u64) -> Variant {
     let mut specs = vec![
         numbers(
             part(
-                "p_W",
+                "p_world",
                 "World coordinates p_W = M_W · p_L",
                 Shape::Vector(4),
                 DV,
@@ -228,7 +228,7 @@ pub(super) fn vertex_pipeline(seed: u64) -> Variant {
         ),
         numbers(
             part(
-                "p_V",
+                "p_view",
                 "View coordinates p_V = M_V · p_W",
                 Shape::Vector(4),
                 DV,
@@ -243,7 +243,7 @@ pub(super) fn vertex_pipeline(seed: u64) -> Variant {
         ),
         numbers(
             part(
-                "p_C",
+                "p_clip",
                 "Clip coordinates p_C = M_P · p_V",
                 Shape::Vector(4),
                 DV,
@@ -261,7 +261,7 @@ pub(super) fn vertex_pipeline(seed: u64) -> Variant {
         ),
         numbers(
             part(
-                "ndc",
+                "p_ndc",
                 "Normalized coordinates (x_n, y_n, z_n)",
                 Shape::Vector(3),
                 DN,
@@ -291,12 +291,15 @@ pub(super) fn vertex_pipeline(seed: u64) -> Variant {
         ),
     ];
     let chains = [
-        ("p_V", vec_chain("p_W", c.m_v, DV, None, c.m_v)),
-        ("p_C", vec_chain("p_V", c.m_p, DV, Some(depth), m_p_other)),
+        ("p_view", vec_chain("p_world", c.m_v, DV, None, c.m_v)),
         (
-            "ndc",
+            "p_clip",
+            vec_chain("p_view", c.m_p, DV, Some(depth), m_p_other),
+        ),
+        (
+            "p_ndc",
             Chain {
-                previous: vec!["p_C"],
+                previous: vec!["p_clip"],
                 derive: Box::new(move |cells: &[&[f64]]| {
                     let p = vec4(cells.first()?)?;
                     let (n, b) = ndc_bound(p, written_bound(p, DV))?;
@@ -311,7 +314,7 @@ pub(super) fn vertex_pipeline(seed: u64) -> Variant {
         (
             "pixel",
             Chain {
-                previous: vec!["ndc"],
+                previous: vec!["p_ndc"],
                 derive: Box::new(move |cells: &[&[f64]]| {
                     let n = vec3(cells.first()?)?;
                     let e: Vec<f64> = n
@@ -527,7 +530,7 @@ pub(super) fn clip_planes(seed: u64) -> Variant {
         statement,
         givens: vec![
             given(
-                "p_C",
+                "p_clip",
                 "Clip coordinates p_C",
                 tuple_fixed(&p.to_array(), DV),
                 p.to_array().to_vec(),
