@@ -1027,3 +1027,35 @@ fn rounding_each_step_as_asked_gets_full_marks() {
         full(Topic::VertexPipeline, seed, &a);
     }
 }
+
+/// Numbers that follow no mistake are wrong and name none; large seeds build variants too.
+#[test]
+fn arbitrary_numbers_name_no_mistake() {
+    let mut rng = Rng::new(2020);
+    for topic in Topic::ALL {
+        for _ in 0..100 {
+            let seed = rng.next_u64();
+            let ex = generate(topic, seed);
+            assert!(!ex.parts.is_empty(), "{topic:?} seed {seed}");
+            let a: Answer = ex
+                .parts
+                .iter()
+                .filter(|p| p.shape.cells() > 0)
+                .map(|p| {
+                    let v = (0..p.shape.cells())
+                        .map(|_| rng.range(-50.0, 50.0))
+                        .collect();
+                    (p.id.to_string(), Value::Numbers(v))
+                })
+                .collect();
+            let r = check(topic, seed, &a);
+            for p in r.parts.iter().filter(|p| p.answered) {
+                assert!(!p.right && p.mistakes.is_empty(), "{topic:?} {seed}: {p:?}");
+            }
+            assert!(close(
+                check(topic, seed, &key(topic, seed).answer()).score,
+                r.max
+            ));
+        }
+    }
+}
