@@ -480,6 +480,21 @@ fn vertex_pipeline_mistakes_are_named() {
                 .collect(),
         )
     });
+    expect_named(t, "p_clip", Mistake::DepthRange, |ex, k| {
+        let to01 = wvp_core::projection::zero_to_one_from(DepthRange::NegativeOneToOne);
+        let convert = match ex.scene.as_ref()?.camera.depth {
+            DepthRange::NegativeOneToOne => to01,
+            DepthRange::ZeroToOne => to01.inverse(),
+        };
+        let v = numbers(k.values.get("p_view"));
+        let p = convert * mat(&given(ex, "M_P")) * DVec4::new(v[0], v[1], v[2], v[3]);
+        Some(p.to_array().to_vec())
+    });
+    expect_named(t, "p_view", Mistake::Transposed, |ex, k| {
+        let w = numbers(k.values.get("p_world"));
+        let p = mat(&given(ex, "M_V")).transpose() * DVec4::new(w[0], w[1], w[2], w[3]);
+        Some(p.to_array().to_vec())
+    });
     expect_named(t, "p_ndc", Mistake::NoDivide, |_, k| {
         Some(numbers(k.values.get("p_clip"))[..3].to_vec())
     });
