@@ -62,6 +62,7 @@ mod euler;
 mod marking;
 mod mistake;
 mod pipeline;
+mod projection;
 mod quaternions;
 mod question;
 mod report;
@@ -92,7 +93,7 @@ fn build(topic: Topic, seed: u64) -> Variant {
         Topic::WorldLocal => euler::world_local(seed),
         Topic::WorldMatrix => pipeline::world_matrix(seed),
         Topic::ViewMatrix => pipeline::view_matrix(seed),
-        Topic::Projection => pipeline::projection(seed),
+        Topic::Projection => projection::projection(seed),
         Topic::VertexPipeline => vertex::vertex_pipeline(seed),
         Topic::ClipPlanes => vertex::clip_planes(seed),
     }

@@ -1,20 +1,19 @@
-//! Steps I, II and III: the world matrix and its factors, the view matrix, the projection.
+//! Steps I and II: the world matrix and its factors, the view matrix and its factors.
 
 use glam::{DMat4, DVec3};
 
-use super::cells::{is_integer, mat4, mat4_cells, transpose_cells};
+use super::cells::{mat4, mat4_cells, transpose_cells};
 use super::mistake::Mistake;
 use super::question::Shape;
 use super::rng::Rng;
 use super::scenes::{self, Traced};
 use super::spec::{Chain, Expected, PartSpec, Variant, given, numbers, part, step};
 use super::text::{deg, matrix, num, tuple};
-use super::tolerance::{Approx, half_unit, plain};
+use super::tolerance::{Approx, plain};
 use super::topic::Topic;
 use crate::camera::look_in_direction;
 use crate::euler::EulerAngles;
-use crate::projection::{DepthRange, parallel, perspective_deg};
-use crate::scene::{Projection, View};
+use crate::scene::View;
 use crate::transform::{
     rotation_x, rotation_y, rotation_z, scaling, translation, world_factors_euler,
 };
@@ -22,7 +21,7 @@ use crate::transform::{
 /// The decimals of every matrix entry in Steps I–III, as the slides print them.
 pub(super) const D: usize = 2;
 
-const M4: Shape = Shape::Matrix { rows: 4, cols: 4 };
+pub(super) const M4: Shape = Shape::Matrix { rows: 4, cols: 4 };
 
 fn product(ms: &[DMat4]) -> DMat4 {
     ms.iter().fold(DMat4::IDENTITY, |acc, m| acc * *m)
@@ -40,7 +39,7 @@ fn product_expected(factors: &[DMat4]) -> (Vec<f64>, Vec<f64>) {
     (value, tol)
 }
 
-fn transposed(m: DMat4) -> Vec<f64> {
+pub(super) fn transposed(m: DMat4) -> Vec<f64> {
     transpose_cells(&mat4_cells(m), 4, 4)
 }
 
@@ -423,184 +422,6 @@ pub(super) fn view_matrix(seed: u64) -> Variant {
             given("beta_deg", "Pitch β", deg(beta), vec![beta]),
             given("rho_deg", "Roll ρ", deg(rho), vec![rho]),
         ],
-        specs,
-        solution,
-        scene: Some(scene),
-    }
-}
-
-/// M_P with its two scale entries (rows 1 and 2 of the diagonal) recomputed for another
-/// tan(fovy/2): what a wrong angle gives.
-fn with_half_tan(key: &[f64], aspect: f64, t: f64) -> Option<Vec<f64>> {
-    let mut m = key.to_vec();
-    let (sx, sy) = (1.0 / (aspect * t), 1.0 / t);
-    if !sx.is_finite() || !sy.is_finite() {
-        return None;
-    }
-    *m.get_mut(0)? = sx;
-    *m.get_mut(5)? = sy;
-    Some(m)
-}
-
-/// Step III: the projection matrix, perspective or parallel, in the variant's depth range.
-pub(super) fn projection(seed: u64) -> Variant {
-    let topic = Topic::Projection;
-    let mut rng = Rng::new(seed, topic.salt());
-    let Some(Traced { scene, trace }) = scenes::traced(&mut rng, |_| true) else {
-        return Variant::unavailable(topic, seed);
-    };
-    let depth = scene.camera.depth;
-    let other = match depth {
-        DepthRange::NegativeOneToOne => DepthRange::ZeroToOne,
-        DepthRange::ZeroToOne => DepthRange::NegativeOneToOne,
-    };
-    let mp = trace.matrices.clip_from_view.matrix;
-    let key = mat4_cells(mp);
-    let mut tol = plain(16, D);
-    let mut mistakes = vec![(Mistake::Transposed, transposed(mp))];
-    let (statement, givens, how) = match scene.camera.projection {
-        Projection::Perspective {
-            fov_y_deg,
-            aspect,
-            near,
-            far,
-        } => {
-            if let Ok(m) = perspective_deg(fov_y_deg, aspect, near, far, other) {
-                mistakes.push((Mistake::DepthRange, mat4_cells(m)));
-            }
-            let half = (fov_y_deg / 2.0).to_radians();
-            if let Some(m) = with_half_tan(&key, aspect, (fov_y_deg / 2.0).tan()) {
-                mistakes.push((Mistake::DegreesForRadians, m));
-            }
-            if let Some(m) = with_half_tan(&key, aspect, (2.0 * half).tan()) {
-                mistakes.push((Mistake::FullAngle, m));
-            }
-            // tan(fovy/2) written at D decimals carries into 1/(a·t) and 1/t.
-            let t = half.tan();
-            let et = if is_integer(t) { 0.0 } else { half_unit(D) };
-            let carried = |scale: f64| {
-                let low = t - et;
-                if low > 0.0 {
-                    et / (scale * low * t)
-                } else {
-                    0.0
-                }
-            };
-            if let Some(v) = tol.get_mut(0) {
-                *v += carried(aspect);
-            }
-            if let Some(v) = tol.get_mut(5) {
-                *v += carried(1.0);
-            }
-            (
-                format!(
-                    "The camera's perspective has a vertical field of view of {}, aspect ratio a = {}, near n = {} and far f = {}, with NDC depth {}. Write M_P, to {D} decimals.",
-                    deg(fov_y_deg),
-                    num(aspect),
-                    num(near),
-                    num(far),
-                    depth.label()
-                ),
-                vec![
-                    given(
-                        "fov_y_deg",
-                        "Field of view fovy",
-                        deg(fov_y_deg),
-                        vec![fov_y_deg],
-                    ),
-                    given("aspect", "Aspect a", num(aspect), vec![aspect]),
-                    given("near", "Near n", num(near), vec![near]),
-                    given("far", "Far f", num(far), vec![far]),
-                    given(
-                        "depth",
-                        "Depth range",
-                        depth.label().to_string(),
-                        Vec::new(),
-                    ),
-                ],
-                format!(
-                    "t = tan(fovy/2) = tan({}) = {}; 1/(a·t) = {}, 1/t = {}",
-                    deg(fov_y_deg / 2.0),
-                    num(t),
-                    num(1.0 / (aspect * t)),
-                    num(1.0 / t)
-                ),
-            )
-        }
-        Projection::Parallel {
-            half_height,
-            aspect,
-            near,
-            far,
-        } => {
-            if let Ok(m) = parallel(half_height, aspect, near, far, other) {
-                mistakes.push((Mistake::DepthRange, mat4_cells(m)));
-            }
-            (
-                format!(
-                    "The camera's parallel projection maps the box x ∈ [−a·h, a·h], y ∈ [−h, h], z ∈ [−f, −n] with half height h = {}, aspect a = {}, near n = {} and far f = {}, with NDC depth {}. Write M_P, to {D} decimals.",
-                    num(half_height),
-                    num(aspect),
-                    num(near),
-                    num(far),
-                    depth.label()
-                ),
-                vec![
-                    given(
-                        "half_height",
-                        "Half height h",
-                        num(half_height),
-                        vec![half_height],
-                    ),
-                    given("aspect", "Aspect a", num(aspect), vec![aspect]),
-                    given("near", "Near n", num(near), vec![near]),
-                    given("far", "Far f", num(far), vec![far]),
-                    given(
-                        "depth",
-                        "Depth range",
-                        depth.label().to_string(),
-                        Vec::new(),
-                    ),
-                ],
-                format!(
-                    "1/(a·h) = {}, 1/h = {}",
-                    num(1.0 / (aspect * half_height)),
-                    num(1.0 / half_height)
-                ),
-            )
-        }
-    };
-    let specs = vec![numbers(
-        part(
-            "M_P",
-            "Projection matrix M_P",
-            M4,
-            D,
-            "Check the depth range: near must land on −1 for [−1, 1] and on 0 for [0, 1]",
-        ),
-        Expected {
-            values: key.clone(),
-            tol,
-            mistakes,
-        },
-        false,
-    )];
-    let solution = vec![
-        step("The scale entries", how),
-        step(
-            format!("M_P, {}", depth.label()),
-            format!(
-                "{}\n{}",
-                trace.matrices.clip_from_view.formula,
-                matrix(&key, 4, D)
-            ),
-        ),
-    ];
-    Variant {
-        topic,
-        seed,
-        statement,
-        givens,
         specs,
         solution,
         scene: Some(scene),
