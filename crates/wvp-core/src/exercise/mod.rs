@@ -49,6 +49,20 @@
 //! earlier parts were answered, against the student's own values too. [`Report::first_wrong`]
 //! names the step that went wrong first; the parts after it that are consistent with it say so.
 //!
+//! ## JSON
+//!
+//! [`Topic`] and [`Mistake`] serialize as their ids (`"world_matrix"`, `"transposed"`);
+//! [`Shape`] in snake_case (`{"matrix": {"rows": 4, "cols": 4}}`); an [`Answer`] maps part
+//! ids to untagged [`Value`]s, the same names [`key`] uses:
+//!
+//! ```json
+//! {"M_W": [1, 0, 0, 3, 0, 1, 0, -1, 0, 0, 1, -5, 0, 0, 0, 1], "axes": "yaw and roll",
+//!  "outside": ["left", "far"], "p_ndc": ["-0,28", "-0,02", "0,9"]}
+//! ```
+//!
+//! Matrices go row by row, quaternions a, b, c, d; `[]` is the empty set; numbers may come as
+//! text, with a decimal point or a decimal comma.
+//!
 //! ## Scores
 //!
 //! Each part is worth one point: all of it when right or consistent with the earlier parts,

@@ -23,6 +23,14 @@ pub struct Exercise {
     pub scene: Option<Scene>,
 }
 
+impl Exercise {
+    /// The part with this id, if any.
+    #[must_use]
+    pub fn part(&self, id: &str) -> Option<&Part> {
+        self.parts.iter().find(|p| p.id == id)
+    }
+}
+
 /// A parameter of the variant.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Given {

@@ -22,6 +22,14 @@ pub struct Report {
     pub first_wrong: Option<&'static str>,
 }
 
+impl Report {
+    /// The report of the part with this id, if any.
+    #[must_use]
+    pub fn part(&self, id: &str) -> Option<&PartReport> {
+        self.parts.iter().find(|p| p.id == id)
+    }
+}
+
 /// The marking of one part.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PartReport {
