@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Builds the web page into dist/: dist/index.html, dist/web/, dist/pkg/wvp_web{.js,_bg.wasm}.
 # Needs what `scripts/setup.sh --web` installs; wasm-bindgen runs as a library (crates/xtask).
-# With --single-file it also writes dist/wvp-explorer.html (scripts/single-file.sh); with
+# With --single-file it also writes dist/wvp-explorer.html (scripts/single-file.sh); with --scorm
+# that page and dist/wvp-explorer-scorm12.zip, a SCORM 1.2 package of it with the default
+# assignment (scripts/scorm-package.sh, which packages other assignments without a build); with
 # --keep-names the wasm keeps its function names (for a CPU profile; about 220 kB more gzip).
 set -euo pipefail
 # shellcheck source=lib.sh
@@ -9,12 +11,14 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 cd "$REPO_ROOT"
 
 single_file=false
+scorm=false
 bindgen_flags=()
 for arg in "$@"; do
     case "$arg" in
         --single-file) single_file=true ;;
+        --scorm) single_file=true scorm=true ;;
         --keep-names) bindgen_flags+=(--keep-names) ;;
-        *) die "unknown argument '$arg' (usage: scripts/build-web.sh [--single-file] [--keep-names])" ;;
+        *) die "unknown argument '$arg' (usage: scripts/build-web.sh [--single-file] [--scorm] [--keep-names])" ;;
     esac
 done
 
@@ -35,7 +39,8 @@ wait "$xtask_build" || die "building crates/xtask failed"
 version="$(check_bindgen_version)"
 
 log "Generating the JavaScript bindings (wasm-bindgen $version, as a library)"
-rm -rf "$DIST_DIR/pkg" "$DIST_DIR/web" "$DIST_DIR/index.html" "$DIST_DIR/wvp-explorer.html"
+rm -rf "$DIST_DIR/pkg" "$DIST_DIR/web" "$DIST_DIR/index.html" "$DIST_DIR/wvp-explorer.html" \
+    "$DIST_DIR/wvp-explorer-scorm12.zip"
 mkdir -p "$DIST_DIR"
 "$CARGO_TARGET_DIR/debug/xtask" bindgen "${bindgen_flags[@]}" "$CARGO_TARGET_DIR/$WASM_TARGET/release/wvp_web.wasm" \
     "$DIST_DIR/pkg"
@@ -56,4 +61,7 @@ printf '%-22s %12s %12s\n' "" "raw bytes" "gzip bytes" \
 log "Built $DIST_DIR ($(mb $((wasm_gz + js_gz))) gzip)"
 if [[ "$single_file" == true ]]; then
     bash "$REPO_ROOT/scripts/single-file.sh"
+fi
+if [[ "$scorm" == true ]]; then
+    bash "$REPO_ROOT/scripts/scorm-package.sh"
 fi

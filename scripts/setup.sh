@@ -24,8 +24,9 @@ fi
 
 # --- Debian packages -----------------------------------------------------------------------------
 
-# A C compiler links the build scripts; python3 serves dist/.
-packages=(g++ python3)
+# A C compiler links the build scripts; python3 serves dist/ and writes the SCORM zip; xmllint
+# (libxml2-utils) checks its imsmanifest.xml.
+packages=(g++ python3 libxml2-utils)
 if ! $web_only; then
     # chromium runs the browser test. Mesa gives native wgpu tests a software GPU: lavapipe
     # (Vulkan, the pinned backend) and llvmpipe (GL through EGL). glm is for the C++ reference.

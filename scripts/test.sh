@@ -88,7 +88,8 @@ native_tests() {
 }
 
 browser_test() {
-    (cd tests/browser && node --test --test-reporter=tap explorer.test.mjs)
+    # scorm.test.mjs answers the real page with keys from the wvp binary that cargo test built.
+    (cd tests/browser && node --test --test-reporter=tap explorer.test.mjs scorm.test.mjs)
 }
 
 # --- Runner --------------------------------------------------------------------------------------
@@ -133,5 +134,5 @@ step "build native, lints" build_native
 step "clippy wasm" clippy_wasm
 step "dependency direction" dependency_direction
 step "cargo test" native_tests
-step "build web" bash scripts/build-web.sh --single-file
+step "build web" bash scripts/build-web.sh --scorm
 step "browser test" browser_test

@@ -12,13 +12,16 @@ use std::path::PathBuf;
 use clap::error::{ContextValue, ErrorKind};
 use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum, ValueHint};
 use wvp_core::PixelY;
+
+use crate::exercise_args::{ExerciseCommand, WORKSHEET_ABOUT, WorksheetArgs};
 use wvp_core::format::escape;
 
 /// The largest `--precision`: f64 carries about 17 significant digits, more decimals would only
 /// print noise.
 pub const MAX_PRECISION: u8 = 17;
 
-const EXIT_STATUS: &str = "Exit status: 0 success, 2 usage error or bad scene file, 1 output error";
+const EXIT_STATUS: &str =
+    "Exit status: 0 success, 2 usage error or bad input (scene or answer file), 1 output error";
 
 /// `wvp`: the parsed command line.
 #[derive(Debug, Parser)]
@@ -54,6 +57,12 @@ pub enum Command {
     /// Compare every number the seed's complete example prints with the computed trace
     #[command(long_about = CHECK_ABOUT)]
     Check,
+    /// Exercises with seeded variants: list the topics, print a variant, its key, check an answer
+    #[command(subcommand)]
+    Exercise(ExerciseCommand),
+    /// A printable sheet of variants of one topic, or (with --key) its answer key
+    #[command(long_about = WORKSHEET_ABOUT)]
+    Worksheet(WorksheetArgs),
     /// Print a shell completion script
     #[command(after_long_help = COMPLETIONS_HELP)]
     Completions(CompletionsArgs),
@@ -410,7 +419,15 @@ mod tests {
     #[test]
     fn help_lists_every_command() {
         let help = Cli::command().render_long_help().to_string();
-        for command in ["trace", "scene", "notes", "check", "completions"] {
+        for command in [
+            "trace",
+            "scene",
+            "notes",
+            "check",
+            "exercise",
+            "worksheet",
+            "completions",
+        ] {
             assert!(help.contains(command), "{command} not in {help}");
         }
         assert!(

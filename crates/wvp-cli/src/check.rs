@@ -14,7 +14,7 @@ fn convention(y: PixelY) -> &'static str {
 }
 
 /// `v` at up to `decimals` decimals, trailing zeros dropped ([`TERMINAL`], trimmed).
-fn short(v: f64, decimals: usize) -> String {
+pub fn short(v: f64, decimals: usize) -> String {
     Format {
         decimals: Decimals::UpTo(decimals),
         ..TERMINAL.with_decimals(decimals)

@@ -71,6 +71,24 @@ pub enum CliError {
         /// What is wrong, naming the field.
         message: String,
     },
+    /// The answer file could not be read, is not a regular file, is too large or not UTF-8.
+    #[error("{source_name}: cannot read the answer: {reason}")]
+    AnswerRead {
+        /// The file as the user named it (`<stdin>` for `-`).
+        source_name: String,
+        /// Why, in words.
+        reason: String,
+    },
+    /// The answer is not JSON, or not an object of part ids and values of the parts' shapes.
+    ///
+    /// `message` starts with the part id at fault where there is one.
+    #[error("{source_name}: {message}")]
+    Answer {
+        /// The file as the user named it.
+        source_name: String,
+        /// What is wrong, naming the part.
+        message: String,
+    },
     /// Serializing the output failed (it cannot for the core's types, but it is not unwrapped).
     #[error("cannot serialize the output: {0}")]
     Serialize(#[from] serde_json::Error),
@@ -92,7 +110,9 @@ impl CliError {
             | Self::TooLarge { .. }
             | Self::NotUtf8 { .. }
             | Self::Empty { .. }
-            | Self::Scene { .. } => 2,
+            | Self::Scene { .. }
+            | Self::AnswerRead { .. }
+            | Self::Answer { .. } => 2,
             Self::Serialize(_) | Self::Csv(_) | Self::Output(_) => 1,
         }
     }

@@ -7,14 +7,18 @@
 //! program quietly with success. Every message goes to the terminal with the control characters
 //! of the input it quotes escaped.
 
+mod answer;
 mod args;
 mod check;
 mod csv;
 mod error;
+mod exercise;
+mod exercise_args;
 mod input;
 mod notes;
 mod table;
 mod text;
+mod worksheet;
 
 use std::io::{self, Write};
 use std::process::ExitCode;
@@ -69,6 +73,8 @@ fn run(cli: Cli) -> Result<(), CliError> {
             let trace = input::trace_scene("the built-in starship", &Scene::starship())?;
             check::render(&trace).into_bytes()
         }
+        Command::Exercise(command) => exercise::run(&command)?.into_bytes(),
+        Command::Worksheet(options) => worksheet::render(&options).into_bytes(),
         Command::Completions(options) => args::completions(options.shell),
         Command::Version => format!("wvp {}\n", env!("CARGO_PKG_VERSION")).into_bytes(),
     };
