@@ -216,6 +216,17 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
     return page.evaluate(() => ({ stored: window.stored(), calls: window.calls }));
   }
 
+  /**
+   * What the LMS has stored once the shim has reported a check (the page may tell its listeners
+   * after `submit` has returned): waits until suspend_data is `expected`.
+   */
+  async function storedWhen(expected) {
+    await page
+      .waitForFunction((data) => window.stored()['cmi.suspend_data'] === data, expected, { timeout: 10_000 })
+      .catch(() => {});
+    return page.evaluate(() => window.stored());
+  }
+
   async function answer(frame, topic, seed, values) {
     return frame.evaluate(([t, s, v]) => {
       const started = window.wvp.exercise.start(t, s);
@@ -240,7 +251,7 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
     // The first exercise right, the second left blank: 50 of 100, one of two still unchecked.
     const first = await answer(frame, 'world_matrix', 3, keyOf(stubbed, 'world_matrix', 3));
     assert.equal(first.score, first.max, JSON.stringify(first));
-    let stored = await page.evaluate(() => window.stored());
+    let stored = await storedWhen('1;0;world_matrix:3:100:1');
     assert.equal(stored['cmi.core.score.raw'], '50');
     assert.equal(stored['cmi.core.score.min'], '0');
     assert.equal(stored['cmi.core.score.max'], '100');
@@ -248,7 +259,7 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
     assert.equal(stored['cmi.suspend_data'], '1;0;world_matrix:3:100:1');
     const second = await answer(frame, 'view_matrix', 7, {});
     assert.equal(second.score, 0);
-    stored = await page.evaluate(() => window.stored());
+    stored = await storedWhen('1;1;world_matrix:3:100:1,view_matrix:7:0:1');
     assert.equal(stored['cmi.core.score.raw'], '50');
     assert.equal(stored['cmi.core.lesson_status'], 'failed');
     assert.equal(stored['cmi.suspend_data'], '1;1;world_matrix:3:100:1,view_matrix:7:0:1');
@@ -270,7 +281,7 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
     assert.match(await frame.locator('#wvp-scorm').innerText(), /Exercise 2 of 2/);
     // Now the second one right too: passed, 100.
     await answer(frame, 'view_matrix', 7, keyOf(stubbed, 'view_matrix', 7));
-    stored = await page.evaluate(() => window.stored());
+    stored = await storedWhen('1;1;world_matrix:3:100:1,view_matrix:7:100:2');
     assert.equal(stored['cmi.core.score.raw'], '100');
     assert.equal(stored['cmi.core.lesson_status'], 'passed');
     assert.equal(stored['cmi.suspend_data'], '1;1;world_matrix:3:100:1,view_matrix:7:100:2');
@@ -295,6 +306,9 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
     for (let i = 0; i < 100; i += 1) {
       await answer(frame, 'quaternion_to_matrix', 999999900 + i, {});
     }
+    await page.waitForFunction(
+      () => (window.stored()['cmi.suspend_data'] ?? '').split(',').length === 100, undefined, { timeout: 20_000 },
+    );
     const stored = await page.evaluate(() => window.stored());
     const data = stored['cmi.suspend_data'];
     assert.ok(data.length <= 4096, `${data.length}`);
@@ -314,7 +328,8 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
     assert.match(text, /Not an exercise of this explorer: no_such_topic:2/);
     const report = await answer(alone, 'world_matrix', 1, keyOf(stubbed, 'world_matrix', 1));
     assert.equal(report.score, report.max);
-    assert.equal(await alone.evaluate(() => window.wvpScorm.state.set[0].percent), 100);
+    await alone.waitForFunction(() => window.wvpScorm.state.set[0].percent === 100, undefined, { timeout: 10_000 });
+    assert.match(await alone.locator('#wvp-scorm').innerText(), /best 100 %/);
     assert.equal(await alone.evaluate(() => window.wvpScorm.timespan(3723456)), '0001:02:03.46');
     await alone.close();
   });

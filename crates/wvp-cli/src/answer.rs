@@ -2,7 +2,8 @@
 //! shapes so that a wrong count or an unknown name is named rather than marked wrong.
 //!
 //! Besides the engine's own forms (`[numbers]`, `"choice"`, `["a", "b"]`) a bare number is read
-//! as a one-number answer and a matrix may be written as a list of rows.
+//! as a one-number answer, a matrix may be written as a list of rows and a number as text with a
+//! decimal comma (`"-0,87"`), as the slides print it.
 
 use std::io::Read;
 
@@ -165,7 +166,13 @@ fn value_for(part: &Part, value: Json) -> Result<Value, String> {
         shape => {
             let want = count(shape).unwrap_or(0);
             let mut numbers = Vec::with_capacity(want);
-            flatten(&value, &mut numbers).map_err(|()| expected())?;
+            flatten(&value, &mut numbers).map_err(|why| {
+                if why.is_empty() {
+                    expected()
+                } else {
+                    format!("{why}; {}", expected())
+                }
+            })?;
             if numbers.len() != want {
                 return Err(format!("{}, got {}", expected(), numbers.len()));
             }
@@ -174,21 +181,58 @@ fn value_for(part: &Part, value: Json) -> Result<Value, String> {
     }
 }
 
-/// The numbers of a number, a list of numbers or a list of rows, in order.
-fn flatten(value: &Json, out: &mut Vec<f64>) -> Result<(), ()> {
+/// The numbers of a number, a list of numbers or a list of rows, in order. A number may also be
+/// text as a student types it, with a decimal point or comma and either minus: `"-0,87"`.
+fn flatten(value: &Json, out: &mut Vec<f64>) -> Result<(), String> {
     match value {
         Json::Number(n) => {
-            out.push(n.as_f64().ok_or(())?);
+            out.push(n.as_f64().ok_or_else(|| format!("{n} is not a number"))?);
+            Ok(())
+        }
+        Json::String(s) => {
+            let x = number_text(s).ok_or_else(|| format!("\"{s}\" is not a number"))?;
+            out.push(x);
             Ok(())
         }
         Json::Array(items) => items.iter().try_for_each(|item| match item {
-            Json::Number(_) => flatten(item, out),
+            Json::Number(_) | Json::String(_) => flatten(item, out),
             Json::Array(row) => row.iter().try_for_each(|x| match x {
-                Json::Number(_) => flatten(x, out),
-                _ => Err(()),
+                Json::Number(_) | Json::String(_) => flatten(x, out),
+                _ => Err(String::new()),
             }),
-            _ => Err(()),
+            _ => Err(String::new()),
         }),
-        _ => Err(()),
+        _ => Err(String::new()),
+    }
+}
+
+/// A number typed as text: `0.87`, `0,87`, `−0,87` (typographic minus), `1e-3`; finite only.
+fn number_text(s: &str) -> Option<f64> {
+    let t = s.trim().replace('\u{2212}', "-").replace(',', ".");
+    t.parse::<f64>().ok().filter(|x| x.is_finite())
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+
+    use super::*;
+
+    #[test]
+    fn numbers_as_students_type_them() {
+        assert_eq!(number_text("0,87"), Some(0.87));
+        assert_eq!(number_text(" \u{2212}0,5 "), Some(-0.5));
+        assert_eq!(number_text("1e-3"), Some(0.001));
+        assert_eq!(number_text("1,2,3"), None);
+        assert_eq!(number_text("inf"), None);
+        assert_eq!(number_text(""), None);
+        let mut out = Vec::new();
+        let rows: Json = serde_json::from_str(r#"[[1, "0,5"], [2, -3]]"#).unwrap();
+        flatten(&rows, &mut out).unwrap();
+        assert_eq!(out, vec![1.0, 0.5, 2.0, -3.0]);
+        let bad: Json = serde_json::from_str(r#"[1, "x"]"#).unwrap();
+        assert_eq!(flatten(&bad, &mut out).unwrap_err(), "\"x\" is not a number");
+        let nested: Json = serde_json::from_str("[[[1]]]").unwrap();
+        assert_eq!(flatten(&nested, &mut out).unwrap_err(), "");
     }
 }

@@ -437,6 +437,47 @@ mod tests {
     }
 
     #[test]
+    fn exercise_commands_parse() {
+        use crate::exercise_args::{ExerciseFormat, SeedRange};
+        use wvp_core::exercise::Topic;
+        match p(&["exercise", "new", "--topic", "world_matrix", "--seed=3"])
+            .unwrap()
+            .command
+        {
+            Command::Exercise(ExerciseCommand::New(v)) => {
+                assert_eq!(v.topic, Topic::WorldMatrix);
+                assert_eq!(v.seed, 3);
+                assert_eq!(v.format, ExerciseFormat::Text);
+            }
+            other => panic!("{other:?}"),
+        }
+        match p(&["worksheet", "--topic", "view_matrix", "--seeds", "1-30", "--key"])
+            .unwrap()
+            .command
+        {
+            Command::Worksheet(w) => {
+                assert_eq!(w.seeds, SeedRange { start: 1, end: 30 });
+                assert!(w.key);
+            }
+            other => panic!("{other:?}"),
+        }
+        for args in [
+            &["exercise"][..],
+            &["exercise", "new", "--topic", "world", "--seed", "1"],
+            &["exercise", "new", "--topic", "world_matrix"],
+            &["exercise", "key", "--topic", "world_matrix", "--seed", "x"],
+            &["exercise", "check", "--topic", "world_matrix", "--seed", "1"],
+            &["worksheet", "--topic", "world_matrix", "--seeds", "9-1"],
+            &["worksheet", "--topic", "world_matrix", "--seeds", "1-5", "--format", "pdf"],
+        ] {
+            let e = p(args).expect_err(&format!("{args:?} parsed"));
+            assert_eq!(e.exit_code(), 2, "{args:?}");
+        }
+        let (text, _) = render_error(p(&["exercise", "key", "--topic", "wrld_matrix", "--seed", "1"]).unwrap_err());
+        assert!(text.contains("world_matrix"), "{text}");
+    }
+
+    #[test]
     fn scene_help_states_the_size_limit() {
         let limit = format!("at most {} MiB", crate::input::MAX_SCENE_MIB);
         assert!(

@@ -270,6 +270,14 @@ fn an_answer_as_rows_or_from_a_file() {
     let _ = std::fs::remove_file(&path);
     let report: Value = serde_json::from_str(&text).unwrap();
     assert_eq!(part(&report, "M_W")["right"], true, "{report}");
+    // Numbers as text with a decimal comma, as the slides print them.
+    let mut answer = values.clone();
+    answer["M_W"] = json!(m
+        .iter()
+        .map(|x| format!("{}", x.as_f64().unwrap()).replace('.', ","))
+        .collect::<Vec<_>>());
+    let report = check_json("world_matrix", "4", &answer);
+    assert_eq!(part(&report, "M_W")["right"], true, "{report}");
     // A part left out is not answered, and scores nothing.
     let report = check_json("world_matrix", "4", &json!({}));
     assert_eq!(part(&report, "M_W")["answered"], false, "{report}");
@@ -387,6 +395,8 @@ fn bad_input_is_refused_with_a_reason() {
     assert!(e.contains("M_W: expected 16 numbers"), "{e}");
     assert!(e.contains("got 3"), "{e}");
     let e = refused(&check, Some(b"{\"M_W\": \"yes\"}"));
+    assert!(e.contains("M_W: \"yes\" is not a number; expected 16 numbers"), "{e}");
+    let e = refused(&check, Some(b"{\"M_W\": {\"rows\": 4}}"));
     assert!(e.contains("M_W: expected 16 numbers"), "{e}");
     let e = refused(&check, Some(b"{\"M\\u001b[2J\": [1]}"));
     assert!(e.contains("\\u{1b}[2J"), "{e}");
