@@ -40,7 +40,7 @@ const HOST_PAGE = `<!DOCTYPE html>
   window.lms = function (setup) {
     window.API = new Scorm12API({ autocommit: false, lmsCommitUrl: false, logLevel: 5 });
     if (setup.cmi) {
-      window.API.loadFromJSON(setup.cmi, "");
+      window.API.loadFromJSON(setup.cmi);
     }
     window.sets = [];
     window.calls = [];

@@ -113,7 +113,10 @@ pub fn shape_text(shape: &Shape) -> String {
         Shape::Vector(n) => format!("{n} numbers"),
         Shape::Quaternion => "4 numbers (a, b, c, d)".into(),
         Shape::Matrix { rows, cols } => {
-            format!("{} numbers (a {rows}×{cols} matrix, row by row)", rows * cols)
+            format!(
+                "{} numbers (a {rows}×{cols} matrix, row by row)",
+                rows * cols
+            )
         }
         Shape::Choice(options) => format!("one of {}", quoted(options)),
         Shape::Set(options) => format!("a list of any of {}", quoted(options)),
@@ -231,7 +234,10 @@ mod tests {
         flatten(&rows, &mut out).unwrap();
         assert_eq!(out, vec![1.0, 0.5, 2.0, -3.0]);
         let bad: Json = serde_json::from_str(r#"[1, "x"]"#).unwrap();
-        assert_eq!(flatten(&bad, &mut out).unwrap_err(), "\"x\" is not a number");
+        assert_eq!(
+            flatten(&bad, &mut out).unwrap_err(),
+            "\"x\" is not a number"
+        );
         let nested: Json = serde_json::from_str("[[[1]]]").unwrap();
         assert_eq!(flatten(&nested, &mut out).unwrap_err(), "");
     }

@@ -451,9 +451,16 @@ mod tests {
             }
             other => panic!("{other:?}"),
         }
-        match p(&["worksheet", "--topic", "view_matrix", "--seeds", "1-30", "--key"])
-            .unwrap()
-            .command
+        match p(&[
+            "worksheet",
+            "--topic",
+            "view_matrix",
+            "--seeds",
+            "1-30",
+            "--key",
+        ])
+        .unwrap()
+        .command
         {
             Command::Worksheet(w) => {
                 assert_eq!(w.seeds, SeedRange { start: 1, end: 30 });
@@ -466,14 +473,31 @@ mod tests {
             &["exercise", "new", "--topic", "world", "--seed", "1"],
             &["exercise", "new", "--topic", "world_matrix"],
             &["exercise", "key", "--topic", "world_matrix", "--seed", "x"],
-            &["exercise", "check", "--topic", "world_matrix", "--seed", "1"],
+            &[
+                "exercise",
+                "check",
+                "--topic",
+                "world_matrix",
+                "--seed",
+                "1",
+            ],
             &["worksheet", "--topic", "world_matrix", "--seeds", "9-1"],
-            &["worksheet", "--topic", "world_matrix", "--seeds", "1-5", "--format", "pdf"],
+            &[
+                "worksheet",
+                "--topic",
+                "world_matrix",
+                "--seeds",
+                "1-5",
+                "--format",
+                "pdf",
+            ],
         ] {
             let e = p(args).expect_err(&format!("{args:?} parsed"));
             assert_eq!(e.exit_code(), 2, "{args:?}");
         }
-        let (text, _) = render_error(p(&["exercise", "key", "--topic", "wrld_matrix", "--seed", "1"]).unwrap_err());
+        let (text, _) = render_error(
+            p(&["exercise", "key", "--topic", "wrld_matrix", "--seed", "1"]).unwrap_err(),
+        );
         assert!(text.contains("world_matrix"), "{text}");
     }
 

@@ -152,12 +152,30 @@ pub fn value_lines(part: Option<&Part>, value: &Value) -> Vec<String> {
     }
 }
 
+/// The key's values in the order of the parts, then any value of no part (none, today).
+#[must_use]
+pub fn ordered_values<'a>(
+    ex: &'a Exercise,
+    key: &'a Key,
+) -> Vec<(&'a str, Option<&'a Part>, &'a Value)> {
+    let mut out: Vec<(&str, Option<&Part>, &Value)> = ex
+        .parts
+        .iter()
+        .filter_map(|p| key.values.get(p.id).map(|v| (p.id, Some(p), v)))
+        .collect();
+    for (id, value) in &key.values {
+        if !ex.parts.iter().any(|p| p.id == id.as_str()) {
+            out.push((id.as_str(), None, value));
+        }
+    }
+    out
+}
+
 /// Every part's value and the worked solution, as `wvp exercise key` prints them.
 #[must_use]
 pub fn key_text(ex: &Exercise, key: &Key) -> String {
     let mut out = format!("Key: {}\n", heading(ex));
-    for (id, value) in &key.values {
-        let part = ex.parts.iter().find(|p| p.id == id.as_str());
+    for (id, part, value) in ordered_values(ex, key) {
         let label = part.map_or(String::new(), |p| format!("  {}", p.label));
         let _ = writeln!(out, "\n{id}{label}");
         for line in value_lines(part, value) {
@@ -169,7 +187,13 @@ pub fn key_text(ex: &Exercise, key: &Key) -> String {
         for (n, step) in key.solution.iter().enumerate() {
             let first = format!("  {}. {}: ", n + 1, step.title);
             let used = crate::text::width(&first);
-            let _ = writeln!(out, "{first}{}", wrap(&step.text, 5, used, WIDTH));
+            // The first line is prose; the lines after it are laid out already (matrix rows).
+            let mut lines = step.text.lines();
+            let prose = lines.next().unwrap_or_default();
+            let _ = writeln!(out, "{first}{}", wrap(prose, 5, used, WIDTH));
+            for line in lines {
+                let _ = writeln!(out, "     {line}");
+            }
         }
     }
     out

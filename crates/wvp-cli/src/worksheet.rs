@@ -9,7 +9,7 @@ use std::fmt::Write as _;
 
 use wvp_core::exercise::{self, Exercise, Key, Shape};
 
-use crate::exercise::{heading, part_format, value_lines};
+use crate::exercise::{heading, ordered_values, part_format, value_lines};
 use crate::exercise_args::{WorksheetArgs, WorksheetFormat};
 
 /// Text for HTML: `&`, `<`, `>` and `"` as entities (the engine's text holds no markup).
@@ -49,7 +49,7 @@ td, th { padding: 0.15rem 0.6rem; text-align: left }
 table.givens td:first-child { font-weight: 600 }
 table.cells td { border: 1px solid #555; width: 4.5rem; height: 1.8rem }
 table.values td { text-align: right; font-variant-numeric: tabular-nums }
-pre { background: #f3f3f3; padding: 0.4rem }
+ol.solution li { white-space: pre-wrap; margin-bottom: 0.4rem }
 .name { margin: 1rem 0 }
 @media print { section.variant { break-after: page } body { margin: 0 } }";
 
@@ -146,8 +146,7 @@ fn html_parts(out: &mut String, ex: &Exercise) {
 
 fn html_key(out: &mut String, ex: &Exercise, key: &Key) {
     out.push_str("<ol class=\"parts\">\n");
-    for (id, value) in &key.values {
-        let part = ex.parts.iter().find(|p| p.id == id.as_str());
+    for (id, part, value) in ordered_values(ex, key) {
         let label = part.map_or(String::new(), |p| p.label.clone());
         let _ = writeln!(
             out,
@@ -170,7 +169,7 @@ fn html_key(out: &mut String, ex: &Exercise, key: &Key) {
         for step in &key.solution {
             let _ = writeln!(
                 out,
-                "<li><b>{}</b>: {}</li>",
+                "<li><b>{}</b>\n{}</li>",
                 html(&step.title),
                 html(&step.text)
             );
@@ -210,8 +209,7 @@ fn render_md(title: &str, variants: &[(Exercise, Option<Key>)]) -> String {
                 }
             }
             Some(key) => {
-                for (id, value) in &key.values {
-                    let part = ex.parts.iter().find(|p| p.id == id.as_str());
+                for (id, part, value) in ordered_values(ex, key) {
                     let _ = write!(out, "\n**{}**\n\n```\n", md(id));
                     for line in value_lines(part, value) {
                         let _ = writeln!(out, "{line}");
@@ -220,14 +218,13 @@ fn render_md(title: &str, variants: &[(Exercise, Option<Key>)]) -> String {
                 }
                 if !key.solution.is_empty() {
                     out.push_str("\nSolution\n\n");
+                    // A step's text may hold laid-out lines (matrix rows): a code block keeps them.
                     for (n, step) in key.solution.iter().enumerate() {
-                        let _ = writeln!(
-                            out,
-                            "{}. **{}**: {}",
-                            n + 1,
-                            md(&step.title),
-                            md(&step.text)
-                        );
+                        let _ = write!(out, "{}. **{}**\n\n   ```\n", n + 1, md(&step.title));
+                        for line in step.text.lines() {
+                            let _ = writeln!(out, "   {line}");
+                        }
+                        out.push_str("   ```\n");
                     }
                 }
             }

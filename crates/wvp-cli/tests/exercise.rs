@@ -148,7 +148,10 @@ fn the_key_checked_gives_full_score_for_every_topic() {
                 assert!(values.get(*id).is_some(), "{topic} {seed}: key lacks {id}");
             }
             let report = check_json(&topic, seed, &values);
-            let (score, max) = (report["score"].as_f64().unwrap(), report["max"].as_f64().unwrap());
+            let (score, max) = (
+                report["score"].as_f64().unwrap(),
+                report["max"].as_f64().unwrap(),
+            );
             assert!(max > 0.0, "{topic} {seed}: {report}");
             assert!((score - max).abs() < 1e-9, "{topic} {seed}: {report}");
             assert!(report["first_wrong"].is_null(), "{topic} {seed}: {report}");
@@ -156,7 +159,9 @@ fn the_key_checked_gives_full_score_for_every_topic() {
                 assert_eq!(part(&report, id)["right"], true, "{topic} {seed} {id}");
             }
             let text = ok_with(
-                &["exercise", "check", "--topic", &topic, "--seed", seed, "--answer", "-"],
+                &[
+                    "exercise", "check", "--topic", &topic, "--seed", seed, "--answer", "-",
+                ],
                 Some(values.to_string().as_bytes()),
             );
             let first = text.lines().next().unwrap();
@@ -188,7 +193,14 @@ fn new_and_key_as_text() {
 #[test]
 fn pipeline_variants_carry_their_scene() {
     let q = ok_json(&[
-        "exercise", "new", "--topic", "vertex_pipeline", "--seed", "7", "--format", "json",
+        "exercise",
+        "new",
+        "--topic",
+        "vertex_pipeline",
+        "--seed",
+        "7",
+        "--format",
+        "json",
     ]);
     let scene = &q["scene"];
     assert!(scene.is_object(), "{q}");
@@ -202,7 +214,14 @@ fn pipeline_variants_carry_their_scene() {
     );
     assert!(trace.contains("\"clip_from_object\""));
     let q = ok_json(&[
-        "exercise", "new", "--topic", "quaternion_algebra", "--seed", "7", "--format", "json",
+        "exercise",
+        "new",
+        "--topic",
+        "quaternion_algebra",
+        "--seed",
+        "7",
+        "--format",
+        "json",
     ]);
     assert!(q["scene"].is_null(), "{q}");
 }
@@ -237,7 +256,16 @@ fn a_transposed_world_matrix_is_named() {
     assert!(!cells[3], "{cells:?}");
     assert!(report["score"].as_f64().unwrap() < report["max"].as_f64().unwrap());
     let text = ok_with(
-        &["exercise", "check", "--topic", "world_matrix", "--seed", "5", "--answer", "-"],
+        &[
+            "exercise",
+            "check",
+            "--topic",
+            "world_matrix",
+            "--seed",
+            "5",
+            "--answer",
+            "-",
+        ],
         Some(values.to_string().as_bytes()),
     );
     assert!(text.contains("mistake transposed: "), "{text}");
@@ -272,10 +300,11 @@ fn an_answer_as_rows_or_from_a_file() {
     assert_eq!(part(&report, "M_W")["right"], true, "{report}");
     // Numbers as text with a decimal comma, as the slides print them.
     let mut answer = values.clone();
-    answer["M_W"] = json!(m
-        .iter()
-        .map(|x| format!("{}", x.as_f64().unwrap()).replace('.', ","))
-        .collect::<Vec<_>>());
+    answer["M_W"] = json!(
+        m.iter()
+            .map(|x| format!("{}", x.as_f64().unwrap()).replace('.', ","))
+            .collect::<Vec<_>>()
+    );
     let report = check_json("world_matrix", "4", &answer);
     assert_eq!(part(&report, "M_W")["right"], true, "{report}");
     // A part left out is not answered, and scores nothing.
@@ -305,7 +334,11 @@ fn balanced_variants(doc: &str) -> usize {
             continue;
         }
         if let Some(name) = tag.strip_prefix('/') {
-            assert_eq!(stack.pop().as_deref(), Some(name), "</{name}> closes nothing open");
+            assert_eq!(
+                stack.pop().as_deref(),
+                Some(name),
+                "</{name}> closes nothing open"
+            );
             continue;
         }
         let name = tag.split([' ', '/']).next().unwrap().to_ascii_lowercase();
@@ -330,7 +363,15 @@ fn balanced_variants(doc: &str) -> usize {
 
 #[test]
 fn worksheet_html_has_a_variant_per_seed_and_a_separate_key() {
-    let args = ["worksheet", "--topic", "world_matrix", "--seeds", "1-30", "--format", "html"];
+    let args = [
+        "worksheet",
+        "--topic",
+        "world_matrix",
+        "--seeds",
+        "1-30",
+        "--format",
+        "html",
+    ];
     let sheet = ok(&args);
     assert_eq!(balanced_variants(&sheet), 30);
     assert!(sheet.contains("id=\"seed-30\""));
@@ -340,7 +381,9 @@ fn worksheet_html_has_a_variant_per_seed_and_a_separate_key() {
     let key = ok(&key_args);
     assert_eq!(balanced_variants(&key), 30);
     // The key holds the values, the sheet does not.
-    let m_w = key_values("world_matrix", "1")["M_W"].as_array().unwrap()[3].as_f64().unwrap();
+    let m_w = key_values("world_matrix", "1")["M_W"].as_array().unwrap()[3]
+        .as_f64()
+        .unwrap();
     let shown = format!("<td>{}</td>", format!("{m_w:.2}").replace("-0.00", "0.00"));
     assert!(key.contains(&shown), "{shown} not in the key");
     assert!(key.contains("Solution"));
@@ -350,13 +393,26 @@ fn worksheet_html_has_a_variant_per_seed_and_a_separate_key() {
 #[test]
 fn worksheet_markdown() {
     let md = ok(&[
-        "worksheet", "--topic", "view_matrix", "--seeds", "2-4", "--format", "md",
+        "worksheet",
+        "--topic",
+        "view_matrix",
+        "--seeds",
+        "2-4",
+        "--format",
+        "md",
     ]);
     assert!(md.starts_with("# Worksheet: "), "{md}");
     assert_eq!(md.matches("\n## Variant ").count(), 3, "{md}");
     assert!(md.contains("## Variant 4"), "{md}");
     let key = ok(&[
-        "worksheet", "--topic", "view_matrix", "--seeds", "7", "--format", "md", "--key",
+        "worksheet",
+        "--topic",
+        "view_matrix",
+        "--seeds",
+        "7",
+        "--format",
+        "md",
+        "--key",
     ]);
     assert!(key.starts_with("# Key: "), "{key}");
     assert!(key.contains("```"), "{key}");
@@ -364,9 +420,15 @@ fn worksheet_markdown() {
 
 #[test]
 fn bad_input_is_refused_with_a_reason() {
-    let e = refused(&["exercise", "new", "--topic", "world_matrx", "--seed", "1"], None);
+    let e = refused(
+        &["exercise", "new", "--topic", "world_matrx", "--seed", "1"],
+        None,
+    );
     assert!(e.contains("world_matrix"), "{e}");
-    let e = refused(&["exercise", "new", "--topic", "world_matrix", "--seed", "-1"], None);
+    let e = refused(
+        &["exercise", "new", "--topic", "world_matrix", "--seed", "-1"],
+        None,
+    );
     assert!(e.contains("--seed"), "{e}");
     refused(&["exercise", "new", "--topic", "world_matrix"], None);
     let e = refused(
@@ -375,13 +437,31 @@ fn bad_input_is_refused_with_a_reason() {
     );
     assert!(e.contains("empty"), "{e}");
     let e = refused(
-        &["worksheet", "--topic", "world_matrix", "--seeds", "1-100000"],
+        &[
+            "worksheet",
+            "--topic",
+            "world_matrix",
+            "--seeds",
+            "1-100000",
+        ],
         None,
     );
     assert!(e.contains("at most 500"), "{e}");
-    refused(&["worksheet", "--topic", "world_matrix", "--seeds", "a-b"], None);
+    refused(
+        &["worksheet", "--topic", "world_matrix", "--seeds", "a-b"],
+        None,
+    );
 
-    let check = ["exercise", "check", "--topic", "world_matrix", "--seed", "1", "--answer", "-"];
+    let check = [
+        "exercise",
+        "check",
+        "--topic",
+        "world_matrix",
+        "--seed",
+        "1",
+        "--answer",
+        "-",
+    ];
     let e = refused(&check, Some(b"{\"M_W\": [1, 2,"));
     assert!(e.contains("<stdin>: invalid JSON"), "{e}");
     let e = refused(&check, Some(b"[1, 2]"));
@@ -395,7 +475,10 @@ fn bad_input_is_refused_with_a_reason() {
     assert!(e.contains("M_W: expected 16 numbers"), "{e}");
     assert!(e.contains("got 3"), "{e}");
     let e = refused(&check, Some(b"{\"M_W\": \"yes\"}"));
-    assert!(e.contains("M_W: \"yes\" is not a number; expected 16 numbers"), "{e}");
+    assert!(
+        e.contains("M_W: \"yes\" is not a number; expected 16 numbers"),
+        "{e}"
+    );
     let e = refused(&check, Some(b"{\"M_W\": {\"rows\": 4}}"));
     assert!(e.contains("M_W: expected 16 numbers"), "{e}");
     let e = refused(&check, Some(b"{\"M\\u001b[2J\": [1]}"));
@@ -405,7 +488,10 @@ fn bad_input_is_refused_with_a_reason() {
     let mut missing = check.to_vec();
     missing[7] = "/nonexistent/answer.json";
     let e = refused(&missing, None);
-    assert!(e.contains("/nonexistent/answer.json: cannot read the answer"), "{e}");
+    assert!(
+        e.contains("/nonexistent/answer.json: cannot read the answer"),
+        "{e}"
+    );
     missing[7] = "/";
     let e = refused(&missing, None);
     assert!(e.contains("not a regular file"), "{e}");
