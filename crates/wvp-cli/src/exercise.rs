@@ -97,7 +97,15 @@ pub fn question_text(ex: &Exercise) -> String {
         out.push_str("\nGiven\n");
         let mut grid = Grid::new(&[Align::Left, Align::Left]);
         for g in &ex.givens {
-            grid.row(vec![g.label.clone(), g.value.clone()]);
+            // A matrix is given as several lines: each its own row, under the label.
+            for (n, line) in g.value.lines().enumerate() {
+                let label = if n == 0 {
+                    g.label.clone()
+                } else {
+                    String::new()
+                };
+                grid.row(vec![label, line.to_owned()]);
+            }
         }
         out.push_str(&grid.render(2));
     }
@@ -118,12 +126,20 @@ pub fn question_text(ex: &Exercise) -> String {
     out
 }
 
-/// What a part asks for: its shape and, for numbers, the decimals.
+/// What a part asks for: its shape and, for numbers, the decimals ("a 4×4 matrix, row by row,
+/// 2 decimals").
 #[must_use]
 pub fn part_format(p: &Part) -> String {
-    match p.shape {
-        Shape::Choice(_) | Shape::Set(_) => answer::shape_text(&p.shape),
-        _ => format!("{}, {} decimals", answer::shape_text(&p.shape), p.decimals),
+    let shape = match &p.shape {
+        Shape::Choice(_) | Shape::Set(_) => return answer::shape_text(&p.shape),
+        Shape::Scalar => "a number".to_owned(),
+        Shape::Vector(n) => format!("a vector of {n}"),
+        Shape::Quaternion => "a quaternion a, b, c, d".to_owned(),
+        Shape::Matrix { rows, cols } => format!("a {rows}×{cols} matrix, row by row"),
+    };
+    match p.decimals {
+        1 => format!("{shape}, 1 decimal"),
+        n => format!("{shape}, {n} decimals"),
     }
 }
 

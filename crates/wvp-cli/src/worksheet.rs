@@ -46,7 +46,8 @@ h1 { font-size: 1.4rem }
 h2 { font-size: 1.15rem; border-bottom: 1px solid #999 }
 table { border-collapse: collapse; margin: 0.4rem 0 }
 td, th { padding: 0.15rem 0.6rem; text-align: left }
-table.givens td:first-child { font-weight: 600 }
+table.givens td:first-child { font-weight: 600; vertical-align: top }
+table.givens td { white-space: pre }
 table.cells td { border: 1px solid #555; width: 4.5rem; height: 1.8rem }
 table.values td { text-align: right; font-variant-numeric: tabular-nums }
 ol.solution li { white-space: pre-wrap; margin-bottom: 0.4rem }
@@ -66,12 +67,12 @@ pub fn render(args: &WorksheetArgs) -> String {
         })
         .collect();
     let what = if args.key { "Key" } else { "Worksheet" };
-    let title = format!(
-        "{what}: {}, seeds {}–{}",
-        args.topic.title(),
-        args.seeds.start,
-        args.seeds.end
-    );
+    let seeds = if args.seeds.start == args.seeds.end {
+        format!("seed {}", args.seeds.start)
+    } else {
+        format!("seeds {}–{}", args.seeds.start, args.seeds.end)
+    };
+    let title = format!("{what}: {}, {seeds}", args.topic.title());
     match args.format {
         WorksheetFormat::Html => render_html(&title, &variants),
         WorksheetFormat::Md => render_md(&title, &variants),
@@ -189,9 +190,18 @@ fn render_md(title: &str, variants: &[(Exercise, Option<Key>)]) -> String {
             md(&ex.statement)
         );
         if !ex.givens.is_empty() {
-            out.push_str("\n| Given | Value |\n|---|---|\n");
+            // A list rather than a table: a given matrix is several lines, kept in a code block.
+            out.push('\n');
             for g in &ex.givens {
-                let _ = writeln!(out, "| {} | {} |", md(&g.label), md(&g.value));
+                if g.value.contains('\n') {
+                    let _ = writeln!(out, "- {}\n\n  ```", md(&g.label));
+                    for line in g.value.lines() {
+                        let _ = writeln!(out, "  {line}");
+                    }
+                    out.push_str("  ```\n");
+                } else {
+                    let _ = writeln!(out, "- {}: {}", md(&g.label), md(&g.value));
+                }
             }
         }
         match key {

@@ -177,7 +177,7 @@ fn new_and_key_as_text() {
     assert!(q.contains("World matrix"), "{q}");
     assert!(q.contains("seed 3"), "{q}");
     assert!(q.contains("M_W"), "{q}");
-    assert!(q.contains("16 numbers (a 4×4 matrix, row by row)"), "{q}");
+    assert!(q.contains("a 4×4 matrix, row by row, 2 decimals"), "{q}");
     let k = ok(&["exercise", "key", "--topic", "world_matrix", "--seed", "3"]);
     assert!(k.starts_with("Key: "), "{k}");
     assert!(k.contains("Solution"), "{k}");
