@@ -11,19 +11,18 @@ import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { copyFile, mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
-import { createRequire } from 'node:module';
 import { homedir, tmpdir } from 'node:os';
-import { dirname, join } from 'node:path';
+import { join } from 'node:path';
 import { after, before, describe, it } from 'node:test';
+import { fileURLToPath } from 'node:url';
 
 import { DIST_DIR, launch, serve, waitForFirstFrame } from './harness.mjs';
 
 const ZIP = join(DIST_DIR, 'wvp-explorer-scorm12.zip');
-const require = createRequire(import.meta.url);
 
 /** scorm-again's browser build, which defines the global `Scorm12API`. */
 function scormAgainFile() {
-  const root = dirname(require.resolve('scorm-again/package.json'));
+  const root = fileURLToPath(new URL('./node_modules/scorm-again/', import.meta.url));
   for (const name of ['dist/scorm12.min.js', 'dist/scorm12.js']) {
     if (existsSync(join(root, name))) {
       return join(root, name);
@@ -35,6 +34,7 @@ function scormAgainFile() {
 /** The host page: an LMS's frame around the SCO. `lms(setup)` starts an attempt. */
 const HOST_PAGE = `<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>LMS</title>
+<link rel="icon" href="data:,">
 <script src="scorm-again.js"></script>
 <script>
   window.lms = function (setup) {
@@ -69,9 +69,6 @@ const HOST_PAGE = `<!DOCTYPE html>
 
 /** Stands in for `window.wvp.exercise` where the page has none: parts a and b, keys 1 and 2. */
 const STUB = () => {
-  if (!location.pathname.endsWith('/wvp-explorer.html')) {
-    return;
-  }
   const listeners = [];
   let current = null;
   const topics = [
@@ -148,7 +145,24 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
   let stubbed;
   const problems = [];
 
+  // A failure here fails every test below (instead of cancelling them, which the closing
+  // "# fail" line would not count).
+  let setupError;
+  const ready = () => {
+    if (setupError) {
+      throw setupError;
+    }
+  };
+
   before(async () => {
+    try {
+      await setup();
+    } catch (err) {
+      setupError = err;
+    }
+  });
+
+  async function setup() {
     assert.ok(existsSync(ZIP), `${ZIP} is missing: run scripts/build-web.sh --scorm`);
     dir = await mkdtemp(join(tmpdir(), 'wvp-scorm-'));
     execFileSync('python3', ['-m', 'zipfile', '-e', ZIP, dir]);
@@ -165,16 +179,26 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
     await probe.close();
     console.log(`# window.wvp.exercise: ${stubbed ? 'a stub (the page has none)' : 'the page\'s own'}`);
     if (stubbed) {
-      await browser.context.addInitScript(STUB);
+      // In the SCO page itself, before everything else: an init script may come too late for a
+      // frame that a page creates at once.
+      await writeFile(join(dir, 'exercise-stub.js'), `(${STUB})();\n`);
+      const sco = join(dir, 'wvp-explorer.html');
+      const html = await readFile(sco, 'utf8');
+      const withStub = html.replace('<meta charset="utf-8">', '<meta charset="utf-8"><script src="exercise-stub.js"></script>');
+      assert.notEqual(withStub, html);
+      await writeFile(sco, withStub);
     }
     page = await browser.context.newPage();
     page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
+    if (process.env.WVP_DEBUG) {
+      page.on('console', (msg) => console.log(`# console: ${msg.text()}`));
+    }
     page.on('console', (msg) => {
       if (msg.type() === 'error') {
         problems.push(`console.error: ${msg.text()}`);
       }
     });
-  });
+  }
 
   after(async () => {
     await browser?.close();
@@ -185,6 +209,7 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
   });
 
   it('has a well-formed SCORM 1.2 manifest with one SCO and a mastery score', () => {
+    ready();
     execFileSync('xmllint', ['--noout', join(dir, 'imsmanifest.xml')]);
     assert.match(manifest, /xmlns="http:\/\/www\.imsproject\.org\/xsd\/imscp_rootv1p1p2"/);
     assert.match(manifest, /xmlns:adlcp="http:\/\/www\.adlnet\.org\/xsd\/adlcp_rootv1p2"/);
@@ -203,8 +228,28 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
     await page.goto(`${server.url}host.html`);
     await page.evaluate((setup) => window.lms(setup), { cmi, launch: `wvp-explorer.html${query}` });
     const frame = page.frameLocator('#sco');
-    await page.waitForFunction(() => document.getElementById('sco')?.contentWindow?.wvpScorm?.state,
-      undefined, { timeout: 90_000, polling: 100 });
+    await page
+      .waitForFunction(() => document.getElementById('sco')?.contentWindow?.wvpScorm?.state, undefined, {
+        timeout: 60_000,
+        polling: 100,
+      })
+      .catch(async (err) => {
+        // What the SCO shows usually says why it did not start.
+        const shown = await page.evaluate(() => {
+          const w = document.getElementById('sco')?.contentWindow;
+          return JSON.stringify({
+            url: w?.location.href,
+            status: w?.document.getElementById('wvp-status')?.innerText,
+            wvp: typeof w?.wvp,
+            exercise: typeof w?.wvp?.exercise,
+            stub: w?.wvp?.exercise?.stub,
+            descriptor: String(Object.getOwnPropertyDescriptor(w, 'wvp')?.set),
+            firstFrame: w?.wvp?.firstFrameMs,
+            scorm: typeof w?.wvpScorm,
+          });
+        });
+        throw new Error(`${err.message}\nthe SCO: ${shown}\n${problems.join('\n')}`);
+      });
     await frame.locator('#wvp-scorm').waitFor();
     return page.frames().find((f) => f.url().includes('wvp-explorer.html'));
   }
@@ -238,6 +283,7 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
   }
 
   it('reports the score and status, keeps progress and resumes from suspend_data', async () => {
+    ready();
     const query = '?exercises=world_matrix:3,view_matrix:7';
     const cmi = { core: { student_id: 's-1', student_name: 'Student, A', entry: 'ab-initio' },
       student_data: { mastery_score: '80' } };
@@ -291,6 +337,7 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
   });
 
   it('keeps the largest assignment within 4,096 characters of suspend_data', async () => {
+    ready();
     const frame = await attempt({ core: { student_id: 's-2' } },
       `?exercises=${Array.from({ length: 100 }, (_, i) => `quaternion_to_matrix:${999999900 + i}`).join(',')}`);
     const { longest, length, full } = await frame.evaluate(() => {
@@ -319,6 +366,7 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
   });
 
   it('works without an LMS and says that nothing is recorded', async () => {
+    ready();
     const alone = await browser.context.newPage();
     await alone.goto(`${server.url}wvp-explorer.html?exercises=world_matrix:1,no_such_topic:2`);
     await alone.locator('#wvp-scorm').waitFor({ timeout: 90_000 });
