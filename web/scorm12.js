@@ -352,7 +352,7 @@
         }
         barNote.textContent = note;
         if (!e) {
-            barText.textContent = "This assignment has no exercises";
+            barText.textContent = state.ready ? "This assignment has no exercises" : "Starting the exercises…";
             prev.disabled = next.disabled = true;
             return;
         }
@@ -417,13 +417,17 @@
 
     // --- Start once the explorer has ---------------------------------------------------------
 
+    // Filled in once the explorer has started; the bar shows from the start.
+    var state = { set: [], current: 0, ready: false };
+    var titles = {};
+
     function begin(ex) {
         var topics = ex.topics() || [];
-        var titles = {};
         topics.forEach(function (t) {
             titles[t.id] = t.title;
         });
-        var state = { set: parseSet(setParam, topics), current: 0 };
+        state.set = parseSet(setParam, topics);
+        state.ready = true;
         decode(get("cmi.suspend_data"), state);
         window.wvpScorm.state = state;
         if (connected) {
@@ -451,6 +455,17 @@
         timespan: timespan,
         state: null,
     };
+
+    function earlyBar() {
+        if (!bar && !state.ready) {
+            showBar(state, titles);
+        }
+    }
+    if (document.readyState === "loading") {
+        document.addEventListener("DOMContentLoaded", earlyBar);
+    } else {
+        earlyBar();
+    }
 
     var waited = 0;
     (function waitForExplorer() {
