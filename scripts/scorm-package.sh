@@ -78,7 +78,11 @@ from xml.sax.saxutils import escape, quoteattr
 
 work = sys.argv[1]
 exercises = os.environ["WVP_EXERCISES"]
-launch = "wvp-explorer.html" + (f"?exercises={exercises}" if exercises else "")
+mastery = os.environ["WVP_MASTERY"]
+# The LMS hands the SCO the manifest's mastery score; the address carries it too (when not the
+# default) for the page opened without an LMS.
+params = ([f"exercises={exercises}"] if exercises else []) + ([f"mastery={mastery}"] if mastery != "80" else [])
+launch = "wvp-explorer.html" + ("?" + "&".join(params) if params else "")
 title = escape(os.environ["WVP_TITLE"])
 manifest = f"""<?xml version="1.0" encoding="UTF-8"?>
 <manifest identifier="wvp-explorer-scorm12" version="1.0"
@@ -93,7 +97,7 @@ manifest = f"""<?xml version="1.0" encoding="UTF-8"?>
       <title>{title}</title>
       <item identifier="wvp-item" identifierref="wvp-sco" isvisible="true">
         <title>{title}</title>
-        <adlcp:masteryscore>{os.environ["WVP_MASTERY"]}</adlcp:masteryscore>
+        <adlcp:masteryscore>{mastery}</adlcp:masteryscore>
       </item>
     </organization>
   </organizations>
