@@ -93,7 +93,7 @@ pub fn parse(text: &str, parts: &[Part]) -> Result<Answer, String> {
     let ids: Vec<&str> = parts.iter().map(|p| p.id).collect();
     let mut answer = Answer::new();
     for (name, value) in entries {
-        let Some(part) = parts.iter().find(|p| p.id == name) else {
+        let Some(part) = parts.iter().find(|p| p.id == name.as_str()) else {
             return Err(format!(
                 "there is no part \"{name}\" in this exercise; its parts are {}",
                 ids.join(", ")
@@ -131,17 +131,6 @@ fn quoted(options: &[String]) -> String {
         .join(", ")
 }
 
-/// How many numbers a numeric shape holds; `None` for a choice or a set.
-fn count(shape: &Shape) -> Option<usize> {
-    match shape {
-        Shape::Scalar => Some(1),
-        Shape::Vector(n) => Some(*n),
-        Shape::Quaternion => Some(4),
-        Shape::Matrix { rows, cols } => Some(rows * cols),
-        Shape::Choice(_) | Shape::Set(_) => None,
-    }
-}
-
 fn value_for(part: &Part, value: Json) -> Result<Value, String> {
     let expected = || format!("expected {}", shape_text(&part.shape));
     match &part.shape {
@@ -167,7 +156,7 @@ fn value_for(part: &Part, value: Json) -> Result<Value, String> {
             Ok(Value::Set(chosen))
         }
         shape => {
-            let want = count(shape).unwrap_or(0);
+            let want = shape.cells();
             let mut numbers = Vec::with_capacity(want);
             flatten(&value, &mut numbers).map_err(|why| {
                 if why.is_empty() {

@@ -180,7 +180,7 @@ pub fn ordered_values<'a>(
         .filter_map(|p| key.values.get(p.id).map(|v| (p.id, Some(p), v)))
         .collect();
     for (id, value) in &key.values {
-        if !ex.parts.iter().any(|p| p.id == id.as_str()) {
+        if ex.part(id).is_none() {
             out.push((id.as_str(), None, value));
         }
     }
@@ -242,7 +242,7 @@ pub fn report_text(ex: &Exercise, report: &Report) -> String {
         score(report.max)
     );
     for p in &report.parts {
-        let part = ex.parts.iter().find(|q| q.id == p.id);
+        let part = ex.part(p.id);
         let verdict = match (p.answered, p.right) {
             (false, _) => "not answered",
             (true, true) => "right",
