@@ -115,15 +115,25 @@
         }
     }
 
+    var refused = {};
     function set(name, value) {
         if (!connected) {
             return false;
         }
+        var ok = false;
+        var code = "";
         try {
-            return String(api.LMSSetValue(name, String(value))) === "true";
+            ok = String(api.LMSSetValue(name, String(value))) === "true";
+            code = ok ? "" : String(api.LMSGetLastError());
         } catch (e) {
-            return false;
+            code = String(e && e.message || e);
         }
+        // Said once per element in the bar, so that a teacher sees what the course did not take.
+        if (!ok && !refused[name]) {
+            refused[name] = true;
+            problems.push("The course did not take " + name + " (error " + code + ")");
+        }
+        return ok;
     }
 
     function commit() {

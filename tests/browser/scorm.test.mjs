@@ -310,6 +310,10 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
     assert.equal(stored['cmi.core.lesson_status'], 'failed');
     assert.equal(stored['cmi.suspend_data'], '1;1;world_matrix:3:100:1,view_matrix:7:0:1');
     assert.ok((await page.evaluate(() => window.calls)).includes('LMSCommit'));
+    // The LMS took every value (the bar would name one it refused).
+    const bar = await frame.locator('#wvp-scorm').innerText();
+    assert.match(bar, /score 50 of 100, failed/);
+    assert.doesNotMatch(bar, /did not take/);
 
     let end = await leave();
     assert.match(end.stored['cmi.core.session_time'], /^\d{4}:\d{2}:\d{2}\.\d{2}$/);
