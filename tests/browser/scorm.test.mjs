@@ -223,6 +223,25 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
     assert.ok(href.startsWith('wvp-explorer.html'), href);
   });
 
+  it('packages another assignment without a build, and refuses a malformed one', async () => {
+    ready();
+    const script = fileURLToPath(new URL('../../scripts/scorm-package.sh', import.meta.url));
+    const out = join(dir, 'other.zip');
+    execFileSync('bash', [script, '--exercises', 'world_matrix:3,projection', '--mastery', '70',
+      '--title', 'Lecture 5 & the matrices', '--out', out], { stdio: 'pipe' });
+    const other = join(dir, 'other');
+    execFileSync('python3', ['-m', 'zipfile', '-e', out, other]);
+    execFileSync('xmllint', ['--noout', join(other, 'imsmanifest.xml')]);
+    const xml = await readFile(join(other, 'imsmanifest.xml'), 'utf8');
+    assert.match(xml, /href="wvp-explorer\.html\?exercises=world_matrix:3,projection&amp;mastery=70"/);
+    assert.match(xml, /<adlcp:masteryscore>70<\/adlcp:masteryscore>/);
+    assert.match(xml, /<title>Lecture 5 &amp; the matrices<\/title>/);
+    for (const bad of [['--exercises', 'World Matrix'], ['--mastery', '101'], ['--frobnicate']]) {
+      assert.throws(() => execFileSync('bash', [script, ...bad, '--out', out], { stdio: 'pipe' }),
+        (err) => err.status === 1 && /error: /.test(err.stderr.toString()), bad.join(' '));
+    }
+  });
+
   /** Starts an attempt and waits until the shim has begun the assignment. */
   async function attempt(cmi, query) {
     await page.goto(`${server.url}host.html`);
