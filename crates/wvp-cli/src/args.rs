@@ -12,13 +12,16 @@ use std::path::PathBuf;
 use clap::error::{ContextValue, ErrorKind};
 use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum, ValueHint};
 use wvp_core::PixelY;
+
+use crate::exercise_args::{ExerciseCommand, WORKSHEET_ABOUT, WorksheetArgs};
 use wvp_core::format::escape;
 
 /// The largest `--precision`: f64 carries about 17 significant digits, more decimals would only
 /// print noise.
 pub const MAX_PRECISION: u8 = 17;
 
-const EXIT_STATUS: &str = "Exit status: 0 success, 2 usage error or bad scene file, 1 output error";
+const EXIT_STATUS: &str =
+    "Exit status: 0 success, 2 usage error or bad input (scene or answer file), 1 output error";
 
 /// `wvp`: the parsed command line.
 #[derive(Debug, Parser)]
@@ -54,6 +57,12 @@ pub enum Command {
     /// Compare every number the seed's complete example prints with the computed trace
     #[command(long_about = CHECK_ABOUT)]
     Check,
+    /// Exercises with seeded variants: list the topics, print a variant, its key, check an answer
+    #[command(subcommand)]
+    Exercise(ExerciseCommand),
+    /// A printable sheet of variants of one topic, or (with --key) its answer key
+    #[command(long_about = WORKSHEET_ABOUT)]
+    Worksheet(WorksheetArgs),
     /// Print a shell completion script
     #[command(after_long_help = COMPLETIONS_HELP)]
     Completions(CompletionsArgs),
@@ -410,13 +419,86 @@ mod tests {
     #[test]
     fn help_lists_every_command() {
         let help = Cli::command().render_long_help().to_string();
-        for command in ["trace", "scene", "notes", "check", "completions"] {
+        for command in [
+            "trace",
+            "scene",
+            "notes",
+            "check",
+            "exercise",
+            "worksheet",
+            "completions",
+        ] {
             assert!(help.contains(command), "{command} not in {help}");
         }
         assert!(
             !help.contains("version  "),
             "the version command is hidden: {help}"
         );
+    }
+
+    #[test]
+    fn exercise_commands_parse() {
+        use crate::exercise_args::{ExerciseFormat, SeedRange};
+        use wvp_core::exercise::Topic;
+        match p(&["exercise", "new", "--topic", "world_matrix", "--seed=3"])
+            .unwrap()
+            .command
+        {
+            Command::Exercise(ExerciseCommand::New(v)) => {
+                assert_eq!(v.topic, Topic::WorldMatrix);
+                assert_eq!(v.seed, 3);
+                assert_eq!(v.format, ExerciseFormat::Text);
+            }
+            other => panic!("{other:?}"),
+        }
+        match p(&[
+            "worksheet",
+            "--topic",
+            "view_matrix",
+            "--seeds",
+            "1-30",
+            "--key",
+        ])
+        .unwrap()
+        .command
+        {
+            Command::Worksheet(w) => {
+                assert_eq!(w.seeds, SeedRange { start: 1, end: 30 });
+                assert!(w.key);
+            }
+            other => panic!("{other:?}"),
+        }
+        for args in [
+            &["exercise"][..],
+            &["exercise", "new", "--topic", "world", "--seed", "1"],
+            &["exercise", "new", "--topic", "world_matrix"],
+            &["exercise", "key", "--topic", "world_matrix", "--seed", "x"],
+            &[
+                "exercise",
+                "check",
+                "--topic",
+                "world_matrix",
+                "--seed",
+                "1",
+            ],
+            &["worksheet", "--topic", "world_matrix", "--seeds", "9-1"],
+            &[
+                "worksheet",
+                "--topic",
+                "world_matrix",
+                "--seeds",
+                "1-5",
+                "--format",
+                "pdf",
+            ],
+        ] {
+            let e = p(args).expect_err(&format!("{args:?} parsed"));
+            assert_eq!(e.exit_code(), 2, "{args:?}");
+        }
+        let (text, _) = render_error(
+            p(&["exercise", "key", "--topic", "wrld_matrix", "--seed", "1"]).unwrap_err(),
+        );
+        assert!(text.contains("world_matrix"), "{text}");
     }
 
     #[test]
