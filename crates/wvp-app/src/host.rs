@@ -57,6 +57,9 @@ pub struct Hooks {
     /// Called at the end of every frame with the number of frames so far: the page shows it as
     /// `window.wvp.frameCount`, so that a test can wait for the frame that follows its input.
     pub frame_done: Option<Box<dyn FnMut(u64)>>,
+    /// Called with the report (JSON) of every exercise check: the Check button's, and
+    /// [`crate::ExplorerApp::exercise_submit`]'s.
+    pub exercise_checked: Option<TextCallback>,
     /// Things the app asks the page to do; without it, those menu items are not shown.
     pub request: Option<Box<dyn FnMut(PageRequest)>>,
     /// Written after every frame, for the page's event handlers.

@@ -14,7 +14,8 @@
 //!   and reads it as a URL fragment; `toolbar` is the tab bar and menus.
 //! - [`panels`]: a parent module per tab, its sections as children
 //!   (`pipeline/{editor, labels, stages, observer, camera_image, export}`,
-//!   `euler/{gimbal, motion, state}`, `quaternions/{axis_angle, slerp}`, `notes`); each takes
+//!   `euler/{gimbal, motion, state}`, `quaternions/{axis_angle, slerp}`,
+//!   `exercises/{session, inputs, report, paste}`, `notes`); each takes
 //!   the shared [`panels::PanelCx`] plus its own state, and imports nothing above it.
 //! - leaves that anything may use: [`display`] (settings that change no number), [`computed`]
 //!   (the trace of the scene), [`host`] (what the app tells and asks of its page), [`widgets`],
@@ -372,7 +373,7 @@ impl ExplorerApp {
 
         self.refresh();
         let editable = !self.state.display.readonly;
-        egui::CentralPanel::default()
+        let exercise = egui::CentralPanel::default()
             .frame(layout::central_frame(ui.style()))
             .show(ui, |ui| {
                 let panel = panels::PanelCx {
@@ -412,9 +413,24 @@ impl ExplorerApp {
                             computed: &self.computed,
                         },
                     ),
+                    Tab::Exercises => {
+                        return Some(panels::exercises::ui(
+                            ui,
+                            &mut panels::exercises::Cx {
+                                panel,
+                                state: &mut self.state.exercises,
+                                ui_state: &mut self.ui_state.exercises,
+                            },
+                        ));
+                    }
                     Tab::Notes => panels::notes::ui(ui, self.notes.all()),
                 }
-            });
+                None
+            })
+            .inner;
+        if let Some(out) = exercise {
+            self.exercise_done(out);
+        }
         self.state.display = self.state.display.clamped();
         self.apply_display(&ctx);
         self.refresh();
@@ -440,6 +456,66 @@ impl ExplorerApp {
             // The first frame is painted right after this returns; the page reads the time then.
             cb();
         }
+    }
+
+    /// Carries out what the Exercises tab asked for: the page hears of a check; a variant's
+    /// scene goes to the pipeline tab.
+    fn exercise_done(&mut self, out: panels::exercises::Outcome) {
+        if let Some(report) = out.checked {
+            self.tell_checked(&report);
+        }
+        if let Some(scene) = out.open {
+            self.set_scene(scene);
+            self.state.tab = Tab::Pipeline;
+            self.notice = Some(Notice {
+                text: panels::exercises::opened(&self.state.exercises),
+                problem: false,
+            });
+        }
+    }
+
+    fn tell_checked(&mut self, report: &wvp_core::exercise::Report) {
+        if let Some(cb) = self.hooks.exercise_checked.as_mut()
+            && let Ok(json) = serde_json::to_string(report)
+        {
+            cb(&json);
+        }
+    }
+
+    /// Opens the Exercises tab on the variant `seed` of the topic `topic_id` (its stable id,
+    /// e.g. `world_matrix`), for `wvp.exercise.start`.
+    ///
+    /// # Errors
+    /// When `topic_id` is not a topic's id; nothing changes then.
+    pub fn exercise_start(&mut self, topic_id: &str, seed: u64) -> Result<(), String> {
+        let topic = panels::exercises::topic_of(topic_id)?;
+        let e = &mut self.state.exercises;
+        (e.topic, e.seed) = (Some(topic), seed);
+        self.state.tab = Tab::Exercises;
+        Ok(())
+    }
+
+    /// The exercise of the Exercises tab (made when first asked for), or `None` before a topic
+    /// is picked.
+    pub fn exercise_question(&mut self) -> Option<&wvp_core::exercise::Exercise> {
+        let state = self.state.exercises;
+        self.ui_state
+            .exercises
+            .session(&state)
+            .map(|s| &s.exercise)
+    }
+
+    /// Checks `answer` against the current exercise exactly as the Check button would, shows it
+    /// in the tab's cells with its marks, and tells the page (as after the button); `None` before
+    /// a topic is picked.
+    pub fn exercise_submit(
+        &mut self,
+        answer: &wvp_core::exercise::Answer,
+    ) -> Option<wvp_core::exercise::Report> {
+        let state = self.state.exercises;
+        let report = self.ui_state.exercises.session(&state)?.submit(answer);
+        self.tell_checked(&report);
+        Some(report)
     }
 
     fn perform(&mut self, ctx: &egui::Context, actions: Vec<toolbar::Action>) {

@@ -10,6 +10,7 @@ use wvp_core::Scene;
 
 use crate::display::Display;
 use crate::panels::euler::{self, gimbal, motion};
+use crate::panels::exercises;
 use crate::panels::pipeline;
 use crate::panels::quaternions::{self, axis_angle, slerp};
 use crate::views3d::OrbitView;
@@ -30,6 +31,8 @@ pub struct AppState {
     pub euler: euler::State,
     /// Where the 3D views look from, and the journey's stop.
     pub views: Views,
+    /// The exercise: topic, variant, whether the key is shown.
+    pub exercises: exercises::State,
 }
 
 /// The 3D views' state: part of the link, so a teacher can share a viewpoint.
@@ -114,6 +117,7 @@ impl Default for AppState {
             quaternions: quaternions::State::default(),
             euler: euler::State::default(),
             views: Views::default(),
+            exercises: exercises::State::default(),
         }
     }
 }
@@ -129,16 +133,19 @@ pub enum Tab {
     Quaternions,
     /// Euler angles, extraction, gimbal lock, world/local increments.
     Euler,
+    /// Seeded exercises that check themselves.
+    Exercises,
     /// Every seed note.
     Notes,
 }
 
 impl Tab {
     /// Every tab with its label, in the tab bar's order.
-    pub const ALL: [(Self, &'static str); 4] = [
+    pub const ALL: [(Self, &'static str); 5] = [
         (Self::Pipeline, "Starship pipeline"),
         (Self::Quaternions, "Quaternions"),
         (Self::Euler, "Euler angles"),
+        (Self::Exercises, "Exercises"),
         (Self::Notes, "Seed notes"),
     ];
 

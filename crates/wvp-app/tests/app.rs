@@ -1,6 +1,7 @@
 //! wvp-app's integration tests, one module per file, in one binary.
 
 mod errors;
+mod exercises;
 mod glm_copy;
 mod layout;
 mod ui;

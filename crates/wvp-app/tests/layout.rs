@@ -156,10 +156,11 @@ fn every_matrix_is_whole_and_every_note_wraps() {
 }
 
 /// The tabs whose every label is checked, by their link.
-const TABS: [(&str, &str); 3] = [
+const TABS: [(&str, &str); 4] = [
     ("pipeline", ""),
     ("Euler angles", "tab=euler"),
     ("Quaternions", "tab=quaternions"),
+    ("Exercises", "ex=world_matrix&seed=3&key=1"),
 ];
 
 #[test]

@@ -190,16 +190,17 @@ fn a_link_opens_its_state_and_reports_what_it_ignored() {
 }
 
 /// The tab bar's buttons, on every tab.
-const TAB_BAR: [&str; 5] = [
+const TAB_BAR: [&str; 6] = [
     "Starship pipeline",
     "Quaternions",
     "Euler angles",
+    "Exercises",
     "Seed notes",
     "File",
 ];
 
 /// Each tab and the widgets at its top, which every size shows without scrolling.
-const TABS: [(&str, &[&str]); 4] = [
+const TABS: [(&str, &[&str]); 5] = [
     (
         "Quaternions",
         &[
@@ -222,6 +223,10 @@ const TABS: [(&str, &[&str]); 4] = [
             "Animate pitch to 90°",
             "Gimbal rings in the course's order",
         ],
+    ),
+    (
+        "Exercises",
+        &["Exercises to compute by hand", "Topic", "Step I · World matrix"],
     ),
     (
         "Seed notes",

@@ -34,6 +34,9 @@ const DISPLAY_FIELDS: [&str; 6] = [
     "decimals", "compare", "theme", "scale", "compact", "readonly",
 ];
 
+/// The exercise's keys, which a link writes short: `ex=world_matrix&seed=3&key=1`.
+const EXERCISE_SHORTHANDS: [(&str, &str); 3] = [("ex", "topic"), ("seed", "seed"), ("key", "key")];
+
 /// The state of a page opened with `query` (`location.search`) and `fragment`
 /// (`location.hash`), either with or without its leading `?` / `#`. Pairs of the fragment
 /// come after, and so win over, those of the query.
@@ -43,11 +46,16 @@ pub fn decode(query: &str, fragment: &str) -> Decoded {
         query.strip_prefix('?').unwrap_or(query),
         fragment.strip_prefix('#').unwrap_or(fragment),
     ];
-    let pairs: Vec<&str> = text
+    let mut pairs: Vec<&str> = text
         .iter()
         .flat_map(|t| t.split('&'))
         .filter(|p| !p.is_empty())
         .collect();
+    // `ex=` opens the Exercises tab, unless the link names another.
+    let key_is = |p: &&str, names: &[&str]| names.contains(&p.split_once('=').map_or(*p, |(k, _)| k));
+    if pairs.iter().any(|p| key_is(p, &["ex"])) && !pairs.iter().any(|p| key_is(p, &["tab", "panel"])) {
+        pairs.push("tab=exercises");
+    }
     let mut state = AppState::default();
     if pairs.is_empty() {
         // The page opened without a link: the defaults, without a JSON tree.
@@ -252,6 +260,12 @@ fn path_of(key: &str) -> Result<Vec<String>, String> {
         Some("display")
     } else if first == "panel" {
         return Ok(vec!["tab".into()]);
+    } else if let Some(field) = EXERCISE_SHORTHANDS
+        .iter()
+        .find(|(k, _)| *k == key)
+        .map(|(_, f)| *f)
+    {
+        return Ok(vec!["exercises".into(), field.into()]);
     } else {
         None
     };

@@ -3,7 +3,7 @@
 use percent_encoding::{AsciiSet, NON_ALPHANUMERIC, utf8_percent_encode};
 use serde_json::Value;
 
-use crate::state::AppState;
+use crate::state::{AppState, Tab};
 
 /// The link fragment (without `#`) of `state`: only what differs from [`AppState::default`].
 /// The default state gives an empty string.
@@ -22,11 +22,36 @@ pub fn encode(state: &AppState) -> String {
     };
     let mut pairs = Vec::new();
     diff(&current, Some(&defaults), &mut Vec::new(), &mut pairs);
-    pairs
+    let exercise = exercise_pairs(state);
+    if !exercise.is_empty() {
+        pairs.retain(|(path, _)| !matches!(path.first().map(String::as_str), Some("exercises" | "tab")));
+    }
+    exercise
         .into_iter()
-        .map(|(path, value)| format!("{}={}", escape(&key_of(&path)), escape(&value_text(&value))))
+        .chain(pairs.into_iter().map(|(path, value)| {
+            format!("{}={}", escape(&key_of(&path)), escape(&value_text(&value)))
+        }))
         .collect::<Vec<_>>()
         .join("&")
+}
+
+/// An exercise as the link's shorthand, first: `ex=world_matrix&seed=3`, `&key=1` when the key is
+/// shown, and the tab when it is another than the Exercises tab (which `ex=` opens).
+fn exercise_pairs(state: &AppState) -> Vec<String> {
+    let e = &state.exercises;
+    let Some(topic) = e.topic else {
+        return Vec::new();
+    };
+    let mut out = vec![format!("ex={}", topic.id()), format!("seed={}", e.seed)];
+    if e.key {
+        out.push("key=1".into());
+    }
+    if state.tab != Tab::Exercises
+        && let Ok(Value::String(tab)) = serde_json::to_value(state.tab)
+    {
+        out.push(format!("tab={tab}"));
+    }
+    out
 }
 
 fn is_scalar(v: &Value) -> bool {

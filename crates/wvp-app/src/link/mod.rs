@@ -6,7 +6,9 @@
 //! `camera.projection.perspective.near`, `theme`, `scale`), lists of numbers are written with
 //! commas (`ship.position=3,-1,-5`), and a list of another length than the default's is written
 //! as JSON. Two embed shorthands are read as well: `panel=` for `tab=`, and
-//! `ui=compact`, `ui=readonly` or `ui=compact,readonly`.
+//! `ui=compact`, `ui=readonly` or `ui=compact,readonly`. An exercise is written first and short,
+//! `ex=world_matrix&seed=3` (and `&key=1` when the key is shown); `ex=` opens the Exercises tab
+//! unless the link names another.
 //!
 //! Reading never fails: a pair that is malformed, names an unknown key (a typo, or a link from
 //! another version) or holds an invalid value is left out, and the reason is returned beside the
@@ -224,6 +226,52 @@ mod tests {
             assert!(!i.reason.chars().any(char::is_control), "{i:?}");
         }
         assert_eq!(d.ignored.len(), 2);
+    }
+
+    #[test]
+    fn an_exercise_is_a_short_link_that_opens_its_tab() {
+        use wvp_core::exercise::Topic;
+        let d = decode("", "#ex=world_matrix&seed=3");
+        assert!(d.ignored.is_empty(), "{:?}", d.ignored);
+        assert_eq!(d.state.tab, Tab::Exercises);
+        assert_eq!(d.state.exercises.topic, Some(Topic::WorldMatrix));
+        assert_eq!(d.state.exercises.seed, 3);
+        assert!(!d.state.exercises.key);
+        assert_eq!(encode(&d.state), "ex=world_matrix&seed=3");
+        let mut s = d.state.clone();
+        s.exercises.key = true;
+        s.display.theme = ThemeChoice::Dark;
+        assert_eq!(encode(&s), "ex=world_matrix&seed=3&key=1&theme=dark");
+        assert_eq!(roundtrip(&s).state, s);
+        // Another tab stays that tab, the exercise kept for coming back.
+        s.tab = Tab::Pipeline;
+        assert_eq!(
+            encode(&s),
+            "ex=world_matrix&seed=3&key=1&tab=pipeline&theme=dark"
+        );
+        assert_eq!(roundtrip(&s).state, s);
+        // The long form reads as well.
+        let long = decode("", "exercises.topic=projection&exercises.seed=7&tab=exercises");
+        assert_eq!(long.state.exercises.topic, Some(Topic::Projection));
+        assert_eq!(encode(&long.state), "ex=projection&seed=7");
+    }
+
+    #[test]
+    fn an_unknown_topic_is_reported_and_the_tab_still_opens() {
+        let d = decode("", "ex=world_matrx&seed=3");
+        assert_eq!(d.state.tab, Tab::Exercises);
+        assert_eq!(d.state.exercises.topic, None);
+        let notice = describe(&d).unwrap();
+        assert!(
+            notice.contains("ex=world_matrx is not quaternion_algebra, axis_angle"),
+            "{notice}"
+        );
+        let d = decode("", "ex=clip_planes&seed=-2");
+        assert!(
+            describe(&d).unwrap().contains("seed=-2 is not accepted"),
+            "{:?}",
+            d.ignored
+        );
     }
 
     #[test]

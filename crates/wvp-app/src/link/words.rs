@@ -76,7 +76,7 @@ mod tests {
         assert_eq!(
             tab,
             "tab=bogus is not a tab of the explorer (Starship pipeline, Quaternions, Euler \
-             angles or Seed notes); opened Starship pipeline"
+             angles, Exercises or Seed notes); opened Starship pipeline"
         );
         assert_eq!(
             plain(

@@ -3,6 +3,7 @@
 
 pub mod context;
 pub mod euler;
+pub mod exercises;
 pub mod notes;
 pub mod pipeline;
 pub mod quaternions;
@@ -18,4 +19,6 @@ pub struct UiState {
     pub euler: euler::Transient,
     /// The Quaternions tab's.
     pub quaternions: quaternions::Transient,
+    /// The Exercises tab's: the exercise in progress.
+    pub exercises: exercises::Transient,
 }

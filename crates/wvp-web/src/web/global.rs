@@ -89,7 +89,7 @@ impl Shared {
     }
 
     /// Sets `window.wvp = { trace, getScene, setScene, on, state, notice, firstFrameMs,
-    /// frameCount }`.
+    /// frameCount, exercise }`.
     pub(super) fn install_global(self: &Rc<Self>) -> Result<(), JsValue> {
         let w = Rc::downgrade(self);
         let getter = |f: fn(&Rc<Self>) -> JsValue| {
@@ -120,6 +120,7 @@ impl Shared {
         set(wvp, "on", &on.into_js_value())?;
         set(wvp, "firstFrameMs", &JsValue::NULL)?;
         set(wvp, "frameCount", &JsValue::from_f64(0.0))?;
+        self.install_exercise(wvp)?;
         set(&self.window, GLOBAL_NAME, wvp)
     }
 

@@ -1,7 +1,7 @@
 //! The JavaScript-facing handle and the bridge between the app and its page.
 //!
 //! The handle follows egui's `egui_demo_app/src/web.rs`; the bridge carries `window.wvp`
-//! ([`global`]), the URL fragment ([`address`]), files in and out and the text view
+//! ([`global`], and `window.wvp.exercise` in [`exercise`]), the URL fragment ([`address`]), files in and out and the text view
 //! ([`requests`]), and the keyboard and wheel routing that make the explorer a good guest in a
 //! course page's iframe ([`focus`]).
 //!
@@ -10,6 +10,7 @@
 
 mod address;
 mod dom;
+mod exercise;
 mod files;
 mod focus;
 mod global;
@@ -176,6 +177,8 @@ struct Shared {
     /// The window's listeners (keys, `hashchange`), removed when dropped.
     listeners: RefCell<Vec<Listener>>,
     global: global::Global,
+    /// `wvp.exercise.on('change')`'s callbacks.
+    exercise: exercise::Subscribers,
     address: address::Address,
     focus: focus::Focus,
     requests: requests::Requests,
@@ -201,6 +204,7 @@ impl Shared {
             page_input: Rc::new(RefCell::new(PageInput::default())),
             listeners: RefCell::new(Vec::new()),
             global: global::Global::default(),
+            exercise: exercise::Subscribers::default(),
             address: address::Address::default(),
             focus,
             requests: requests::Requests::default(),
@@ -254,6 +258,7 @@ impl Shared {
         Hooks {
             state_changed: on(Self::state_changed),
             scene_changed: on(Self::scene_changed),
+            exercise_checked: on(Self::exercise_checked),
             first_frame: Some(Box::new(move || {
                 if let Some(s) = first.upgrade() {
                     s.first_frame();
@@ -371,5 +376,6 @@ impl Shared {
         self.listeners.borrow_mut().clear();
         self.requests.close();
         self.global.remove(&self.window);
+        self.exercise.clear();
     }
 }
