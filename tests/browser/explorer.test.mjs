@@ -807,6 +807,72 @@ describe('window.wvp', () => {
   });
 });
 
+describe('window.wvp.exercise', () => {
+  const g = group({}, async (g) => {
+    g.app = await serve();
+    g.servers.push(g.app);
+    g.p = await g.page();
+    await g.p.goto(g.app.url);
+    await waitForFirstFrame(g.p);
+  });
+
+  it('lists the topics by their stable ids and starts one in the Exercises tab', async () => {
+    g.ready();
+    const result = await g.p.evaluate(() => {
+      const topics = window.wvp.exercise.topics();
+      const before = window.wvp.exercise.question();
+      const bad = window.wvp.exercise.start('no_such_topic', 1);
+      const badSeed = window.wvp.exercise.start('world_matrix', -1);
+      const ok = window.wvp.exercise.start('world_matrix', 3);
+      return { topics, before, bad, badSeed, ok, question: window.wvp.exercise.question() };
+    });
+    assert.ok(result.topics.some((t) => t.id === 'world_matrix' && /World matrix/.test(t.title)));
+    assert.equal(result.before, null);
+    assert.equal(result.bad.ok, false);
+    assert.match(result.bad.error, /is not a topic: one of .*world_matrix/);
+    assert.equal(result.badSeed.ok, false);
+    assert.deepEqual(result.ok, { ok: true });
+    assert.equal(result.question.topic, 'world_matrix');
+    assert.equal(result.question.seed, 3);
+    assert.ok(result.question.parts.length > 0);
+    await until(g.p, () => /ex=world_matrix&seed=3/.test(window.wvp.state()));
+  });
+
+  it("marks a submitted answer cell by cell and calls on('change') with the report", async () => {
+    g.ready();
+    const result = await g.p.evaluate(() => {
+      window.reports = [];
+      window.offExercise = window.wvp.exercise.on('change', (r) => window.reports.push(r));
+      window.wvp.exercise.start('world_matrix', 3);
+      const part = window.wvp.exercise.question().parts.find((p) => p.shape.matrix);
+      const cells = part.shape.matrix.rows * part.shape.matrix.cols;
+      // Deliberately wrong: every cell 1e6.
+      const report = window.wvp.exercise.submit({ [part.id]: Array(cells).fill(1e6) });
+      const malformed = window.wvp.exercise.submit('not an answer');
+      return { id: part.id, cells, report, malformed };
+    });
+    const part = result.report.parts.find((p) => p.id === result.id);
+    assert.equal(result.report.topic, 'world_matrix');
+    assert.equal(result.report.seed, 3);
+    assert.equal(part.answered, true);
+    assert.equal(part.right, false);
+    assert.equal(part.cells.length, result.cells);
+    assert.ok(part.cells.every((c) => c === false));
+    assert.equal(typeof result.report.score, 'number');
+    assert.ok(result.report.max > result.report.score);
+    assert.equal(result.malformed.ok, false);
+    await until(g.p, () => window.reports.length === 1);
+    assert.deepEqual(await g.p.evaluate(() => window.reports[0].parts.map((p) => p.id)),
+      result.report.parts.map((p) => p.id));
+    await g.p.evaluate(() => window.offExercise());
+  });
+
+  it('logs no errors', () => {
+    g.ready();
+    assert.deepEqual(g.problems, []);
+  });
+});
+
 describe('postMessage from a course page on another origin', () => {
   const g = group({ width: 1000, height: 900 }, async (g) => {
     const app = await serve();

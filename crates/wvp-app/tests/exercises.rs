@@ -18,9 +18,10 @@ fn open(fragment: &str, checked: Option<Rc<RefCell<Vec<String>>>>) -> Harness<'s
         query: String::new(),
         fragment: fragment.into(),
     };
-    Harness::builder()
-        .with_size(egui::Vec2::new(1280.0, 2400.0))
-        .wgpu()
+    // Rendered (for the pictures) only where a test saves one.
+    let builder = Harness::builder().with_size(egui::Vec2::new(1280.0, 2400.0));
+    let builder = if checked.is_some() { builder.wgpu() } else { builder };
+    builder
         .build_eframe(move |cc| {
             let hooks = Hooks {
                 exercise_checked: checked.map(|c| {
@@ -86,7 +87,10 @@ fn the_link_opens_its_variant() {
     assert!(has(&h, &q.statement), "the statement is shown");
     assert!(has(&h, "Variant 3"));
     assert!(has(&h, "the key is in the page"), "it says the check is for practice");
-    assert!(!has(&h, "Key"), "no key without key=1");
+    assert!(
+        h.query_all_by_label("Key").next().is_none(),
+        "no key without key=1"
+    );
     assert_eq!(h.state().state_fragment(), "ex=world_matrix&seed=3");
     // "New variant" changes the seed, and the link with it.
     h.get_by_label("New variant").click();
@@ -291,6 +295,30 @@ fn submit_marks_as_the_check_button_does_and_shows_the_answer() {
         .parse()
         .unwrap();
     assert!((shown - key[cols + 2]).abs() < 1e-12, "the cells show the answer");
+}
+
+#[test]
+fn every_topic_shows_its_parts_and_its_key_is_right_through_the_page() {
+    for topic in Topic::ALL {
+        let mut h = open(&format!("ex={}&seed=1", topic.id()), None);
+        h.run();
+        let q = h.state_mut().exercise_question().unwrap().clone();
+        assert!(has(&h, &q.statement), "{topic:?}");
+        let key = exercise::key(topic, 1);
+        let report = h.state_mut().exercise_submit(&key.answer()).unwrap();
+        assert!(
+            (report.score - report.max).abs() < 1e-9,
+            "{topic:?}: {report:?}"
+        );
+        h.run();
+        for p in &q.parts {
+            assert!(
+                h.query_all_by_label(&format!("{} is right", p.id)).next().is_some(),
+                "{topic:?}: {} is marked right",
+                p.id
+            );
+        }
+    }
 }
 
 #[test]

@@ -11,6 +11,9 @@ use crate::theme;
 /// The width of a cell: a signed number with a few decimals.
 const CELL_WIDTH: f32 = 70.0;
 
+/// The width a part takes beside others: a 4 × 4 matrix and its marks.
+pub const BLOCK_WIDTH: f32 = 330.0;
+
 /// The name of cell `i` of a part of `shape` in words: "row 2, column 3", "y", "b".
 #[must_use]
 pub fn cell_name(shape: &Shape, i: usize) -> String {
@@ -52,6 +55,16 @@ fn marks(session: &Session, i: usize, n: usize) -> Vec<Option<bool>> {
             *m = Some(false);
         }
     }
+    // A cell edited since the check has no mark until the next one.
+    if let (Some(Entry::Cells(now)), Some(Entry::Cells(then))) =
+        (session.entries.get(i), session.checked.get(i))
+    {
+        for ((m, a), b) in out.iter_mut().zip(now).zip(then) {
+            if a != b {
+                *m = None;
+            }
+        }
+    }
     out
 }
 
@@ -60,7 +73,10 @@ pub fn part(ui: &mut Ui, session: &mut Session, i: usize, editable: bool, key: O
     let part = session.exercise.parts[i].clone();
     ui.add(egui::Label::new(RichText::new(&part.label).strong()).wrap());
     let key_value = key.and_then(|k| k.values.get(part.id));
-    let wide = ui.available_width() >= 700.0;
+    let cols = grid_of(&part.shape).map_or(4, |(_, c)| c);
+    #[expect(clippy::cast_precision_loss)] // a few columns
+    let grid_width = cols as f32 * (CELL_WIDTH + 6.0);
+    let wide = ui.available_width() >= 2.0 * grid_width + 30.0;
     let mut show = |ui: &mut Ui| {
         ui.add_enabled_ui(editable, |ui| entry(ui, session, i, &part));
     };
@@ -151,14 +167,11 @@ fn entry(ui: &mut Ui, session: &mut Session, i: usize, part: &Part) {
     }
 }
 
-/// The placeholder of an empty cell: "2,3" in a matrix, the component's name otherwise.
+/// The placeholder of an empty cell: the component's name (none in a matrix).
 fn short_name(shape: &Shape, k: usize) -> String {
     match shape {
-        Shape::Matrix { cols, .. } => {
-            let cols = (*cols).max(1);
-            format!("{},{}", k / cols + 1, k % cols + 1)
-        }
-        Shape::Scalar => String::new(),
+        // "1,2" would read as a number with a decimal comma.
+        Shape::Matrix { .. } | Shape::Scalar => String::new(),
         other => cell_name(other, k),
     }
 }

@@ -226,12 +226,33 @@ fn question(ui: &mut Ui, session: &mut Session, show_key: bool, editable: bool, 
             });
     }
     let key = show_key.then(|| session.key().clone());
-    for i in 0..session.exercise.parts.len() {
-        ui.separator();
-        inputs::part(ui, session, i, editable, key.as_ref());
-        report::part_marks(ui, session, i);
-    }
+    // The parts side by side where they fit (three 4 × 4 matrices at 1280 points), each with its
+    // marks under it; Tab still goes through one part's cells before the next part's.
+    let block = inputs::BLOCK_WIDTH * if show_key { 2.0 } else { 1.0 };
+    #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss)] // a small count, ≥ 0
+    let per_row = ((ui.available_width() / block).floor() as usize).max(1);
+    let n = session.exercise.parts.len();
     ui.separator();
+    for first in (0..n).step_by(per_row) {
+        let mut one = |ui: &mut Ui, i: usize| {
+            inputs::part(ui, session, i, editable, key.as_ref());
+            report::part_marks(ui, session, i);
+        };
+        if per_row == 1 {
+            one(ui, first);
+        } else {
+            ui.horizontal_top(|ui| {
+                for i in first..(first + per_row).min(n) {
+                    ui.vertical(|ui| {
+                        ui.set_width(block - 24.0);
+                        one(ui, i);
+                    });
+                    ui.add_space(16.0);
+                }
+            });
+        }
+        ui.separator();
+    }
     ui.horizontal_wrapped(|ui| {
         let check = ui
             .add_enabled(editable, egui::Button::new("Check"))

@@ -88,6 +88,8 @@ pub struct Session {
     pub report: Option<Report>,
     /// The cells the last check could not read.
     pub unread: Vec<Unread>,
+    /// The entries as they were at the last check.
+    pub checked: Vec<Entry>,
     /// Whether the worked solution is open.
     pub show_solution: bool,
     /// What the last paste into each part did, and whether that was a problem.
@@ -106,6 +108,7 @@ impl Session {
             tries: vec![0; n],
             report: None,
             unread: Vec::new(),
+            checked: Vec::new(),
             show_solution: false,
             pasted: vec![None; n],
             key: None,
@@ -209,6 +212,7 @@ impl Session {
             }
         }
         self.report = Some(report.clone());
+        self.checked.clone_from(&self.entries);
         report
     }
 
