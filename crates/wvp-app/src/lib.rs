@@ -499,10 +499,7 @@ impl ExplorerApp {
     /// is picked.
     pub fn exercise_question(&mut self) -> Option<&wvp_core::exercise::Exercise> {
         let state = self.state.exercises;
-        self.ui_state
-            .exercises
-            .session(&state)
-            .map(|s| &s.exercise)
+        self.ui_state.exercises.session(&state).map(|s| &s.exercise)
     }
 
     /// Checks `answer` against the current exercise exactly as the Check button would, shows it

@@ -13,30 +13,40 @@ use wvp_app::{ExplorerApp, Hooks, StartOptions, Tab};
 use wvp_core::exercise::{self, Answer, Part, Shape, Topic, Value};
 
 /// A window tall enough that a question and its marks need no scrolling.
-fn open(fragment: &str, checked: Option<Rc<RefCell<Vec<String>>>>) -> Harness<'static, ExplorerApp> {
+fn open(
+    fragment: &str,
+    checked: Option<Rc<RefCell<Vec<String>>>>,
+) -> Harness<'static, ExplorerApp> {
     let start = StartOptions {
         query: String::new(),
         fragment: fragment.into(),
     };
     // Rendered (for the pictures) only where a test saves one.
     let builder = Harness::builder().with_size(egui::Vec2::new(1280.0, 2400.0));
-    let builder = if checked.is_some() { builder.wgpu() } else { builder };
-    builder
-        .build_eframe(move |cc| {
-            let hooks = Hooks {
-                exercise_checked: checked.map(|c| {
-                    Box::new(move |json: &str| c.borrow_mut().push(json.into()))
-                        as wvp_app::TextCallback
-                }),
-                ..Hooks::default()
-            };
-            ExplorerApp::new(cc, hooks, &start)
-        })
+    let builder = if checked.is_some() {
+        builder.wgpu()
+    } else {
+        builder
+    };
+    builder.build_eframe(move |cc| {
+        let hooks = Hooks {
+            exercise_checked: checked.map(|c| {
+                Box::new(move |json: &str| c.borrow_mut().push(json.into()))
+                    as wvp_app::TextCallback
+            }),
+            ..Hooks::default()
+        };
+        ExplorerApp::new(cc, hooks, &start)
+    })
 }
 
 /// The first part of the exercise shown that is a matrix, and its key, row by row.
 fn matrix_part(h: &mut Harness<'_, ExplorerApp>) -> (Part, usize, Vec<f64>) {
-    let q = h.state_mut().exercise_question().expect("an exercise").clone();
+    let q = h
+        .state_mut()
+        .exercise_question()
+        .expect("an exercise")
+        .clone();
     let part = q
         .parts
         .iter()
@@ -86,7 +96,10 @@ fn the_link_opens_its_variant() {
     assert_eq!(q, exercise::generate(Topic::WorldMatrix, 3));
     assert!(has(&h, &q.statement), "the statement is shown");
     assert!(has(&h, "Variant 3"));
-    assert!(has(&h, "the key is in the page"), "it says the check is for practice");
+    assert!(
+        has(&h, "the key is in the page"),
+        "it says the check is for practice"
+    );
     assert!(
         h.query_all_by_label("Key").next().is_none(),
         "no key without key=1"
@@ -142,7 +155,10 @@ fn a_matrix_typed_cell_by_cell_with_commas_and_points_and_tab_is_right() {
         "a decimal comma stays as typed"
     );
     check(&mut h);
-    assert!(has(&h, &format!("{} is right", part.id)), "the part is marked right");
+    assert!(
+        has(&h, &format!("{} is right", part.id)),
+        "the part is marked right"
+    );
 }
 
 #[test]
@@ -210,7 +226,8 @@ fn enter_one_wrong(h: &mut Harness<'_, ExplorerApp>, part: &Part, cols: usize, k
         let label = cell_label(part, cols, k);
         h.get_by_label(&label).click();
         h.run();
-        h.get_by_label(&label).type_text(&typed(v, part.decimals, false));
+        h.get_by_label(&label)
+            .type_text(&typed(v, part.decimals, false));
         h.run();
     }
     check(h);
@@ -223,7 +240,10 @@ fn check_marks_the_wrong_cell_in_words_and_the_hint_follows_two_tries() {
     h.run();
     let (part, cols, key) = matrix_part(&mut h);
     enter_one_wrong(&mut h, &part, cols, &key);
-    assert!(has(&h, "Row 2, column 3 is wrong"), "the wrong cell in words");
+    assert!(
+        has(&h, "Row 2, column 3 is wrong"),
+        "the wrong cell in words"
+    );
     assert!(!has(&h, "Hint: "), "no hint after one try");
     assert_eq!(checked.borrow().len(), 1, "the page heard of the check");
     let report: serde_json::Value = serde_json::from_str(&checked.borrow()[0]).unwrap();
@@ -294,7 +314,10 @@ fn submit_marks_as_the_check_button_does_and_shows_the_answer() {
     let shown: f64 = cell_text(&h, &cell_label(&part, cols, cols + 2))
         .parse()
         .unwrap();
-    assert!((shown - key[cols + 2]).abs() < 1e-12, "the cells show the answer");
+    assert!(
+        (shown - key[cols + 2]).abs() < 1e-12,
+        "the cells show the answer"
+    );
 }
 
 #[test]
@@ -313,7 +336,9 @@ fn every_topic_shows_its_parts_and_its_key_is_right_through_the_page() {
         h.run();
         for p in &q.parts {
             assert!(
-                h.query_all_by_label(&format!("{} is right", p.id)).next().is_some(),
+                h.query_all_by_label(&format!("{} is right", p.id))
+                    .next()
+                    .is_some(),
                 "{topic:?}: {} is marked right",
                 p.id
             );

@@ -226,7 +226,11 @@ const TABS: [(&str, &[&str]); 5] = [
     ),
     (
         "Exercises",
-        &["Exercises to compute by hand", "Topic", "Step I · World matrix"],
+        &[
+            "Exercises to compute by hand",
+            "Topic",
+            "Step I · World matrix",
+        ],
     ),
     (
         "Seed notes",

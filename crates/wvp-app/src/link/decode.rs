@@ -52,8 +52,11 @@ pub fn decode(query: &str, fragment: &str) -> Decoded {
         .filter(|p| !p.is_empty())
         .collect();
     // `ex=` opens the Exercises tab, unless the link names another.
-    let key_is = |p: &&str, names: &[&str]| names.contains(&p.split_once('=').map_or(*p, |(k, _)| k));
-    if pairs.iter().any(|p| key_is(p, &["ex"])) && !pairs.iter().any(|p| key_is(p, &["tab", "panel"])) {
+    let key_is =
+        |p: &&str, names: &[&str]| names.contains(&p.split_once('=').map_or(*p, |(k, _)| k));
+    if pairs.iter().any(|p| key_is(p, &["ex"]))
+        && !pairs.iter().any(|p| key_is(p, &["tab", "panel"]))
+    {
         pairs.push("tab=exercises");
     }
     let mut state = AppState::default();

@@ -24,7 +24,9 @@ pub fn encode(state: &AppState) -> String {
     diff(&current, Some(&defaults), &mut Vec::new(), &mut pairs);
     let exercise = exercise_pairs(state);
     if !exercise.is_empty() {
-        pairs.retain(|(path, _)| !matches!(path.first().map(String::as_str), Some("exercises" | "tab")));
+        pairs.retain(|(path, _)| {
+            !matches!(path.first().map(String::as_str), Some("exercises" | "tab"))
+        });
     }
     exercise
         .into_iter()

@@ -251,7 +251,10 @@ mod tests {
         );
         assert_eq!(roundtrip(&s).state, s);
         // The long form reads as well.
-        let long = decode("", "exercises.topic=projection&exercises.seed=7&tab=exercises");
+        let long = decode(
+            "",
+            "exercises.topic=projection&exercises.seed=7&tab=exercises",
+        );
         assert_eq!(long.state.exercises.topic, Some(Topic::Projection));
         assert_eq!(encode(&long.state), "ex=projection&seed=7");
     }

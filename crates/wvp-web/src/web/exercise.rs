@@ -72,10 +72,11 @@ impl Shared {
         set(&api, "topics", &topics.into_js_value())?;
         let w = Rc::downgrade(self);
         let ws = Weak::clone(&w);
-        let start = Closure::<dyn Fn(JsValue, JsValue) -> JsValue>::own_aborting(move |id, seed| {
-            ws.upgrade()
-                .map_or(JsValue::UNDEFINED, |s| s.exercise_start(&id, &seed))
-        });
+        let start =
+            Closure::<dyn Fn(JsValue, JsValue) -> JsValue>::own_aborting(move |id, seed| {
+                ws.upgrade()
+                    .map_or(JsValue::UNDEFINED, |s| s.exercise_start(&id, &seed))
+            });
         set(&api, "start", &start.into_js_value())?;
         let wq = Weak::clone(&w);
         let question = Closure::<dyn Fn() -> JsValue>::own_aborting(move || {
@@ -151,8 +152,13 @@ impl Shared {
         let s = Rc::clone(self);
         let report = report.to_owned();
         wasm_bindgen_futures::spawn_local(async move {
-            let callbacks: Vec<js_sys::Function> =
-                s.exercise.list.borrow().iter().map(|(_, f)| f.clone()).collect();
+            let callbacks: Vec<js_sys::Function> = s
+                .exercise
+                .list
+                .borrow()
+                .iter()
+                .map(|(_, f)| f.clone())
+                .collect();
             for f in callbacks {
                 // Each callback gets its own object: one cannot change what the next one sees.
                 let Ok(value) = js_sys::JSON::parse(&report) else {

@@ -22,7 +22,9 @@ pub fn cell_name(shape: &Shape, i: usize) -> String {
             let cols = (*cols).max(1);
             format!("row {}, column {}", i / cols + 1, i % cols + 1)
         }
-        Shape::Quaternion => ["a", "b", "c", "d"].get(i).map_or_else(|| i.to_string(), |s| (*s).into()),
+        Shape::Quaternion => ["a", "b", "c", "d"]
+            .get(i)
+            .map_or_else(|| i.to_string(), |s| (*s).into()),
         Shape::Vector(n) if *n <= 4 => ["x", "y", "z", "w"]
             .get(i)
             .map_or_else(|| i.to_string(), |s| (*s).into()),
@@ -148,9 +150,8 @@ fn entry(ui: &mut Ui, session: &mut Session, i: usize, part: &Part) {
                             if let Some(col) = colour {
                                 edit = edit.text_color(col);
                             }
-                            let response = ui
-                                .add(edit)
-                                .accessible_name(format!("{} {name}", part.id));
+                            let response =
+                                ui.add(edit).accessible_name(format!("{} {name}", part.id));
                             if let Some(col) = colour {
                                 ui.painter().rect_stroke(
                                     response.rect.expand(1.0),
@@ -196,7 +197,8 @@ fn take_paste(ui: &mut Ui, session: &mut Session, i: usize, part: &Part, rows: u
             .collect()
     });
     for text in pastes {
-        let whole = text.trim().contains(['\t', '\n', ';']) || text.contains("mat") || text.contains("vec");
+        let whole =
+            text.trim().contains(['\t', '\n', ';']) || text.contains("mat") || text.contains("vec");
         let parsed = paste::parse(&text);
         let several = parsed.as_ref().is_ok_and(|p| p.values.len() > 1);
         if !(whole || several) || n == 1 {
@@ -211,25 +213,30 @@ fn take_paste(ui: &mut Ui, session: &mut Session, i: usize, part: &Part, rows: u
         } else {
             format!("{n} numbers")
         };
-        session.pasted[i] = Some(match parsed.and_then(|p| {
-            let glm = p.column_major;
-            p.cells(rows, cols).map(|v| (v, glm))
-        }) {
-            Ok((values, glm)) => {
-                if let Entry::Cells(cells) = &mut session.entries[i] {
-                    for (cell, v) in cells.iter_mut().zip(&values) {
-                        *cell = crate::format::plain(*v);
+        session.pasted[i] = Some(
+            match parsed.and_then(|p| {
+                let glm = p.column_major;
+                p.cells(rows, cols).map(|v| (v, glm))
+            }) {
+                Ok((values, glm)) => {
+                    if let Entry::Cells(cells) = &mut session.entries[i] {
+                        for (cell, v) in cells.iter_mut().zip(&values) {
+                            *cell = crate::format::plain(*v);
+                        }
                     }
+                    let how = if glm && rows > 1 && cols > 1 {
+                        " from GLM code, read column by column (GLM's constructor takes columns)"
+                    } else {
+                        ", row by row"
+                    };
+                    (format!("Pasted {what}{how}"), false)
                 }
-                let how = if glm && rows > 1 && cols > 1 {
-                    " from GLM code, read column by column (GLM's constructor takes columns)"
-                } else {
-                    ", row by row"
-                };
-                (format!("Pasted {what}{how}"), false)
-            }
-            Err(e) => (format!("The paste was not used: {e} (expected {what})"), true),
-        });
+                Err(e) => (
+                    format!("The paste was not used: {e} (expected {what})"),
+                    true,
+                ),
+            },
+        );
     }
 }
 
@@ -257,7 +264,11 @@ fn key_beside(ui: &mut Ui, part: &Part, value: &Value) {
             ui.label(RichText::new(c).color(p.accent));
         }
         Value::Set(s) => {
-            let text = if s.is_empty() { "none".to_owned() } else { s.join(", ") };
+            let text = if s.is_empty() {
+                "none".to_owned()
+            } else {
+                s.join(", ")
+            };
             ui.label(RichText::new(text).color(p.accent));
         }
     }

@@ -297,6 +297,10 @@ mod tests {
                 assert_ne!(n, seed);
             }
         }
-        assert_ne!(next_seed(1, 10), next_seed(1, 11), "the time makes a difference");
+        assert_ne!(
+            next_seed(1, 10),
+            next_seed(1, 11),
+            "the time makes a difference"
+        );
     }
 }

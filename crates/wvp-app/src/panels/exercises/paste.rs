@@ -77,7 +77,9 @@ fn plain(t: &str) -> Option<f64> {
     let t = t.trim();
     let t = t.strip_suffix(['f', 'F']).unwrap_or(t);
     // "inf" and "nan" parse in Rust; no answer is either.
-    if t.chars().any(|c| c.is_ascii_alphabetic() && c != 'e' && c != 'E') {
+    if t.chars()
+        .any(|c| c.is_ascii_alphabetic() && c != 'e' && c != 'E')
+    {
         return None;
     }
     t.parse::<f64>().ok().filter(|v| v.is_finite())
@@ -91,9 +93,11 @@ fn shown(text: &str) -> String {
 /// Whether `text` is GLM (or GLSL) code: a `mat`, `vec` or `quat` constructor.
 fn is_glm(text: &str) -> bool {
     let lower = text.to_ascii_lowercase();
-    ["mat2", "mat3", "mat4", "vec2", "vec3", "vec4", "quat", "dmat", "dvec"]
-        .iter()
-        .any(|n| lower.contains(n))
+    [
+        "mat2", "mat3", "mat4", "vec2", "vec3", "vec4", "quat", "dmat", "dvec",
+    ]
+    .iter()
+    .any(|n| lower.contains(n))
         && text.contains('(')
 }
 
@@ -141,7 +145,9 @@ fn commas_separate(text: &str) -> bool {
         tokens.len() <= 1 && line.matches(',').count() > 1
             || line.contains(", ")
             || line.contains(" ,")
-            || tokens.iter().any(|t| t.starts_with(',') || t.ends_with(','))
+            || tokens
+                .iter()
+                .any(|t| t.starts_with(',') || t.ends_with(','))
             || tokens.len() == 1 && line.contains(',') && line.contains('.')
     })
 }

@@ -104,7 +104,11 @@ impl Session {
         let exercise = exercise::generate(topic, seed);
         let n = exercise.parts.len();
         Self {
-            entries: exercise.parts.iter().map(|p| Entry::empty(&p.shape)).collect(),
+            entries: exercise
+                .parts
+                .iter()
+                .map(|p| Entry::empty(&p.shape))
+                .collect(),
             tries: vec![0; n],
             report: None,
             unread: Vec::new(),
