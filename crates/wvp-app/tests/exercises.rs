@@ -182,13 +182,12 @@ fn a_matrix_pasted_into_one_cell_fills_them_all() {
     h.run();
     h.event(egui::Event::Paste(sheet));
     h.run();
-    for k in 0..key.len() {
+    for (k, v) in key.iter().enumerate() {
         let shown = cell_text(&h, &cell_label(&part, cols, k));
         let read: f64 = shown.parse().unwrap();
         assert!(
-            (read - key[k]).abs() <= 0.51 * 10f64.powi(-(part.decimals as i32)),
-            "cell {k}: {shown} for {}",
-            key[k]
+            (read - v).abs() <= 0.51 * 10f64.powi(-(part.decimals as i32)),
+            "cell {k}: {shown} for {v}"
         );
     }
     assert!(has(&h, "row by row"));
@@ -214,6 +213,8 @@ fn a_matrix_pasted_into_one_cell_fills_them_all() {
     assert!(has(&h, &format!("{} is right", part.id)));
 
     // Too few numbers: nothing changes, and the reason is given.
+    h.get_by_label(&cell_label(&part, cols, 0)).click();
+    h.run();
     h.event(egui::Event::Paste("1\t2\n3\t4".into()));
     h.run();
     assert!(has(&h, "The paste was not used: it holds 4 numbers"));
@@ -347,22 +348,37 @@ fn every_topic_shows_its_parts_and_its_key_is_right_through_the_page() {
 }
 
 #[test]
-fn the_tab_reads_well_on_a_phone() {
-    let mut h = Harness::builder()
-        .with_size(egui::Vec2::new(390.0, 844.0))
-        .wgpu()
-        .build_eframe(|cc| {
-            let start = StartOptions {
-                query: String::new(),
-                fragment: "ex=world_matrix&seed=3&key=1".into(),
-            };
-            ExplorerApp::new(cc, Hooks::default(), &start)
-        });
-    h.run();
-    let (part, cols, _) = matrix_part(&mut h);
-    let last = h.get_by_label(&cell_label(&part, cols, cols - 1)).rect();
-    assert!(last.right() <= 390.0, "the matrix fits the width: {last:?}");
-    save(&mut h, "exercise-phone-390");
+fn the_tab_fits_a_laptop_and_a_phone_with_the_key_and_the_marks() {
+    for (w, hgt) in [(1280.0, 800.0), (390.0, 844.0)] {
+        let mut h = Harness::builder()
+            .with_size(egui::Vec2::new(w, hgt))
+            .wgpu()
+            .build_eframe(|cc| {
+                let start = StartOptions {
+                    query: String::new(),
+                    fragment: "ex=world_matrix&seed=3&key=1".into(),
+                };
+                ExplorerApp::new(cc, Hooks::default(), &start)
+            });
+        h.run();
+        let (part, cols, mut key) = matrix_part(&mut h);
+        key[cols + 2] += 1.0;
+        let answer = Answer::from([(part.id.to_string(), Value::Numbers(key))]);
+        h.state_mut().exercise_submit(&answer).unwrap();
+        h.run();
+        let last = h.get_by_label(&cell_label(&part, cols, cols - 1)).rect();
+        assert!(
+            last.right() <= w,
+            "{w}: the matrix fits the width: {last:?}"
+        );
+        let first = h.get_by_label(&cell_label(&part, cols, 0)).rect();
+        assert!(
+            first.width() >= 60.0,
+            "{w}: a cell has room for −0.87: {first:?}"
+        );
+        assert!(has(&h, "Row 2, column 3 is wrong"));
+        save(&mut h, &format!("exercise-{w}x{hgt}"));
+    }
 }
 
 fn save(h: &mut Harness<'_, ExplorerApp>, name: &str) {

@@ -252,7 +252,11 @@ fn nothing_is_cut_at_the_right_edge_of_the_euler_and_quaternion_tabs() {
                     }
                 }
             }
-            assert!(views >= 2, "{tab}, {size}: only {views} 3D views found");
+            // The Exercises tab has no 3D view; its cells and key are checked for cuts too.
+            assert!(
+                views >= 2 || *tab == "Exercises",
+                "{tab}, {size}: only {views} 3D views found"
+            );
             assert!(
                 cut.is_empty(),
                 "{tab}, {size}, cut at {}:\n{}",

@@ -35,7 +35,7 @@ pub fn cell_name(shape: &Shape, i: usize) -> String {
 
 /// The cell's id, stable from frame to frame (the paste looks for the focused one).
 fn cell_id(part: &str, i: usize) -> Id {
-    Id::new(("exercise-cell", part, i))
+    Id::unique(("exercise-cell", part, i))
 }
 
 /// The mark of each cell of part `i` at the last check: `Some(true)` right, `Some(false)` wrong.
@@ -70,8 +70,15 @@ fn marks(session: &Session, i: usize, n: usize) -> Vec<Option<bool>> {
     out
 }
 
-/// Part `i`: its label, its inputs and, with `key`, the key beside them.
-pub fn part(ui: &mut Ui, session: &mut Session, i: usize, editable: bool, key: Option<&Key>) {
+/// Part `i`: its label, its inputs and, with `key` where there is room, the key beside them;
+/// returns whether the key is still to be shown (under the part's marks, on a narrow screen).
+pub fn part(
+    ui: &mut Ui,
+    session: &mut Session,
+    i: usize,
+    editable: bool,
+    key: Option<&Key>,
+) -> bool {
     let part = session.exercise.parts[i].clone();
     ui.add(egui::Label::new(RichText::new(&part.label).strong()).wrap());
     let key_value = key.and_then(|k| k.values.get(part.id));
@@ -90,15 +97,19 @@ pub fn part(ui: &mut Ui, session: &mut Session, i: usize, editable: bool, key: O
                 ui.vertical(|ui| key_beside(ui, &part, v));
             });
         }
-        Some(v) => {
-            show(ui);
-            key_beside(ui, &part, v);
-        }
-        None => show(ui),
+        Some(_) | None => show(ui),
     }
     if let Some((text, problem)) = &session.pasted[i] {
         let p = theme::of(ui);
         crate::widgets::tag(ui, text, if *problem { p.error } else { p.weak });
+    }
+    key_value.is_some() && !wide
+}
+
+/// The key of part `i` (under it, on a narrow screen).
+pub fn key_under(ui: &mut Ui, part: &Part, key: &Key) {
+    if let Some(v) = key.values.get(part.id) {
+        key_beside(ui, part, v);
     }
 }
 
@@ -132,6 +143,7 @@ fn entry(ui: &mut Ui, session: &mut Session, i: usize, part: &Part) {
             };
             let p = theme::of(ui);
             egui::Grid::new(("exercise-part", part.id))
+                .min_col_width(CELL_WIDTH)
                 .spacing([6.0, 6.0])
                 .show(ui, |ui| {
                     for r in 0..rows {

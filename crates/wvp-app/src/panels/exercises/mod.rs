@@ -216,7 +216,6 @@ fn question(ui: &mut Ui, session: &mut Session, show_key: bool, editable: bool, 
     if !session.exercise.givens.is_empty() {
         egui::Grid::new("exercise-givens")
             .num_columns(2)
-            .striped(true)
             .show(ui, |ui| {
                 for g in &session.exercise.givens {
                     ui.label(&g.label);
@@ -235,8 +234,11 @@ fn question(ui: &mut Ui, session: &mut Session, show_key: bool, editable: bool, 
     ui.separator();
     for first in (0..n).step_by(per_row) {
         let mut one = |ui: &mut Ui, i: usize| {
-            inputs::part(ui, session, i, editable, key.as_ref());
+            let key_left = inputs::part(ui, session, i, editable, key.as_ref());
             report::part_marks(ui, session, i);
+            if key_left && let Some(k) = &key {
+                inputs::key_under(ui, &session.exercise.parts[i], k);
+            }
         };
         if per_row == 1 {
             one(ui, first);

@@ -158,18 +158,43 @@ fn glm(text: &str) -> Result<Pasted, PasteError> {
     let lower = text.to_ascii_lowercase();
     let column_major = lower.contains("mat");
     let mut values = Vec::new();
-    for token in text[start..].split(|c: char| c == ',' || c == '(' || c == ')' || c == ';') {
+    for token in without_calls(&text[start..]).split([',', '(', ')', ';']) {
         let t = token.trim();
-        // Names of nested constructors (`glm::vec4`) and what follows the call (`;`).
-        if t.is_empty() || t.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_') {
-            continue;
+        if !t.is_empty() {
+            values.push(number(t, false)?);
         }
-        values.push(number(t, false)?);
     }
     Ok(Pasted {
         values,
         column_major,
     })
+}
+
+/// `text` without the names of the constructors it calls (`glm::vec4(` becomes `(`); a word
+/// that is not a call stays, to be refused as a number.
+fn without_calls(text: &str) -> String {
+    let chars: Vec<char> = text.chars().collect();
+    let mut out = String::with_capacity(text.len());
+    let mut i = 0;
+    while i < chars.len() {
+        let c = chars[i];
+        // A letter right after a digit or point belongs to the number (`1e-3`, `0.5f`).
+        let after_number = i > 0 && (chars[i - 1].is_ascii_digit() || chars[i - 1] == '.');
+        if !(c.is_ascii_alphabetic() || c == '_') || after_number {
+            out.push(c);
+            i += 1;
+            continue;
+        }
+        let end = (i..chars.len())
+            .find(|&j| !(chars[j].is_ascii_alphanumeric() || chars[j] == '_' || chars[j] == ':'))
+            .unwrap_or(chars.len());
+        let next = chars[end..].iter().find(|c| !c.is_whitespace());
+        if next != Some(&'(') {
+            out.extend(&chars[i..end]);
+        }
+        i = end;
+    }
+    out
 }
 
 impl Pasted {
@@ -252,11 +277,16 @@ mod tests {
         // GLM's mat4 constructor takes columns: the translation (3, −1, −5) is its last four.
         let code = "glm::mat4 T = glm::mat4(\n  1.0f, 0.0f, 0.0f, 0.0f,\n  0.0f, 1.0f, 0.0f, 0.0f,\n  \
                     0.0f, 0.0f, 1.0f, 0.0f,\n  3.0f, -1.0f, -5.0f, 1.0f);";
-        let rows = cells(code, 4, 4);
-        assert_eq!(rows[3], 3.0, "row 1, column 4");
-        assert_eq!(rows[7], -1.0);
-        assert_eq!(rows[11], -5.0);
-        assert_eq!(rows[12], 0.0, "row 4, column 1");
+        assert_eq!(
+            cells(code, 4, 4),
+            vec![
+                1.0, 0.0, 0.0, 3.0, //
+                0.0, 1.0, 0.0, -1.0, //
+                0.0, 0.0, 1.0, -5.0, //
+                0.0, 0.0, 0.0, 1.0,
+            ],
+            "the translation in the last column"
+        );
         let nested = "glm::mat2(glm::vec2(1, 2), glm::vec2(3, 4))";
         assert_eq!(cells(nested, 2, 2), vec![1.0, 3.0, 2.0, 4.0]);
         assert_eq!(

@@ -80,13 +80,10 @@ pub fn part_marks(ui: &mut Ui, session: &Session, i: usize) {
     else {
         return;
     };
-    if !r.answered {
-        if unread.is_empty() {
-            widgets::tag(ui, "Not answered", p.weak);
-        }
-    } else if r.right {
+    // An unanswered part's note says so.
+    if r.answered && r.right {
         widgets::tag(ui, &format!("{} is right", part.id), p.ok);
-    } else {
+    } else if r.answered {
         let words = wrong_cells_in_words(&part.shape, &r.cells)
             .unwrap_or_else(|| format!("{} is wrong", part.id));
         widgets::tag(ui, &words, p.error);
@@ -122,7 +119,7 @@ pub fn summary(ui: &mut Ui, session: &Session) {
     ui.label(
         RichText::new(format!(
             "Score {} of {}",
-            crate::format::plain(r.score),
+            crate::format::plain((r.score * 100.0).round() / 100.0),
             crate::format::plain(r.max)
         ))
         .strong()
