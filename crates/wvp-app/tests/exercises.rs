@@ -218,6 +218,13 @@ fn a_matrix_pasted_into_one_cell_fills_them_all() {
     h.event(egui::Event::Paste("1\t2\n3\t4".into()));
     h.run();
     assert!(has(&h, "The paste was not used: it holds 4 numbers"));
+    let still: f64 = cell_text(&h, &cell_label(&part, cols, cols - 1))
+        .parse()
+        .unwrap();
+    assert!(
+        (still - top_right).abs() < 1e-12,
+        "the cells kept their numbers"
+    );
 }
 
 /// Enters the key with row 2, column 3 off by one and checks.
@@ -266,6 +273,14 @@ fn check_marks_the_wrong_cell_in_words_and_the_hint_follows_two_tries() {
         "the hint after the second wrong try"
     );
     assert_eq!(checked.borrow().len(), 2);
+    h.get_by_label("Show solution").click();
+    h.run();
+    let solution = exercise::key(Topic::WorldMatrix, 3).solution;
+    assert!(!solution.is_empty());
+    for step in &solution {
+        assert!(has(&h, &step.title), "the step {} is shown", step.title);
+    }
+    save(&mut h, "exercise-hint-and-solution-1280");
 }
 
 #[test]
