@@ -284,6 +284,50 @@ fn check_marks_the_wrong_cell_in_words_and_the_hint_follows_two_tries() {
 }
 
 #[test]
+fn enter_in_a_cell_checks_and_names_the_cells_left_empty() {
+    let mut h = open("ex=world_matrix&seed=3", None);
+    h.run();
+    let (part, cols, key) = matrix_part(&mut h);
+    let first = cell_label(&part, cols, 0);
+    h.get_by_label(&first).click();
+    h.run();
+    h.get_by_label(&first)
+        .type_text(&typed(key[0], part.decimals, true));
+    h.key_press(egui::Key::Enter);
+    h.run();
+    assert!(has(&h, "Score 0 of"), "Enter made the check");
+    assert!(
+        has(
+            &h,
+            &format!("Not checked: {} cells are empty", key.len() - 1)
+        ),
+        "many empty cells are counted"
+    );
+    // A few empty cells are named, and text that is no number is quoted.
+    for (k, v) in key.iter().enumerate().skip(2) {
+        let text = if k == 2 {
+            "abc".to_owned()
+        } else {
+            typed(*v, part.decimals, false)
+        };
+        let label = cell_label(&part, cols, k);
+        h.get_by_label(&label).click();
+        h.run();
+        h.get_by_label(&label).type_text(&text);
+        h.run();
+    }
+    check(&mut h);
+    assert!(
+        has(
+            &h,
+            "Not checked: row 1, column 2 is empty; row 1, column 3 is not read: “abc” is not a \
+             number"
+        ),
+        "the cells are named"
+    );
+}
+
+#[test]
 fn open_this_variant_puts_its_scene_in_the_pipeline_tab() {
     let topic = Topic::ALL
         .into_iter()

@@ -72,12 +72,14 @@ fn marks(session: &Session, i: usize, n: usize) -> Vec<Option<bool>> {
 
 /// Part `i`: its label, its inputs and, with `key` where there is room, the key beside them;
 /// returns whether the key is still to be shown (under the part's marks, on a narrow screen).
+/// Sets `enter` when Enter was pressed in one of its cells.
 pub fn part(
     ui: &mut Ui,
     session: &mut Session,
     i: usize,
     editable: bool,
     key: Option<&Key>,
+    enter: &mut bool,
 ) -> bool {
     let part = session.exercise.parts[i].clone();
     ui.add(egui::Label::new(RichText::new(&part.label).strong()).wrap());
@@ -87,7 +89,9 @@ pub fn part(
     let grid_width = cols as f32 * (CELL_WIDTH + 6.0);
     let wide = ui.available_width() >= 2.0 * grid_width + 30.0;
     let mut show = |ui: &mut Ui| {
-        ui.add_enabled_ui(editable, |ui| entry(ui, session, i, &part));
+        *enter |= ui
+            .add_enabled_ui(editable, |ui| entry(ui, session, i, &part))
+            .inner;
     };
     match key_value {
         Some(v) if wide => {
@@ -114,7 +118,8 @@ pub fn key_under(ui: &mut Ui, part: &Part, key: &Key) {
 }
 
 /// The inputs of one part.
-fn entry(ui: &mut Ui, session: &mut Session, i: usize, part: &Part) {
+fn entry(ui: &mut Ui, session: &mut Session, i: usize, part: &Part) -> bool {
+    let mut session_enter = false;
     match &part.shape {
         Shape::Choice(options) => {
             if let Entry::Choice(picked) = &mut session.entries[i] {
@@ -139,7 +144,7 @@ fn entry(ui: &mut Ui, session: &mut Session, i: usize, part: &Part) {
             take_paste(ui, session, i, part, rows, cols);
             let marks = marks(session, i, rows * cols);
             let Entry::Cells(cells) = &mut session.entries[i] else {
-                return;
+                return false;
             };
             let p = theme::of(ui);
             egui::Grid::new(("exercise-part", part.id))
@@ -164,6 +169,12 @@ fn entry(ui: &mut Ui, session: &mut Session, i: usize, part: &Part) {
                             }
                             let response =
                                 ui.add(edit).accessible_name(format!("{} {name}", part.id));
+                            // Enter in a cell checks, as the Check button does.
+                            if response.lost_focus()
+                                && ui.input(|inp| inp.key_pressed(egui::Key::Enter))
+                            {
+                                session_enter = true;
+                            }
                             if let Some(col) = colour {
                                 ui.painter().rect_stroke(
                                     response.rect.expand(1.0),
@@ -178,6 +189,7 @@ fn entry(ui: &mut Ui, session: &mut Session, i: usize, part: &Part) {
                 });
         }
     }
+    session_enter
 }
 
 /// The placeholder of an empty cell: the component's name (none in a matrix).

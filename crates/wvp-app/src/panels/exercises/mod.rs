@@ -232,9 +232,10 @@ fn question(ui: &mut Ui, session: &mut Session, show_key: bool, editable: bool, 
     let per_row = ((ui.available_width() / block).floor() as usize).max(1);
     let n = session.exercise.parts.len();
     ui.separator();
+    let mut enter = false;
     for first in (0..n).step_by(per_row) {
         let mut one = |ui: &mut Ui, i: usize| {
-            let key_left = inputs::part(ui, session, i, editable, key.as_ref());
+            let key_left = inputs::part(ui, session, i, editable, key.as_ref(), &mut enter);
             report::part_marks(ui, session, i);
             if key_left && let Some(k) = &key {
                 inputs::key_under(ui, &session.exercise.parts[i], k);
@@ -259,7 +260,7 @@ fn question(ui: &mut Ui, session: &mut Session, show_key: bool, editable: bool, 
         let check = ui
             .add_enabled(editable, egui::Button::new("Check"))
             .on_hover_text("Marks each cell; for practice, nothing is recorded");
-        if check.clicked() {
+        if check.clicked() || (enter && editable) {
             out.checked = Some(session.check());
         }
         let solution = if session.show_solution {

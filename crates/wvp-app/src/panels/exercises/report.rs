@@ -63,12 +63,17 @@ fn capitalized(s: &str) -> String {
 pub fn part_marks(ui: &mut Ui, session: &Session, i: usize) {
     let p = theme::of(ui);
     let part = &session.exercise.parts[i];
-    let unread: Vec<String> = session
-        .unread
+    let mine: Vec<_> = session.unread.iter().filter(|u| u.part == i).collect();
+    let empty = mine.iter().filter(|u| u.empty).count();
+    // Many empty cells are counted, not listed: the list would be a wall of text.
+    let mut unread: Vec<String> = mine
         .iter()
-        .filter(|u| u.part == i)
+        .filter(|u| !u.empty || empty <= 3)
         .map(|u| format!("{} {}", cell_name(&part.shape, u.cell), u.why))
         .collect();
+    if empty > 3 {
+        unread.insert(0, format!("{empty} cells are empty"));
+    }
     if !unread.is_empty() {
         let text = format!("Not checked: {}", unread.join("; "));
         widgets::tag(ui, &capitalized(&text), p.error);

@@ -73,6 +73,8 @@ pub struct Unread {
     pub cell: usize,
     /// Why, in words.
     pub why: String,
+    /// Whether it is empty (else it holds text that is not a number).
+    pub empty: bool,
 }
 
 /// An exercise being worked on.
@@ -152,11 +154,13 @@ impl Session {
                                 part: i,
                                 cell,
                                 why: "is empty".into(),
+                                empty: true,
                             }),
                             Err(e) => self.unread.push(Unread {
                                 part: i,
                                 cell,
                                 why: format!("is not read: {e}"),
+                                empty: false,
                             }),
                         }
                     }
