@@ -328,6 +328,30 @@ fn enter_in_a_cell_checks_and_names_the_cells_left_empty() {
 }
 
 #[test]
+fn a_transposed_matrix_is_named_and_explained() {
+    let mut h = open("ex=world_matrix&seed=3", None);
+    h.run();
+    let (part, cols, key) = matrix_part(&mut h);
+    let rows = key.len() / cols;
+    let transposed: Vec<f64> = (0..key.len())
+        .map(|i| key[(i % cols) * rows + i / cols])
+        .collect();
+    let answer = Answer::from([(part.id.to_string(), Value::Numbers(transposed))]);
+    let report = h.state_mut().exercise_submit(&answer).unwrap();
+    let marked = report.parts.iter().find(|p| p.id == part.id).unwrap();
+    assert_eq!(
+        marked.mistakes,
+        [exercise::Mistake::Transposed],
+        "{marked:?}"
+    );
+    h.run();
+    assert!(
+        has(&h, exercise::Mistake::Transposed.sentence()),
+        "the mistake's sentence is shown"
+    );
+}
+
+#[test]
 fn open_this_variant_puts_its_scene_in_the_pipeline_tab() {
     let topic = Topic::ALL
         .into_iter()
