@@ -432,14 +432,18 @@ fn every_topic_shows_its_parts_and_its_key_is_right_through_the_page() {
 
 #[test]
 fn the_tab_fits_a_laptop_and_a_phone_with_the_key_and_the_marks() {
-    for (w, hgt) in [(1280.0, 800.0), (390.0, 844.0)] {
+    for (w, hgt, theme) in [
+        (1280.0, 800.0, "light"),
+        (1280.0, 800.0, "dark"),
+        (390.0, 844.0, "dark"),
+    ] {
         let mut h = Harness::builder()
             .with_size(egui::Vec2::new(w, hgt))
             .wgpu()
-            .build_eframe(|cc| {
+            .build_eframe(move |cc| {
                 let start = StartOptions {
                     query: String::new(),
-                    fragment: "ex=world_matrix&seed=3&key=1".into(),
+                    fragment: format!("ex=world_matrix&seed=3&key=1&theme={theme}"),
                 };
                 ExplorerApp::new(cc, Hooks::default(), &start)
             });
@@ -460,7 +464,7 @@ fn the_tab_fits_a_laptop_and_a_phone_with_the_key_and_the_marks() {
             "{w}: a cell has room for −0.87: {first:?}"
         );
         assert!(has(&h, "Row 2, column 3 is wrong"));
-        save(&mut h, &format!("exercise-{w}x{hgt}"));
+        save(&mut h, &format!("exercise-{theme}-{w}x{hgt}"));
     }
 }
 
