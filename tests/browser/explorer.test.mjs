@@ -115,13 +115,13 @@ async function clickAt(page, [x, y]) {
  * toolbar changes; the tests that use them fail loudly when a click lands elsewhere.
  */
 const AT_1280 = {
-  file: [626, 14],
-  copyLink: [693, 14],
-  textView: [778, 14],
-  loadScene: [660, 43],
-  saveScene: [676, 68],
-  exportCsv: [676, 93],
-  savePng: [700, 118],
+  file: [711, 14],
+  copyLink: [778, 14],
+  textView: [863, 14],
+  loadScene: [745, 43],
+  saveScene: [761, 68],
+  exportCsv: [761, 93],
+  savePng: [785, 118],
 };
 
 /** Opens the File menu and clicks `item`, expecting `event` ('download', 'filechooser'). */
