@@ -2,6 +2,7 @@
 
 mod decimal_comma;
 mod errors;
+mod exercises;
 mod glm_copy;
 mod layout;
 mod ui;

@@ -157,10 +157,11 @@ fn every_matrix_is_whole_and_every_note_wraps() {
 }
 
 /// The tabs whose every label is checked, by their link.
-const TABS: [(&str, &str); 3] = [
+const TABS: [(&str, &str); 4] = [
     ("pipeline", ""),
     ("Euler angles", "tab=euler"),
     ("Quaternions", "tab=quaternions"),
+    ("Exercises", "ex=world_matrix&seed=3&key=1"),
 ];
 
 #[test]
@@ -252,7 +253,11 @@ fn nothing_is_cut_at_the_right_edge_of_the_euler_and_quaternion_tabs() {
                     }
                 }
             }
-            assert!(views >= 2, "{tab}, {size}: only {views} 3D views found");
+            // The Exercises tab has no 3D view; its cells and key are checked for cuts too.
+            assert!(
+                views >= 2 || *tab == "Exercises",
+                "{tab}, {size}: only {views} 3D views found"
+            );
             assert!(
                 cut.is_empty(),
                 "{tab}, {size}, cut at {}:\n{}",
