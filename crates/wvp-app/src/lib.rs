@@ -19,7 +19,8 @@
 //!   the shared [`panels::PanelCx`] plus its own state, and imports nothing above it.
 //! - leaves that anything may use: [`display`] (settings that change no number), [`computed`]
 //!   (the trace of the scene), [`host`] (what the app tells and asks of its page), [`widgets`],
-//!   [`number_input`], [`format`](mod@format), [`theme`], [`layout`], [`page`], [`views3d`], [`notes`].
+//!   [`number_input`], [`format`](mod@format), [`theme`], [`layout`], [`page`], [`views3d`], [`notes`];
+//!   `options` sets eframe up (window and web options, fonts, the theme preference).
 
 pub mod computed;
 pub mod display;
@@ -29,6 +30,7 @@ pub mod layout;
 pub mod link;
 pub mod notes;
 pub mod number_input;
+mod options;
 pub mod page;
 pub mod panels;
 pub mod state;
@@ -43,6 +45,10 @@ use wvp_core::{Scene, SceneError};
 pub use computed::Computed;
 pub use display::{Display, ThemeChoice};
 pub use host::{Hooks, Notice, PageRequest, StartOptions, TextCallback};
+#[cfg(not(target_arch = "wasm32"))]
+pub use options::native_options;
+#[cfg(target_arch = "wasm32")]
+pub use options::web_options;
 pub use page::PageInput;
 pub use state::{AppState, Tab};
 
@@ -63,65 +69,12 @@ pub struct ExplorerApp {
     reader_decimal: wvp_core::format::Separator,
 }
 
-/// The eframe options the app needs on the web (the 3D views draw into textures of their
-/// own, so eframe's pass needs no depth buffer).
-#[cfg(target_arch = "wasm32")]
-#[must_use]
-pub fn web_options() -> eframe::WebOptions {
-    eframe::WebOptions::default()
-}
-
-/// The eframe options the app needs natively.
-#[cfg(not(target_arch = "wasm32"))]
-#[must_use]
-pub fn native_options() -> eframe::NativeOptions {
-    eframe::NativeOptions {
-        viewport: egui::ViewportBuilder::default()
-            .with_title("wvp-explorer")
-            .with_inner_size([1400.0, 900.0]),
-        ..Default::default()
-    }
-}
-
-/// egui's proportional font lacks maths symbols the notes use (∈, ⇔, ‖, ∓, ⁻¹); the monospace
-/// Hack, already bundled, has them, so it becomes the proportional fallback at no extra size.
-/// Both fonts are drawn without sub-pixel binning.
-fn install_fonts(ctx: &egui::Context) {
-    let mut fonts = egui::FontDefinitions::default();
-    if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional) {
-        let at = family.len().min(1);
-        family.insert(at, "Hack".to_owned());
-    }
-    // No sub-pixel binning: each glyph is rasterized once per size instead of at up to four
-    // horizontal offsets. For the monospace font, whose glyphs all have one advance, whole
-    // pixels keep the matrices' columns even (compared side by side in headless Chromium); for
-    // the proportional one, the difference is hard to see beside the page with it (screenshots
-    // at 1280 × 800), and the first frame rasterizes half the glyph area (the atlas fill) and
-    // takes about an eighth less processor time natively (README, "Performance").
-    for name in ["Hack", "Ubuntu-Light"] {
-        if let Some(data) = fonts.font_data.get_mut(name) {
-            let mut font = (**data).clone();
-            font.tweak.subpixel_binning = Some(false);
-            *data = std::sync::Arc::new(font);
-        }
-    }
-    ctx.set_fonts(fonts);
-}
-
 /// The state a link is read over and written against: the defaults, with the reader's decimal
 /// separator (so that a link that does not name one shows each reader their own).
 fn defaults(decimal: wvp_core::format::Separator) -> AppState {
     let mut state = AppState::default();
     state.display.decimal = decimal;
     state
-}
-
-fn theme_preference(choice: ThemeChoice) -> egui::ThemePreference {
-    match choice {
-        ThemeChoice::System => egui::ThemePreference::System,
-        ThemeChoice::Light => egui::ThemePreference::Light,
-        ThemeChoice::Dark => egui::ThemePreference::Dark,
-    }
 }
 
 impl ExplorerApp {
@@ -140,7 +93,7 @@ impl ExplorerApp {
     /// same as [`Self::new`] but without the GPU views' renderer.
     #[must_use]
     pub fn with_context(ctx: &egui::Context, hooks: Hooks, start: &StartOptions) -> Self {
-        install_fonts(ctx);
+        options::install_fonts(ctx);
         theme::install(ctx);
         let reader_decimal = wvp_core::format::decimal_for_languages(&start.languages);
         let decoded = link::decode_over(&start.query, &start.fragment, &defaults(reader_decimal));
@@ -260,7 +213,7 @@ impl ExplorerApp {
 
     fn apply_display(&self, ctx: &egui::Context) {
         let d = self.state.display;
-        ctx.set_theme(theme_preference(d.theme));
+        ctx.set_theme(options::theme_preference(d.theme));
         if (ctx.zoom_factor() - d.scale).abs() > 1e-4 {
             ctx.set_zoom_factor(d.scale);
         }

@@ -84,8 +84,9 @@ fn theme_menu(ui: &mut Ui, d: &mut Display) {
 /// The decimal separator of every number on the page (inputs read both whatever it is).
 fn decimal_menu(ui: &mut Ui, d: &mut Display) {
     let label = match d.decimal {
-        Separator::Point => "Decimal point",
-        Separator::Comma => "Decimal comma",
+        // One word, so that the bar still fits a 1280-pixel window on one line.
+        Separator::Point => "Point",
+        Separator::Comma => "Comma",
     };
     ui.menu_button(label, |ui| {
         for (choice, text) in [
@@ -98,7 +99,9 @@ fn decimal_menu(ui: &mut Ui, d: &mut Display) {
         }
     })
     .response
-    .on_hover_text("How numbers are written; inputs take 0,5 and 0.5 either way");
+    .on_hover_text(
+        "The decimal separator: how numbers are written; inputs take 0,5 and 0.5 either way",
+    );
 }
 
 /// Draws the bar and the notice below it; returns what was asked for. `page` tells whether a

@@ -191,7 +191,7 @@ fn glm_code_keeps_the_point_and_the_copies_for_spreadsheets_follow_the_comma() {
 #[test]
 fn the_toolbar_switches_the_separator() {
     let mut h = harness("");
-    h.get_by_label("Decimal point").click();
+    h.get_by_label("Point").click();
     h.run();
     h.get_by_label("Comma: 0,5").click();
     h.run();

@@ -674,3 +674,30 @@ fn the_page_hears_of_each_change_of_the_scene_but_not_of_the_start() {
     h.step();
     assert_eq!(scenes.borrow().len(), 1);
 }
+
+#[test]
+fn the_toolbar_fits_one_line_at_a_laptop() {
+    // A bar that wraps pushes the whole page down a line (it did when the decimal separator got
+    // its own button): every item of the bar on the tab bar's line at 1280 × 800, as in a page.
+    let mut h = harness_with(egui::Vec2::new(1280.0, 800.0), "", true);
+    h.run();
+    let line = h.get_by_label("Starship pipeline").rect();
+    for label in [
+        "Exercises",
+        "Seed notes",
+        "File",
+        "Copy link",
+        "Text view",
+        "Theme: system",
+        "Point",
+        "A−",
+        "100 %",
+        "A+",
+    ] {
+        let r = h.get_by_label(label).rect();
+        assert!(
+            (r.center().y - line.center().y).abs() < 1.0 && r.max.x <= 1280.0,
+            "{label} at {r:?}, the tab bar's line at {line:?}"
+        );
+    }
+}
