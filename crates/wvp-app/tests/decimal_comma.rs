@@ -248,3 +248,12 @@ fn the_csv_export_uses_semicolons_under_the_comma() {
     );
     assert!(text.contains("vertex;A;local;0,0;0,0;-2,0;1,0\n"), "{text}");
 }
+
+#[test]
+fn an_exercises_givens_follow_the_comma() {
+    let h = harness("ex=world_matrix&seed=3&decimal=comma");
+    let texts = painted(&h);
+    // The ship's position is given as (2, 0, 0): a list, written with "; " under the comma.
+    assert!(texts.iter().any(|t| t == "(2; 0; 0)"), "{texts:?}");
+    assert!(!texts.iter().any(|t| t == "(2, 0, 0)"), "{texts:?}");
+}

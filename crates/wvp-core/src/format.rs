@@ -296,9 +296,51 @@ pub fn escape_within(s: &str, max: usize) -> String {
     }
 }
 
+/// `text`, numbers written with the point and lists with ", " (what the presets write), in
+/// the given separator's convention: with the comma, a point between two digits becomes a comma
+/// and the list separator ", " becomes "; " (`(0.5, −1)` → `(0,5; −1)`), as
+/// [`Separator::Comma`] numbers are listed. For short texts that are numbers and lists only,
+/// such as an exercise's givens; prose would lose its commas.
+#[must_use]
+pub fn in_separator(text: &str, decimal: Separator) -> Cow<'_, str> {
+    if decimal == Separator::Point {
+        return Cow::Borrowed(text);
+    }
+    let chars: Vec<char> = text.chars().collect();
+    let digit = |i: Option<&char>| i.is_some_and(char::is_ascii_digit);
+    let mut out = String::with_capacity(text.len());
+    for (i, &c) in chars.iter().enumerate() {
+        match c {
+            '.' if i > 0 && digit(chars.get(i - 1)) && digit(chars.get(i + 1)) => out.push(','),
+            ',' if chars.get(i + 1) == Some(&' ') => out.push(';'),
+            _ => out.push(c),
+        }
+    }
+    Cow::Owned(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn lists_and_decimals_in_the_comma_convention() {
+        assert_eq!(
+            in_separator("(0.5, −1, 2.25)", Separator::Comma),
+            "(0,5; −1; 2,25)"
+        );
+        assert_eq!(
+            in_separator("1 + 0.5i − 3j + 0k", Separator::Comma),
+            "1 + 0,5i − 3j + 0k"
+        );
+        assert_eq!(in_separator("120°", Separator::Comma), "120°");
+        // A point that is no decimal point stays, and the point convention changes nothing.
+        assert_eq!(in_separator("Ry(45°).", Separator::Comma), "Ry(45°).");
+        assert!(matches!(
+            in_separator("(0.5, 1)", Separator::Point),
+            Cow::Borrowed("(0.5, 1)")
+        ));
+    }
 
     #[test]
     fn controls_are_escaped_and_the_rest_kept() {

@@ -214,12 +214,15 @@ fn question(ui: &mut Ui, session: &mut Session, show_key: bool, editable: bool, 
     ui.label(RichText::new(session.exercise.topic.title()).strong());
     ui.add(egui::Label::new(&session.exercise.statement).wrap());
     if !session.exercise.givens.is_empty() {
+        // The engine writes its givens with the point; shown in the page's separator.
+        let decimal = crate::number_input::decimal(ui.ctx());
         egui::Grid::new("exercise-givens")
             .num_columns(2)
             .show(ui, |ui| {
                 for g in &session.exercise.givens {
                     ui.label(&g.label);
-                    ui.add(egui::Label::new(RichText::new(&g.value).monospace()).wrap());
+                    let value = wvp_core::format::in_separator(&g.value, decimal);
+                    ui.add(egui::Label::new(RichText::new(value.as_ref()).monospace()).wrap());
                     ui.end_row();
                 }
             });
