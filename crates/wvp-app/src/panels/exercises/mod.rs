@@ -209,6 +209,9 @@ fn picker(ui: &mut Ui, cx: &mut Cx<'_>) {
     });
 }
 
+/// Below this width (points) the givens go under their labels instead of beside them.
+const GIVENS_SIDE_BY_SIDE: f32 = 560.0;
+
 /// The statement, the givens, the parts with their inputs and marks, and the actions.
 fn question(ui: &mut Ui, session: &mut Session, show_key: bool, editable: bool, out: &mut Outcome) {
     ui.label(RichText::new(session.exercise.topic.title()).strong());
@@ -216,16 +219,27 @@ fn question(ui: &mut Ui, session: &mut Session, show_key: bool, editable: bool, 
     if !session.exercise.givens.is_empty() {
         // The engine writes its givens with the point; shown in the page's separator.
         let decimal = crate::number_input::decimal(ui.ctx());
-        egui::Grid::new("exercise-givens")
-            .num_columns(2)
-            .show(ui, |ui| {
-                for g in &session.exercise.givens {
-                    ui.label(&g.label);
-                    let value = wvp_core::format::in_separator(&g.value, decimal);
-                    ui.add(egui::Label::new(RichText::new(value.as_ref()).monospace()).wrap());
-                    ui.end_row();
-                }
-            });
+        let value_of = |g: &wvp_core::exercise::Given| {
+            let text = wvp_core::format::in_separator(&g.value, decimal);
+            egui::Label::new(RichText::new(text.as_ref()).monospace()).wrap()
+        };
+        if ui.available_width() < GIVENS_SIDE_BY_SIDE {
+            // Narrow (a phone): each value under its label, so that a matrix keeps its rows whole.
+            for g in &session.exercise.givens {
+                ui.label(&g.label);
+                ui.indent(("given", g.id), |ui| ui.add(value_of(g)));
+            }
+        } else {
+            egui::Grid::new("exercise-givens")
+                .num_columns(2)
+                .show(ui, |ui| {
+                    for g in &session.exercise.givens {
+                        ui.label(&g.label);
+                        ui.add(value_of(g));
+                        ui.end_row();
+                    }
+                });
+        }
     }
     let key = show_key.then(|| session.key().clone());
     // The parts side by side where they fit (three 4 × 4 matrices at 1280 points), each with its
