@@ -3,6 +3,7 @@
 use super::cells::{is_integer, mat4_cells};
 use super::mistake::Mistake;
 use super::pipeline::{D, M4, transposed};
+use super::question::Given;
 use super::rng::Rng;
 use super::scenes::{self, Traced};
 use super::spec::{Expected, Variant, given, numbers, part, step};
@@ -23,6 +24,21 @@ fn with_half_tan(key: &[f64], aspect: f64, t: f64) -> Option<Vec<f64>> {
     *m.get_mut(0)? = sx;
     *m.get_mut(5)? = sy;
     Some(m)
+}
+
+/// The givens both kinds of projection have: aspect, near, far and the depth range.
+fn shared_givens(aspect: f64, near: f64, far: f64, depth: DepthRange) -> [Given; 4] {
+    [
+        given("aspect", "Aspect a", num(aspect), vec![aspect]),
+        given("near", "Near n", num(near), vec![near]),
+        given("far", "Far f", num(far), vec![far]),
+        given(
+            "depth",
+            "Depth range",
+            depth.label().to_string(),
+            Vec::new(),
+        ),
+    ]
 }
 
 /// Step III: the projection matrix, perspective or parallel, in the variant's depth range.
@@ -84,23 +100,14 @@ pub(super) fn projection(seed: u64) -> Variant {
                     num(far),
                     depth.label()
                 ),
-                vec![
-                    given(
-                        "fov_y_deg",
-                        "Field of view fovy",
-                        deg(fov_y_deg),
-                        vec![fov_y_deg],
-                    ),
-                    given("aspect", "Aspect a", num(aspect), vec![aspect]),
-                    given("near", "Near n", num(near), vec![near]),
-                    given("far", "Far f", num(far), vec![far]),
-                    given(
-                        "depth",
-                        "Depth range",
-                        depth.label().to_string(),
-                        Vec::new(),
-                    ),
-                ],
+                std::iter::once(given(
+                    "fov_y_deg",
+                    "Field of view fovy",
+                    deg(fov_y_deg),
+                    vec![fov_y_deg],
+                ))
+                .chain(shared_givens(aspect, near, far, depth))
+                .collect(),
                 format!(
                     "t = tan(fovy/2) = tan({}) = {}; 1/(a·t) = {}, 1/t = {}",
                     deg(fov_y_deg / 2.0),
@@ -128,23 +135,14 @@ pub(super) fn projection(seed: u64) -> Variant {
                     num(far),
                     depth.label()
                 ),
-                vec![
-                    given(
-                        "half_height",
-                        "Half height h",
-                        num(half_height),
-                        vec![half_height],
-                    ),
-                    given("aspect", "Aspect a", num(aspect), vec![aspect]),
-                    given("near", "Near n", num(near), vec![near]),
-                    given("far", "Far f", num(far), vec![far]),
-                    given(
-                        "depth",
-                        "Depth range",
-                        depth.label().to_string(),
-                        Vec::new(),
-                    ),
-                ],
+                std::iter::once(given(
+                    "half_height",
+                    "Half height h",
+                    num(half_height),
+                    vec![half_height],
+                ))
+                .chain(shared_givens(aspect, near, far, depth))
+                .collect(),
                 format!(
                     "1/(a·h) = {}, 1/h = {}",
                     num(1.0 / (aspect * half_height)),
