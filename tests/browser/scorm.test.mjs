@@ -248,7 +248,7 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
     await page.evaluate((setup) => window.lms(setup), { cmi, launch: `wvp-explorer.html${query}` });
     const frame = page.frameLocator('#sco');
     await page
-      .waitForFunction(() => document.getElementById('sco')?.contentWindow?.wvpScorm?.state, undefined, {
+      .waitForFunction(() => document.getElementById('sco')?.contentWindow?.wvpScorm?.state?.ready, undefined, {
         timeout: 60_000,
         polling: 100,
       })
@@ -392,7 +392,9 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
     ready();
     const alone = await browser.context.newPage();
     await alone.goto(`${server.url}wvp-explorer.html?exercises=world_matrix:1,no_such_topic:2`);
-    await alone.locator('#wvp-scorm').waitFor({ timeout: 90_000 });
+    // The bar is there before the explorer has started the assignment ("Starting the exercises…").
+    await alone.waitForFunction(() => window.wvpScorm?.state?.ready, undefined, { timeout: 90_000, polling: 100 });
+    await alone.locator('#wvp-scorm', { hasText: 'Exercise 1 of 1' }).waitFor({ timeout: 10_000 });
     const text = await alone.locator('#wvp-scorm').innerText();
     assert.match(text, /nothing is recorded/);
     assert.match(text, /Exercise 1 of 1/);
