@@ -2,6 +2,7 @@
 
 mod api_edges;
 mod concerns;
+mod describe;
 mod errors;
 mod exercise;
 mod finiteness;

@@ -16,6 +16,7 @@
 //! | [`gimbal`] | three nested rings for an Euler order, gimbal lock and the angle that survives it |
 //! | [`motion`] | world- versus local-space increments on two copies of a body |
 //! | [`arcs`] | the axis-angle picture of a quaternion; slerp versus matrix lerp |
+//! | [`describe`] | each view above in words, for screen readers |
 //!
 //! ## Conventions
 //!
@@ -32,6 +33,7 @@
 
 pub mod arcs;
 pub mod camera_image;
+pub mod describe;
 mod error;
 mod figure;
 pub mod gimbal;
