@@ -22,6 +22,7 @@
 //!   [`number_input`], [`format`](mod@format), [`theme`], [`layout`], [`page`], [`views3d`], [`notes`];
 //!   `options` sets eframe up (window and web options, fonts, the theme preference).
 
+pub mod a11y;
 pub mod computed;
 pub mod display;
 pub mod format;

@@ -116,9 +116,10 @@ pub fn ui(ui: &mut Ui, state: &mut AppState, notice: Option<&Notice>, page: bool
                 if !compact {
                     ui.label(RichText::new("wvp-explorer").heading().strong());
                     ui.separator();
-                    for (tab, label) in Tab::ALL {
-                        ui.selectable_value(&mut state.tab, tab, label);
-                    }
+                    let tabs = Tab::ALL
+                        .map(|(tab, label)| (ui.selectable_value(&mut state.tab, tab, label), tab));
+                    let tabs = tabs.each_ref().map(|(r, tab)| (r, *tab == state.tab));
+                    crate::a11y::tab_list(ui, "Tabs", &tabs);
                     ui.separator();
                     ui.menu_button("File", |ui| {
                         let editable = !state.display.readonly;
@@ -173,12 +174,21 @@ pub fn ui(ui: &mut Ui, state: &mut AppState, notice: Option<&Notice>, page: bool
                 let p = theme::of(ui);
                 ui.horizontal_wrapped(|ui| {
                     let colour = if n.problem { p.error } else { p.ok };
-                    ui.add(egui::Label::new(RichText::new(&n.text).color(colour)).wrap());
+                    let r = ui.add(egui::Label::new(RichText::new(&n.text).color(colour)).wrap());
+                    // Said when it appears: at once for a problem, else after what is being said.
+                    let live = if n.problem {
+                        egui::accesskit::Live::Assertive
+                    } else {
+                        egui::accesskit::Live::Polite
+                    };
+                    crate::a11y::live(ui, &r, live);
                     if ui.small_button("Dismiss").clicked() {
                         actions.push(Action::DismissNotice);
                     }
                 });
             }
+            // What the last edit changed, for a screen reader (nothing is drawn).
+            crate::a11y::announcer(ui);
         });
     actions
 }

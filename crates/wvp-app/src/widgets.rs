@@ -7,6 +7,7 @@ use wvp_core::notes::SeedNote;
 use wvp_core::pipeline::MatrixInfo;
 use wvp_core::seed::{Comparison, TableKey};
 
+use crate::a11y;
 use crate::format::{Digits, num, short_in};
 use crate::number_input::{self, Watch};
 use crate::theme;
@@ -82,11 +83,36 @@ impl Cells {
     }
 }
 
+/// What a screen reader gives as a table's caption: its name ("M_W · World matrix") and its
+/// formula or convention.
+#[derive(Debug, Clone, Copy)]
+pub struct Caption<'a> {
+    /// The table's name.
+    pub name: &'a str,
+    /// Its formula, if any.
+    pub description: Option<&'a str>,
+}
+
 /// A grid of numbers, right-aligned in columns of one fixed width, in a monospace font; cells
-/// marked [`Mark::Differs`] get the palette's "differs" background.
-pub fn grid(ui: &mut Ui, rows: &[Vec<f64>], precision: impl Into<Digits>, marks: &[Vec<Mark>]) {
+/// marked [`Mark::Differs`] get the palette's "differs" background. For a screen reader it is
+/// the table `name`, its cells the numbers as shown.
+pub fn grid(
+    ui: &mut Ui,
+    name: &str,
+    rows: &[Vec<f64>],
+    precision: impl Into<Digits>,
+    marks: &[Vec<Mark>],
+) {
     let cells = Cells::new(ui, rows, precision);
-    grid_of(ui, &cells, marks);
+    grid_of(
+        ui,
+        &cells,
+        marks,
+        Caption {
+            name,
+            description: None,
+        },
+    );
 }
 
 /// [`grid`] of cells already laid out.
@@ -94,14 +120,24 @@ pub fn grid(ui: &mut Ui, rows: &[Vec<f64>], precision: impl Into<Digits>, marks:
 /// Every cell has the same, known size, so the grid needs no `egui::Grid`, which would measure
 /// its columns in an extra pass the first time it is shown (a whole extra layout of the page in
 /// its first frame).
-fn grid_of(ui: &mut Ui, cells: &Cells, marks: &[Vec<Mark>]) {
+fn grid_of(ui: &mut Ui, cells: &Cells, marks: &[Vec<Mark>], caption: Caption<'_>) {
     let cell = cells.width;
     let height = ui.text_style_height(&egui::TextStyle::Monospace).ceil();
     let p = theme::of(ui);
     ui.vertical(|ui| {
+        let columns = cells.galleys.iter().map(Vec::len).max().unwrap_or(0);
+        a11y::table(
+            ui,
+            caption.name,
+            caption.description,
+            cells.galleys.len(),
+            columns,
+        );
+        let semantics = a11y::on(ui);
         ui.spacing_mut().item_spacing = egui::vec2(GRID_SPACING, GRID_ROW_SPACING);
         for (r, row) in cells.galleys.iter().enumerate() {
             ui.horizontal(|ui| {
+                a11y::row(ui, r);
                 for (c, galley) in row.iter().enumerate() {
                     let mark = marks
                         .get(r)
@@ -111,8 +147,11 @@ fn grid_of(ui: &mut Ui, cells: &Cells, marks: &[Vec<Mark>]) {
                     // The space and place `allocate_exact_size` gives, without the widget it
                     // makes for each cell: a number needs no hit test.
                     let size = egui::vec2(cell, height);
-                    let (_, frame) = ui.allocate_space(size);
+                    let (id, frame) = ui.allocate_space(size);
                     let rect = ui.layout().align_size_within_rect(size, frame);
+                    if semantics {
+                        a11y::cell(ui, id, rect, egui::Role::Cell, (r, c), galley.text());
+                    }
                     if mark == Mark::Differs {
                         ui.painter().rect_filled(rect, 2.0, p.diff_bg);
                     }
@@ -167,7 +206,19 @@ pub fn matrix_of(ui: &mut Ui, m: &MatrixInfo, cells: &Cells, cmp: &[Comparison])
                 copy_menu(ui, m);
             });
             let marks = marks(cmp, TableKey::Matrix(m.key), 4, 4);
-            grid_of(ui, cells, &marks);
+            // The caption is built only for a screen reader.
+            let name = a11y::on(ui)
+                .then(|| format!("{} · {}", m.symbol, m.name))
+                .unwrap_or_default();
+            grid_of(
+                ui,
+                cells,
+                &marks,
+                Caption {
+                    name: &name,
+                    description: Some(&formula),
+                },
+            );
             ui.add(egui::Label::new(RichText::new(formula.as_ref()).small().weak()).wrap());
             comparison(ui, cmp, TableKey::Matrix(m.key), "values");
         });
@@ -387,15 +438,46 @@ pub fn number(
             add_input(ui, value, (speed, suffix), INPUT_WIDTH, l.id)
         })
         .inner;
+    tell_edit(ui, &response, || label.to_string(), *value, suffix);
     if let Some(m) = refused {
         error(ui, &format!("{label}: {m}"));
     }
     response
 }
 
-/// A section heading that wraps (never a column of letters in a narrow panel).
+/// A section heading that wraps (never a column of letters in a narrow panel); a level-2
+/// heading for a screen reader (the tab's title is level 1).
 pub fn heading(ui: &mut Ui, text: &str) {
-    ui.add(egui::Label::new(RichText::new(text).heading()).wrap());
+    heading_at(ui, 2, text);
+}
+
+/// A heading in the heading font at `level` (2 for a section, 3 within one).
+pub fn heading_at(ui: &mut Ui, level: usize, text: &str) {
+    let r = ui.add(egui::Label::new(RichText::new(text).heading()).wrap());
+    a11y::heading(ui, &r, level);
+}
+
+/// A title in bold (a view's or a part's) that is a heading of `level` for a screen reader.
+pub fn strong_heading(ui: &mut Ui, level: usize, text: impl Into<String>) {
+    let r = ui.add(egui::Label::new(RichText::new(text).strong()).wrap());
+    a11y::heading(ui, &r, level);
+}
+
+/// Tells the announcer ([`a11y::edited`]) that the input `label` now holds `value` (+ `suffix`)
+/// when `response` changed it.
+fn tell_edit(
+    ui: &Ui,
+    response: &egui::Response,
+    label: impl FnOnce() -> String,
+    value: f64,
+    suffix: &str,
+) {
+    if response.changed() {
+        a11y::edited(ui, || {
+            let decimal = number_input::decimal(ui.ctx());
+            format!("{} {}{suffix}", label(), short_in(value, decimal))
+        });
+    }
 }
 
 /// The width of the widest of `labels` in the body font: a column of labels.
@@ -432,6 +514,7 @@ pub fn number_row(
             add_input(ui, value, (speed, suffix), INPUT_WIDTH, l.id)
         })
         .inner;
+    tell_edit(ui, &response, || label.to_string(), *value, suffix);
     if let Some(m) = refused {
         ui.horizontal(|ui| {
             ui.add_space(label_width);
@@ -463,6 +546,7 @@ pub fn vec3(ui: &mut Ui, label: &str, names: [&str; 3], v: &mut [f64; 3], speed:
         for (name, c) in names.iter().zip(v.iter_mut()) {
             let l = ui.label(RichText::new(*name).weak());
             let (response, m) = add_input(ui, c, (speed, ""), width, l.id);
+            tell_edit(ui, &response, || format!("{label} {name}"), *c, "");
             changed |= response.changed();
             if refused.is_none() {
                 refused = m.map(|m| format!("{name}: {m}"));

@@ -1,5 +1,6 @@
 //! wvp-app's integration tests, one module per file, in one binary.
 
+mod a11y;
 mod decimal_comma;
 mod errors;
 mod exercises;

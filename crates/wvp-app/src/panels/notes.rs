@@ -8,13 +8,10 @@ use crate::widgets::note_body;
 
 /// Lists all notes, the ones that change numbers first.
 pub fn ui(ui: &mut Ui, notes: &[SeedNote]) {
+    crate::a11y::tab_panel(ui, None);
+    crate::a11y::announce_edit(ui, String::new);
     crate::page::scroll_vertical(ui, "notes", |ui| {
-        ui.add(
-            egui::Label::new(
-                RichText::new("Where the slides are wrong or easy to misread").heading(),
-            )
-            .wrap(),
-        );
+        crate::widgets::heading_at(ui, 1, "Where the slides are wrong or easy to misread");
         ui.add(egui::Label::new("Each note shows what the slide printed, what is correct, and numbers computed by the explorer that show the difference").wrap());
         for sev in [
             Severity::ChangesNumbers,
@@ -23,11 +20,12 @@ pub fn ui(ui: &mut Ui, notes: &[SeedNote]) {
         ] {
             let group: Vec<&SeedNote> = notes.iter().filter(|n| n.severity == sev).collect();
             ui.add_space(8.0);
-            ui.label(
+            let r = ui.label(
                 RichText::new(format!("{} ({})", sev.label(), group.len()))
                     .heading()
                     .color(theme::of(ui).note),
             );
+            crate::a11y::heading(ui, &r, 3);
             for n in group {
                 crate::widgets::collapsing(
                     ui,

@@ -9,7 +9,7 @@ use wvp_core::EulerAngles;
 use wvp_core::glam::{DVec2, DVec3};
 use wvp_core::views::gimbal::{Gimbal, gimbal};
 use wvp_core::views::orbit::OrbitCamera;
-use wvp_core::views::{EulerOrder, Figure, RingLevel, Role, screen};
+use wvp_core::views::{EulerOrder, Figure, RingLevel, Role, describe, screen};
 
 use crate::format::{Digits, num};
 use crate::theme;
@@ -242,7 +242,7 @@ fn ring_view(
     precision: Digits,
     editable: bool,
 ) {
-    ui.add(egui::Label::new(RichText::new(title(order)).strong()).wrap());
+    widgets::strong_heading(ui, 3, title(order));
     let g = match rings(order, e) {
         Ok(g) => g,
         Err(err) => {
@@ -277,6 +277,9 @@ fn ring_view(
     shown
         .response
         .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, view_name(order)));
+    crate::a11y::image(ui, &shown.response, view_name(order), || {
+        describe::gimbal(&g, &describe::words(precision.decimal))
+    });
     if editable {
         let ppp = ui.ctx().pixels_per_point();
         let rect = shown.rect;
@@ -355,5 +358,9 @@ fn lock_status(ui: &mut Ui, g: &Gimbal, p: Digits) {
         .small()
         .weak()
     };
-    ui.add(egui::Label::new(text).wrap());
+    let r = ui.add(egui::Label::new(text).wrap());
+    if lock.locked {
+        // Said when the rings lock (or nearly), and when what survives the lock changes.
+        crate::a11y::live(ui, &r, egui::accesskit::Live::Polite);
+    }
 }

@@ -6,6 +6,7 @@ use egui::{RichText, Ui};
 use wvp_core::euler::{EulerExtraction, ZyxExtraction, extract_course_order, extract_slide_zyx};
 use wvp_core::glam::DVec3;
 use wvp_core::notes::Topic;
+use wvp_core::views::{EulerOrder, describe};
 use wvp_core::{EulerAngles, glm};
 
 pub mod gimbal;
@@ -81,14 +82,10 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
     });
     let s = &mut *cx.state;
     let t = &mut cx.ui_state.gimbal;
+    crate::a11y::tab_panel(ui, None);
     gimbal::animate(ui, &mut s.angles_deg, t);
     crate::page::scroll_vertical(ui, "euler", |ui| {
-        ui.add(
-            egui::Label::new(
-                RichText::new("Euler angles: R = Ry(yaw) · Rx(pitch) · Rz(roll)").heading(),
-            )
-            .wrap(),
-        );
+        widgets::heading_at(ui, 1, "Euler angles: R = Ry(yaw) · Rx(pitch) · Rz(roll)");
         let [y, x, z] = &mut s.angles_deg;
         ui.add_enabled_ui(editable, |ui| {
             ui.horizontal_wrapped(|ui| {
@@ -129,6 +126,14 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
         });
         // A ring drag or the lock animation may have moved the angles this frame.
         let e = EulerAngles::from_degrees(s.angles_deg[0], s.angles_deg[1], s.angles_deg[2]);
+        // An edited angle, with the rings' state in words, for a screen reader.
+        crate::a11y::announce_edit(ui, || {
+            let words = describe::words(crate::number_input::decimal(ui.ctx()));
+            match gimbal::rings(EulerOrder::Course, e) {
+                Ok(g) => describe::gimbal(&g, &words),
+                Err(err) => err.to_string(),
+            }
+        });
         ui.separator();
         crate::page::section(ui, "numbers", |ui| numbers(ui, e, p, cx.panel.notes));
 
@@ -144,12 +149,7 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
         }
         // Off screen, playing waits (nothing asks for frames for it).
         crate::page::section(ui, "motion", |ui| {
-            ui.add(
-                egui::Label::new(
-                    RichText::new("World space q' = Δq · q, local space q' = q · Δq").heading(),
-                )
-                .wrap(),
-            );
+            widgets::heading(ui, "World space q' = Δq · q, local space q' = q · Δq");
             ui.add(
                 egui::Label::new(
                     "Two copies of the ship start from the angles above; each step turns the left \
@@ -208,7 +208,7 @@ fn numbers(ui: &mut Ui, e: EulerAngles, p: Digits, notes: &crate::notes::Notes) 
     let r = |ui: &mut Ui| {
         ui.vertical(|ui| {
             ui.label(RichText::new("R").strong());
-            grid(ui, &m3(e.to_mat3()), p, &[]);
+            grid(ui, "R", &m3(e.to_mat3()), p, &[]);
         });
     };
     let table = |ui: &mut Ui| {
@@ -242,14 +242,14 @@ fn numbers(ui: &mut Ui, e: EulerAngles, p: Digits, notes: &crate::notes::Notes) 
     }
 
     ui.separator();
-    ui.heading("Angles back from the matrix");
+    widgets::heading(ui, "Angles back from the matrix");
     match extract_course_order(e.to_mat3()) {
         Ok(EulerExtraction::Regular { first, second }) => {
             ui.label(format!("Course order, solution 1: {}", degs(first, p)));
             ui.label(format!("Course order, solution 2: {}", degs(second, p)));
         }
         Ok(EulerExtraction::GimbalLock { angles, combined }) => {
-            ui.colored_label(
+            let r = ui.colored_label(
                 theme::of(ui).warn,
                 format!(
                     "Gimbal lock: pitch = ±90°, only yaw {} roll = {}° is determined. With roll \
@@ -259,6 +259,7 @@ fn numbers(ui: &mut Ui, e: EulerAngles, p: Digits, notes: &crate::notes::Notes) 
                     degs(angles, p)
                 ),
             );
+            crate::a11y::live(ui, &r, egui::accesskit::Live::Polite);
         }
         Err(err) => widgets::error(ui, &err.to_string()),
     }

@@ -178,6 +178,10 @@ pub fn ui(
             shown
                 .response
                 .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, VIEW_NAME));
+            crate::a11y::image(ui, &shown.response, VIEW_NAME, || {
+                let words = wvp_core::views::describe::words(p.decimal);
+                wvp_core::views::describe::motion(&pair, &words)
+            });
         }
         Err(err) => widgets::error(ui, &format!("The view's camera is degenerate: {err}")),
     }

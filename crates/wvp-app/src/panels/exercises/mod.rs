@@ -152,10 +152,12 @@ pub const PRACTICE: &str = "For practice: the key is in the page, so this check 
 /// Shows the tab.
 pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) -> Outcome {
     let mut outcome = Outcome::default();
+    crate::a11y::tab_panel(ui, None);
+    crate::a11y::announce_edit(ui, String::new);
     crate::page::scroll_vertical(ui, "exercises", |ui| {
         // A line of text reads badly wider than this.
         ui.set_max_width(ui.available_width().min(980.0));
-        widgets::heading(ui, "Exercises to compute by hand");
+        widgets::heading_at(ui, 1, "Exercises to compute by hand");
         let warn = theme::of(ui).warn;
         widgets::tag(ui, PRACTICE, warn);
         picker(ui, cx);

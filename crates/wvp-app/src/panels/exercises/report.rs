@@ -143,7 +143,7 @@ pub fn summary(ui: &mut Ui, session: &Session) {
 
 /// Every step of the worked solution.
 pub fn solution(ui: &mut Ui, key: &Key) {
-    widgets::heading(ui, "Solution");
+    widgets::heading_at(ui, 3, "Solution");
     for (n, step) in key.solution.iter().enumerate() {
         ui.label(RichText::new(format!("{}. {}", n + 1, step.title)).strong());
         ui.add(egui::Label::new(RichText::new(&step.text).monospace()).wrap());

@@ -13,6 +13,9 @@ use crate::theme;
 use crate::views3d::{self, Gpu, Scene3d};
 use crate::widgets;
 
+/// The view's accessible name (its description follows the trace).
+pub const VIEW_NAME: &str = "Camera image";
+
 /// Grid steps in screen pixels, the first that leaves enough room between lines is used.
 const STEPS: [f64; 8] = [1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0];
 
@@ -66,6 +69,9 @@ pub fn ui(
         },
         None,
     );
+    crate::a11y::image(ui, &shown.response, VIEW_NAME, || {
+        wvp_core::views::describe::camera_image(t, vertices)
+    });
     let rect = shown.rect;
     // The grid and the rings come with the picture (in the next frame when it is pending).
     if !shown.pending {

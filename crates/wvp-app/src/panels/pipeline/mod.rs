@@ -25,6 +25,9 @@ use crate::panels::context::PanelCx;
 use crate::views3d::OrbitView;
 use crate::widgets::{self, error, matrix};
 
+/// The tab's title for a screen reader (the page shows it as its tab).
+pub const TITLE: &str = "Starship pipeline: the World-View-Projection example, step by step";
+
 /// The tab's 3D views' state, lent from the app state (it is part of the link).
 pub struct Views<'a> {
     /// The observer view of world, camera and frustum.
@@ -77,6 +80,7 @@ fn comparisons(display: Display, computed: &Computed) -> &[Comparison] {
 
 /// The whole panel.
 pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
+    crate::a11y::tab_panel(ui, Some(TITLE));
     let width = ui.available_width();
     match Layout::for_width(width) {
         Layout::Wide => {
@@ -161,12 +165,22 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
 fn inputs(ui: &mut Ui, cx: &mut Cx<'_>, compact: bool) {
     edit_inputs(ui, cx, compact);
     cx.computed.update(cx.scene);
+    // The edited value and the stage table's new pixels, for a screen reader.
+    let computed = &*cx.computed;
+    crate::a11y::announce_edit(ui, || match &computed.trace {
+        Ok(t) => wvp_core::views::describe::pixels(&computed.vertices, t.screen.pixel_y),
+        Err(e) => format!(
+            "the scene cannot be traced: {}",
+            labels::in_words(e, Some(&*cx.scene))
+        ),
+    });
 }
 
 fn edit_inputs(ui: &mut Ui, cx: &mut Cx<'_>, compact: bool) {
     ui.add_enabled_ui(cx.panel.editable, |ui| {
         ui.horizontal_wrapped(|ui| {
             if ui.button("Reset to the slide's values").clicked() {
+                crate::a11y::edited(ui, || "Every input back to the slide's values".into());
                 *cx.scene = Scene::starship();
                 *cx.conversion_problem = None;
             }

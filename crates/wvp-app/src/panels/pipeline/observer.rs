@@ -6,7 +6,7 @@ use egui::{RichText, Ui};
 use wvp_core::pipeline::{StageKey, Trace, VertexTrace};
 use wvp_core::views::morph::{Journey, PipelineSpace};
 use wvp_core::views::observer::observer;
-use wvp_core::views::{Role, screen};
+use wvp_core::views::{Role, describe, screen};
 
 use crate::theme;
 use crate::views3d::{self, Gpu, OrbitView, Scene3d};
@@ -20,6 +20,9 @@ pub const SPACES: [PipelineSpace; 5] = [
     PipelineSpace::Clip,
     PipelineSpace::Ndc,
 ];
+
+/// The view's accessible name (its description follows the scene).
+pub const VIEW_NAME: &str = "Observer view";
 
 /// How fast the journey moves to a chosen stop, in stops per second.
 const SPEED: f64 = 1.6;
@@ -203,6 +206,10 @@ pub fn ui(
         },
         editable.then_some((&mut *orbit, OrbitView::default())),
     );
+    crate::a11y::image(ui, &shown.response, VIEW_NAME, || {
+        let words = describe::words(crate::number_input::decimal(ui.ctx()));
+        describe::observer(&scene, vertices, space, &words)
+    });
     // Hover a vertex: its flags, with the planes named.
     if let Some(px) = views3d::pointer_px(ui, &shown)
         && let Some(pick) = screen::pick(&figure, clip, shown.size_px, px, 14.0, |p| {

@@ -2,11 +2,12 @@
 //! "Points", "Clipping Coordinates" and "Pixel Coordinates" tables — one column per vertex, one
 //! row per coordinate — so four vertices fit in about 500 points.
 
-use egui::{Color32, RichText, Ui};
+use egui::{Color32, RichText, Role, Ui};
 use wvp_core::pipeline::{StageKey, Trace, VertexTrace};
 use wvp_core::scene::PixelY;
 use wvp_core::seed::{Comparison, TableKey};
 
+use crate::a11y;
 use crate::format::num;
 use crate::page;
 use crate::theme;
@@ -27,6 +28,13 @@ fn components(v: &VertexTrace, stage: StageKey) -> Option<Vec<f64>> {
 }
 
 const COMPONENTS: [&str; 4] = ["x", "y", "z", "w"];
+
+const CLOSEST: &str = "Step V · Closest pixel";
+
+/// The stage table's accessible name and description.
+pub const TABLE_NAME: &str = "Every vertex through every stage";
+const TABLE_DESCRIPTION: &str = "One column per vertex, one row per coordinate of each stage, then the closest pixels and \
+     the flags";
 
 /// What the table shows; returns the key of a stage the user clicked, if any.
 pub fn ui(
@@ -82,17 +90,24 @@ pub fn ui(
             .min_col_width(value_width)
             .with_row_color(move |row, _| row_colours.get(row).copied().flatten())
             .show(ui, |ui| {
-                ui.label(RichText::new("Stage").strong());
-                ui.label("");
+                // The same grid as a table with headers, for a screen reader.
+                let mut cells = a11y::TableRows::new(ui);
+                let r = ui.label(RichText::new("Stage").strong());
+                cells.push(&r, Role::ColumnHeader, || None);
+                let r = ui.label("");
+                cells.push(&r, Role::ColumnHeader, || Some("Coordinate".into()));
                 for v in vertices {
-                    ui.label(RichText::new(&v.name).strong());
+                    let r = ui.label(RichText::new(&v.name).strong());
+                    cells.push(&r, Role::ColumnHeader, || None);
                 }
                 ui.end_row();
+                cells.end_row();
                 for st in &t.stages {
                     let n = wvp_core::export::stage_len(st.key);
                     let table = seed_table(st.key);
                     let m = table.map(|k| marks(cmp, k, n, vertices.len()));
                     for (c, comp) in COMPONENTS.iter().take(n).enumerate() {
+                        let stage_name = || Some(format!("{} · {}", st.step, st.name));
                         if c == 0 {
                             let text = RichText::new(format!("{} · {}", st.step, st.name));
                             let text = if st.key == selected_pixels {
@@ -100,26 +115,25 @@ pub fn ui(
                             } else {
                                 text
                             };
-                            let r = ui
-                                .allocate_ui(egui::vec2(label_width, 0.0), |ui| {
-                                    ui.set_width(label_width);
-                                    ui.add(
-                                        egui::Label::new(text).wrap().sense(egui::Sense::click()),
-                                    )
-                                })
-                                .inner
-                                .on_hover_text(format!(
-                                    "{}\n{}",
-                                    crate::format::localize(st.formula, precision.decimal),
-                                    st.convention
-                                ));
+                            let header = ui.allocate_ui(egui::vec2(label_width, 0.0), |ui| {
+                                ui.set_width(label_width);
+                                ui.add(egui::Label::new(text).wrap().sense(egui::Sense::click()))
+                            });
+                            cells.push(&header.response, Role::RowHeader, stage_name);
+                            let r = header.inner.on_hover_text(format!(
+                                "{}\n{}",
+                                crate::format::localize(st.formula, precision.decimal),
+                                st.convention
+                            ));
                             if r.clicked() {
                                 clicked = Some(st.key);
                             }
                         } else {
-                            ui.label("");
+                            let r = ui.label("");
+                            cells.push(&r, Role::RowHeader, stage_name);
                         }
-                        ui.label(RichText::new(*comp).monospace().weak());
+                        let r = ui.label(RichText::new(*comp).monospace().weak());
+                        cells.push(&r, Role::RowHeader, || None);
                         for (vi, v) in vertices.iter().enumerate() {
                             let mark = m
                                 .as_ref()
@@ -129,38 +143,50 @@ pub fn ui(
                             let text = components(v, st.key)
                                 .and_then(|x| x.get(c).copied())
                                 .map_or_else(|| "—".to_string(), |x| num(x, precision));
-                            value_cell(ui, &text, value_width, mark, st.key == selected_pixels);
+                            let r =
+                                value_cell(ui, &text, value_width, mark, st.key == selected_pixels);
+                            cells.push(&r, Role::Cell, || Some(text.clone()));
                         }
                         ui.end_row();
+                        cells.end_row();
                     }
                 }
                 // The slide's last table: the closest integer pixel.
                 let m = marks(cmp, TableKey::ClosestPixel, 2, vertices.len());
                 for (c, comp) in ["x", "y"].iter().enumerate() {
-                    if c == 0 {
-                        ui.label(RichText::new("Step V · Closest pixel").strong());
+                    let r = if c == 0 {
+                        ui.label(RichText::new(CLOSEST).strong())
                     } else {
-                        ui.label("");
-                    }
-                    ui.label(RichText::new(*comp).monospace().weak());
+                        ui.label("")
+                    };
+                    cells.push(&r, Role::RowHeader, || Some(CLOSEST.into()));
+                    let r = ui.label(RichText::new(*comp).monospace().weak());
+                    cells.push(&r, Role::RowHeader, || None);
                     for (vi, v) in vertices.iter().enumerate() {
                         let text = v
                             .pixel_rounded(t.screen.pixel_y)
                             .map_or_else(|| "—".to_string(), |q| q[c].to_string());
                         let mark = m[c].get(vi).copied().unwrap_or_default();
-                        value_cell(ui, &text, value_width, mark, true);
+                        let r = value_cell(ui, &text, value_width, mark, true);
+                        cells.push(&r, Role::Cell, || Some(text.clone()));
                     }
                     ui.end_row();
+                    cells.end_row();
                 }
-                ui.label("Flags");
-                ui.label("");
+                let r = ui.label("Flags");
+                cells.push(&r, Role::RowHeader, || None);
+                let r = ui.label("");
+                cells.push(&r, Role::RowHeader, || Some("Flags".into()));
                 for v in vertices {
-                    ui.vertical(|ui| {
+                    let r = ui.vertical(|ui| {
                         ui.set_max_width(value_width.max(90.0));
                         flags(ui, v);
                     });
+                    cells.push(&r.response, Role::Cell, || Some(flags_in_words(v)));
                 }
                 ui.end_row();
+                cells.end_row();
+                cells.finish(ui, TABLE_NAME, Some(TABLE_DESCRIPTION));
             });
     });
     // The pixels of each vertex as a text the tests and screen readers can find.
@@ -174,10 +200,10 @@ pub fn ui(
     clicked
 }
 
-fn value_cell(ui: &mut Ui, text: &str, width: f32, mark: Mark, strong: bool) {
+fn value_cell(ui: &mut Ui, text: &str, width: f32, mark: Mark, strong: bool) -> egui::Response {
     let p = theme::of(ui);
     let h = ui.text_style_height(&egui::TextStyle::Monospace);
-    let (rect, _) = ui.allocate_exact_size(egui::vec2(width, h), egui::Sense::hover());
+    let (rect, response) = ui.allocate_exact_size(egui::vec2(width, h), egui::Sense::hover());
     if mark == Mark::Differs {
         ui.painter().rect_filled(rect, 2.0, p.diff_bg);
     }
@@ -189,6 +215,26 @@ fn value_cell(ui: &mut Ui, text: &str, width: f32, mark: Mark, strong: bool) {
         egui::TextStyle::Monospace.resolve(ui.style()),
         colour,
     );
+    response
+}
+
+/// A vertex's flags as [`flags`] shows them, in one text (a table cell's for a screen reader).
+fn flags_in_words(v: &VertexTrace) -> String {
+    let mut words = Vec::new();
+    if v.inside {
+        words.push("inside".to_string());
+    }
+    if !v.outside.is_empty() {
+        let planes: Vec<&str> = v.outside.iter().map(|pl| pl.name()).collect();
+        words.push(format!("outside: {}", planes.join(", ")));
+    }
+    if v.behind_camera {
+        words.push("behind the camera".into());
+    }
+    if let Err(e) = &v.ndc {
+        words.push(e.to_string());
+    }
+    words.join("; ")
 }
 
 /// A vertex's flags, in the colours the 3D views use for them.

@@ -69,6 +69,10 @@ pub fn ui(
             shown
                 .response
                 .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, VIEW_NAME));
+            crate::a11y::image(ui, &shown.response, VIEW_NAME, || {
+                let words = wvp_core::views::describe::words(digits.decimal);
+                wvp_core::views::describe::axis_angle(&picture, &words)
+            });
         }
         Err(e) => widgets::error(ui, &format!("The view's camera is degenerate: {e}")),
     }

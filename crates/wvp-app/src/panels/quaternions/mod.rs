@@ -141,8 +141,15 @@ pub struct Cx<'a> {
     pub ui_state: &'a mut Transient,
 }
 
+/// The tab's title for a screen reader (the page shows it as its tab).
+pub const TITLE: &str = "Quaternions: algebra, rotations and slerp";
+
 /// Shows the panel: the algebra beside the rotations in 3D when there is room, else one column.
 pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
+    crate::a11y::tab_panel(ui, Some(TITLE));
+    // Last frame's edit, if it waited: its value is what the page shows (the products and
+    // the picture say the rest).
+    crate::a11y::announce_edit(ui, String::new);
     let p = cx.panel.display.digits().at_least(3);
     let width = ui.available_width();
     match Layout::for_width(width) {
@@ -384,7 +391,13 @@ fn axis_angle(ui: &mut Ui, aa: &steps::AxisAngle, v: DVec3, p: Digits) {
                     .strong()
                     .color(pal.ok),
             );
-            grid(ui, &m3(q.to_mat3()), p, &[]);
+            grid(
+                ui,
+                "R(q), column vectors (correct)",
+                &m3(q.to_mat3()),
+                p,
+                &[],
+            );
         });
     };
     let printed = |ui: &mut Ui| {
@@ -394,7 +407,13 @@ fn axis_angle(ui: &mut Ui, aa: &steps::AxisAngle, v: DVec3, p: Digits) {
                     .strong()
                     .color(pal.warn),
             );
-            grid(ui, &m3(q.to_mat3_as_printed()), p, &[]);
+            grid(
+                ui,
+                "R(q) as the slide prints it",
+                &m3(q.to_mat3_as_printed()),
+                p,
+                &[],
+            );
             ui.add(
                 egui::Label::new(format!(
                     "as printed · v = {}",

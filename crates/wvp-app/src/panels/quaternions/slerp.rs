@@ -176,7 +176,7 @@ pub fn ui(
                 "Slerp: R(q(t)), always a rotation",
                 "Matrix lerp: (1 − t) · R₀ + t · R₁",
             ][k];
-            ui.add(egui::Label::new(RichText::new(title).strong()).wrap());
+            widgets::strong_heading(ui, 3, title);
             let shown = views3d::show(
                 ui,
                 gpu.as_deref_mut(),
@@ -191,6 +191,14 @@ pub fn ui(
             shown
                 .response
                 .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, VIEW_NAMES[k]));
+            crate::a11y::image(ui, &shown.response, VIEW_NAMES[k], || {
+                let words = wvp_core::views::describe::words(p.decimal);
+                if k == 0 {
+                    wvp_core::views::describe::slerp(&blend, &words)
+                } else {
+                    wvp_core::views::describe::matrix_lerp(&blend, &words)
+                }
+            });
             if k == 0 {
                 slerp_numbers(ui, &blend, p);
             } else {
