@@ -178,12 +178,15 @@ fn fill_cell(n: &mut Node, role: Role, (row, column): (usize, usize), text: &str
     n.clear_value();
 }
 
+/// A recorded cell: its widget's id and rect, its role and its name (if not its own text).
+type Cell = (Id, Rect, Role, Option<String>);
+
 /// A table whose cells egui already made (an `egui::Grid`'s): the cells, row by row, are
 /// gathered under row nodes of the grid's `Ui` when [`TableRows::finish`] is called in it.
 #[derive(Default)]
 pub struct TableRows {
     on: bool,
-    rows: Vec<Vec<(Id, Rect, Role, Option<String>)>>,
+    rows: Vec<Vec<Cell>>,
 }
 
 impl TableRows {

@@ -207,9 +207,11 @@ pub fn matrix_of(ui: &mut Ui, m: &MatrixInfo, cells: &Cells, cmp: &[Comparison])
             });
             let marks = marks(cmp, TableKey::Matrix(m.key), 4, 4);
             // The caption is built only for a screen reader.
-            let name = a11y::on(ui)
-                .then(|| format!("{} · {}", m.symbol, m.name))
-                .unwrap_or_default();
+            let name = if a11y::on(ui) {
+                format!("{} · {}", m.symbol, m.name)
+            } else {
+                String::new()
+            };
             grid_of(
                 ui,
                 cells,

@@ -177,13 +177,12 @@ fn the_stage_table_has_column_and_row_headers() {
     // The closest pixel's y row: two row headers, then A's to D's pixel y (y down).
     let y_row = rows
         .iter()
-        .filter(|r| {
+        .find(|r| {
             r.children()
                 .next()
                 .and_then(|c| c.label())
-                .is_some_and(|l| l == "Step V · Closest pixel")
+                .is_some_and(|l| l == "Step V · Closest pixel (continued)")
         })
-        .nth(1)
         .expect("the closest pixel has an x and a y row");
     let cells: Vec<(Role, String)> = y_row
         .children()
@@ -192,7 +191,10 @@ fn the_stage_table_has_column_and_row_headers() {
     assert_eq!(
         cells,
         [
-            (Role::RowHeader, "Step V · Closest pixel".to_string()),
+            (
+                Role::RowHeader,
+                "Step V · Closest pixel (continued)".to_string()
+            ),
             (Role::RowHeader, "y".into()),
             (Role::Cell, "275".into()),
             (Role::Cell, "295".into()),

@@ -169,10 +169,8 @@ fn inputs(ui: &mut Ui, cx: &mut Cx<'_>, compact: bool) {
     let computed = &*cx.computed;
     crate::a11y::announce_edit(ui, || match &computed.trace {
         Ok(t) => wvp_core::views::describe::pixels(&computed.vertices, t.screen.pixel_y),
-        Err(e) => format!(
-            "the scene cannot be traced: {}",
-            labels::in_words(e, Some(&*cx.scene))
-        ),
+        // The message itself is under the input and in place of what is missing.
+        Err(_) => "the stages are missing, the message is under the input".into(),
     });
 }
 

@@ -107,7 +107,6 @@ pub fn ui(
                     let table = seed_table(st.key);
                     let m = table.map(|k| marks(cmp, k, n, vertices.len()));
                     for (c, comp) in COMPONENTS.iter().take(n).enumerate() {
-                        let stage_name = || Some(format!("{} · {}", st.step, st.name));
                         if c == 0 {
                             let text = RichText::new(format!("{} · {}", st.step, st.name));
                             let text = if st.key == selected_pixels {
@@ -119,7 +118,8 @@ pub fn ui(
                                 ui.set_width(label_width);
                                 ui.add(egui::Label::new(text).wrap().sense(egui::Sense::click()))
                             });
-                            cells.push(&header.response, Role::RowHeader, stage_name);
+                            // Named by the label it holds.
+                            cells.push(&header.response, Role::RowHeader, || None);
                             let r = header.inner.on_hover_text(format!(
                                 "{}\n{}",
                                 crate::format::localize(st.formula, precision.decimal),
@@ -130,7 +130,9 @@ pub fn ui(
                             }
                         } else {
                             let r = ui.label("");
-                            cells.push(&r, Role::RowHeader, stage_name);
+                            cells.push(&r, Role::RowHeader, || {
+                                Some(continued(&format!("{} · {}", st.step, st.name)))
+                            });
                         }
                         let r = ui.label(RichText::new(*comp).monospace().weak());
                         cells.push(&r, Role::RowHeader, || None);
@@ -159,7 +161,13 @@ pub fn ui(
                     } else {
                         ui.label("")
                     };
-                    cells.push(&r, Role::RowHeader, || Some(CLOSEST.into()));
+                    cells.push(&r, Role::RowHeader, || {
+                        Some(if c == 0 {
+                            CLOSEST.into()
+                        } else {
+                            continued(CLOSEST)
+                        })
+                    });
                     let r = ui.label(RichText::new(*comp).monospace().weak());
                     cells.push(&r, Role::RowHeader, || None);
                     for (vi, v) in vertices.iter().enumerate() {
@@ -176,7 +184,7 @@ pub fn ui(
                 let r = ui.label("Flags");
                 cells.push(&r, Role::RowHeader, || None);
                 let r = ui.label("");
-                cells.push(&r, Role::RowHeader, || Some("Flags".into()));
+                cells.push(&r, Role::RowHeader, || Some(continued("Flags")));
                 for v in vertices {
                     let r = ui.vertical(|ui| {
                         ui.set_max_width(value_width.max(90.0));
@@ -216,6 +224,12 @@ fn value_cell(ui: &mut Ui, text: &str, width: f32, mark: Mark, strong: bool) -> 
         colour,
     );
     response
+}
+
+/// The row header of a stage's second, third… row, which the page leaves empty: the stage's
+/// name, marked as not the first (a search by name finds the stage once).
+fn continued(stage: &str) -> String {
+    format!("{stage} (continued)")
 }
 
 /// A vertex's flags as [`flags`] shows them, in one text (a table cell's for a screen reader).
