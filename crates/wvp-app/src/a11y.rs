@@ -282,9 +282,13 @@ pub fn image(ui: &Ui, response: &Response, name: &str, describe: impl FnOnce() -
     if !on(ui) {
         return;
     }
+    // A view that did not say what it is gets egui's node of a widget (bounds, focus and
+    // click actions) first.
+    if !ui.ctx().has_accesskit_node(response.id) {
+        response.widget_info(|| egui::WidgetInfo::labeled(Role::Image, true, name));
+    }
     let text = describe();
     set(ui, response.id, |n| {
-        n.set_bounds(bounds(response.rect));
         n.set_role(Role::Image);
         n.set_label(name);
         n.set_description(text);

@@ -213,6 +213,8 @@ fn the_observer_is_an_image_described_by_the_core() {
         .get_by_label(wvp_app::panels::pipeline::observer::VIEW_NAME)
         .accesskit_node();
     assert_eq!(image.role(), Role::Image);
+    // Focusable, as the view is (its keys orbit it).
+    assert!(image.data().supports_action(egui::accesskit::Action::Focus));
     assert_eq!(
         image.description().as_deref(),
         Some(
