@@ -313,7 +313,14 @@ fn ring_view(
                 if let (Some(from), Some(to)) = (hit(drag.last_px), hit(px))
                     && let Ok(delta) = g.drag_angle(drag.level, from, to)
                 {
-                    angles_deg[input_index(order, drag.level)] += delta.to_degrees();
+                    let i = input_index(order, drag.level);
+                    angles_deg[i] += delta.to_degrees();
+                    // The dragged ring's angle, named as its input is.
+                    crate::a11y::edited(ui, || {
+                        let name = ["Yaw", "Pitch", "Roll"].get(i).copied().unwrap_or("Angle");
+                        let value = crate::format::short_in(angles_deg[i], precision.decimal);
+                        format!("{name} {value}°")
+                    });
                     drag.last_px = px;
                     t.target = None;
                 }
