@@ -412,6 +412,7 @@ impl ExplorerApp {
         if back_in {
             page::focus_last(&ctx);
         }
+        page::paint_focus_ring(&ctx);
         if let Some(page) = &self.hooks.page_input {
             *page.borrow_mut() = page::end_frame(&ctx);
         }

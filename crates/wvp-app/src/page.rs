@@ -2,7 +2,8 @@
 //! frame to route its keyboard and wheel events (the web entry reads [`PageInput`]).
 //!
 //! - The mouse wheel scrolls the host page unless the pointer is over an area of the explorer
-//!   that can itself scroll further that way (a scroll area, a zoomable view).
+//!   that can itself scroll further that way (a scroll area), or over a 3D view that zooms with
+//!   it (a focused view, or any view with Ctrl).
 //! - Tab past the last control, or Shift+Tab past the first, leaves the explorer instead of
 //!   wrapping around inside it.
 
@@ -18,6 +19,22 @@ pub struct WheelZone {
     pub room_before: Vec2,
     /// See [`Self::room_before`].
     pub room_after: Vec2,
+    /// What the area does with the wheel.
+    pub kind: ZoneKind,
+}
+
+/// What an area that takes the wheel does with it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ZoneKind {
+    /// It scrolls (while it has room that way); Ctrl + wheel is left to the browser's zoom.
+    #[default]
+    Scroll,
+    /// A 3D view: Ctrl + wheel zooms it, and a plain wheel too once it has the keyboard focus
+    /// (otherwise the page around it scrolls).
+    Zoom {
+        /// The view has the keyboard focus.
+        focused: bool,
+    },
 }
 
 /// Where the keyboard focus is among the explorer's controls.
@@ -48,21 +65,27 @@ pub struct PageInput {
 }
 
 impl PageInput {
-    /// Whether a wheel event of `delta` (egui's sign: positive scrolls towards the top/left)
-    /// belongs to the explorer; otherwise the host page should scroll.
+    /// Whether a wheel event of `delta` (egui's sign: positive scrolls towards the top/left),
+    /// with Ctrl (or Cmd) held when `zoom`, belongs to the explorer; otherwise the host page
+    /// should scroll (or the browser zoom).
     #[must_use]
-    pub fn wants_wheel(&self, delta: Vec2) -> bool {
+    pub fn wants_wheel(&self, delta: Vec2, zoom: bool) -> bool {
         let Some(p) = self.pointer else {
             return false;
         };
         self.zones.iter().any(|z| {
-            z.rect.contains(p) && {
-                let can = |d: f32, before: f32, after: f32| {
-                    (d > 0.0 && before > 0.5) || (d < 0.0 && after > 0.5)
-                };
-                can(delta.y, z.room_before.y, z.room_after.y)
-                    || can(delta.x, z.room_before.x, z.room_after.x)
-            }
+            z.rect.contains(p)
+                && match z.kind {
+                    ZoneKind::Zoom { focused } => zoom || focused,
+                    ZoneKind::Scroll => {
+                        let can = |d: f32, before: f32, after: f32| {
+                            (d > 0.0 && before > 0.5) || (d < 0.0 && after > 0.5)
+                        };
+                        !zoom
+                            && (can(delta.y, z.room_before.y, z.room_after.y)
+                                || can(delta.x, z.room_before.x, z.room_after.x))
+                    }
+                }
         })
     }
 
@@ -95,14 +118,15 @@ pub fn add_zone(ctx: &egui::Context, zone: WheelZone) {
     });
 }
 
-/// Records a view that zooms with the wheel: it always consumes it.
-pub fn add_zoom_zone(ctx: &egui::Context, rect: Rect) {
+/// Records a view that zooms with Ctrl + wheel, and with the plain wheel while `focused`.
+pub fn add_zoom_zone(ctx: &egui::Context, rect: Rect, focused: bool) {
     add_zone(
         ctx,
         WheelZone {
             rect,
             room_before: Vec2::splat(f32::INFINITY),
             room_after: Vec2::splat(f32::INFINITY),
+            kind: ZoneKind::Zoom { focused },
         },
     );
 }
@@ -144,7 +168,12 @@ pub fn scroll<R>(
     let out = egui::ScrollArea::new(directions)
         .id_salt(id)
         .scroll_bar_visibility(visibility)
-        .show(ui, add);
+        .show(ui, |ui| {
+            let before = widgets_so_far(ui);
+            let r = add(ui);
+            bring_focus_into_view(ui, before);
+            r
+        });
     let offset = out.state.clamped_offset();
     let viewport = out.inner_rect.size();
     let max = (out.content_size - viewport).max(Vec2::ZERO);
@@ -173,10 +202,100 @@ pub fn scroll<R>(
             rect: Rect::from_min_size(out.inner_rect.min, size),
             room_before: pick(offset),
             room_after: pick(max - offset),
+            kind: ZoneKind::Scroll,
         },
     );
     out.inner
 }
+
+/// How many widgets of `ui`'s layer were made so far this pass, when a control may gain the
+/// focus in this pass (one has it or a key was pressed); otherwise `None`, at no cost.
+fn widgets_so_far(ui: &Ui) -> Option<usize> {
+    let ctx = ui.ctx();
+    let may_gain = ctx.memory(|m| m.focused().is_some())
+        || ctx.input(|i| {
+            i.events
+                .iter()
+                .any(|e| matches!(e, egui::Event::Key { .. }))
+        });
+    may_gain.then(|| {
+        let layer = ui.layer_id();
+        ctx.viewport(|vp| vp.this_pass.widgets.get_layer(layer).count())
+    })
+}
+
+/// Scrolls the area `ui` is the content of so that the control that gained the keyboard focus
+/// in this pass is in sight, when it is one of the widgets made after the first `before`
+/// (inside this area). The innermost area scrolls first: a table's sideways area, then the page.
+fn bring_focus_into_view(ui: &Ui, before: Option<usize>) {
+    let Some(before) = before else {
+        return;
+    };
+    let ctx = ui.ctx();
+    let Some(id) = ctx.memory(|m| m.focused()) else {
+        return;
+    };
+    if ctx.memory(|m| m.had_focus_last_frame(id)) {
+        return;
+    }
+    let layer = ui.layer_id();
+    let rect = ctx.viewport(|vp| {
+        vp.this_pass
+            .widgets
+            .get_layer(layer)
+            .skip(before)
+            .find(|w| w.id == id)
+            .map(|w| w.rect)
+    });
+    if let Some(rect) = rect {
+        // A margin, so the focus ring shows whole.
+        ui.scroll_to_rect(rect.expand(FOCUS_MARGIN), None);
+    }
+}
+
+/// The room kept around a control scrolled into sight, points.
+const FOCUS_MARGIN: f32 = 8.0;
+
+/// Draws the keyboard focus indicator around the focused control, over everything in its layer:
+/// a ring of the accent colour with a gap of the page's background between it and the control,
+/// so that it has the contrast of the accent on the page (at least 3:1, see the theme's tests)
+/// whatever the control's own fill, and a selected tab with the focus looks unlike one without.
+pub fn paint_focus_ring(ctx: &egui::Context) {
+    let Some(id) = ctx.memory(|m| m.focused()) else {
+        return;
+    };
+    let Some(w) = ctx.viewport(|vp| vp.this_pass.widgets.get(id).copied()) else {
+        return;
+    };
+    if !w.interact_rect.is_positive() {
+        return;
+    }
+    let dark = ctx.global_style().visuals.dark_mode;
+    let p = crate::theme::palette(dark);
+    let rect = w.rect;
+    // Clipped where the control is (a scroll area's edge), plus the ring's own width.
+    let clip = w.interact_rect.expand(RING_GAP + RING_WIDTH + 1.0);
+    let painter = ctx.layer_painter(w.layer_id).with_clip_rect(clip);
+    let radius = 4.0;
+    painter.rect_stroke(
+        rect,
+        radius,
+        egui::Stroke::new(RING_GAP, p.panel),
+        egui::StrokeKind::Outside,
+    );
+    painter.rect_stroke(
+        rect.expand(RING_GAP),
+        radius + RING_GAP,
+        egui::Stroke::new(RING_WIDTH, p.accent),
+        egui::StrokeKind::Outside,
+    );
+}
+
+/// The width of the focus ring, points.
+pub const RING_WIDTH: f32 = 2.0;
+
+/// The gap between a control and its focus ring, points.
+pub const RING_GAP: f32 = 1.5;
 
 /// The state after a frame: the zones recorded, the pointer and the focus.
 #[must_use]
@@ -303,6 +422,7 @@ mod tests {
             rect: Rect::from_min_size(Pos2::ZERO, Vec2::splat(100.0)),
             room_before: Vec2::new(0.0, before),
             room_after: Vec2::new(0.0, after),
+            kind: ZoneKind::Scroll,
         }
     }
 
@@ -315,18 +435,55 @@ mod tests {
         };
         let down = Vec2::new(0.0, -40.0);
         let up = Vec2::new(0.0, 40.0);
-        assert!(p.wants_wheel(down), "room below: the area scrolls");
-        assert!(!p.wants_wheel(up), "at the top: the host page scrolls");
+        assert!(p.wants_wheel(down, false), "room below: the area scrolls");
+        assert!(
+            !p.wants_wheel(up, false),
+            "at the top: the host page scrolls"
+        );
+        assert!(
+            !p.wants_wheel(down, true),
+            "Ctrl + wheel over a scroll area: the browser zooms"
+        );
         p.zones = vec![zone(300.0, 0.0)];
-        assert!(!p.wants_wheel(down), "at the bottom: the host page scrolls");
+        assert!(
+            !p.wants_wheel(down, false),
+            "at the bottom: the host page scrolls"
+        );
         p.pointer = Some(Pos2::new(150.0, 50.0));
         p.zones = vec![zone(300.0, 300.0)];
         assert!(
-            !p.wants_wheel(up),
+            !p.wants_wheel(up, false),
             "outside every area: the host page scrolls"
         );
         p.pointer = None;
-        assert!(!p.wants_wheel(up));
+        assert!(!p.wants_wheel(up, false));
+    }
+
+    #[test]
+    fn a_view_takes_the_wheel_only_when_focused_or_with_ctrl() {
+        let view = |focused| WheelZone {
+            rect: Rect::from_min_size(Pos2::ZERO, Vec2::splat(100.0)),
+            room_before: Vec2::splat(f32::INFINITY),
+            room_after: Vec2::splat(f32::INFINITY),
+            kind: ZoneKind::Zoom { focused },
+        };
+        let mut p = PageInput {
+            zones: vec![view(false)],
+            pointer: Some(Pos2::new(50.0, 50.0)),
+            focus: FocusPlace::None,
+        };
+        let down = Vec2::new(0.0, -40.0);
+        assert!(!p.wants_wheel(down, false), "unfocused: the page scrolls");
+        assert!(p.wants_wheel(down, true), "Ctrl + wheel zooms the view");
+        p.zones = vec![view(true)];
+        assert!(p.wants_wheel(down, false), "focused: the wheel zooms it");
+        // An unfocused view at the bottom of a scrolled area: the host page scrolls.
+        p.zones = vec![zone(300.0, 0.0), view(false)];
+        assert!(!p.wants_wheel(down, false));
+        assert!(
+            p.wants_wheel(Vec2::new(0.0, 40.0), false),
+            "the area scrolls back up"
+        );
     }
 
     #[test]

@@ -104,6 +104,66 @@ fn decimal_menu(ui: &mut Ui, d: &mut Display) {
     );
 }
 
+/// The tabs, one Tab stop: only the selected tab takes the keyboard focus, and while it has it
+/// Left and Right (Home and End) select the tab before or after it (the first, the last) and
+/// move the focus there, as a WAI-ARIA tablist does. The pointer clicks any tab.
+pub fn tab_bar(ui: &mut Ui, current: &mut Tab) {
+    let mut go = None;
+    let last = Tab::ALL.len() - 1;
+    let at = Tab::ALL.iter().position(|(t, _)| t == current).unwrap_or(0);
+    let focus_key = egui::Id::unique(TAB_FOCUS);
+    let focus_now: Option<usize> = ui.data_mut(|d| d.remove_temp(focus_key));
+    for (i, (tab, label)) in Tab::ALL.into_iter().enumerate() {
+        let selected = *current == tab;
+        let sense = if selected {
+            egui::Sense::click()
+        } else {
+            egui::Sense::CLICK
+        };
+        let r = ui.add(egui::Button::selectable(selected, label).sense(sense));
+        if r.clicked() {
+            go = Some((i, false));
+        }
+        if selected && focus_now == Some(i) {
+            r.request_focus();
+        }
+        if selected && r.has_focus() {
+            ui.memory_mut(|m| {
+                m.set_focus_lock_filter(
+                    r.id,
+                    egui::EventFilter {
+                        horizontal_arrows: true,
+                        ..egui::EventFilter::default()
+                    },
+                );
+            });
+            let key = |k| ui.input(|inp| inp.key_pressed(k) && !inp.modifiers.any());
+            if key(egui::Key::ArrowRight) {
+                go = Some(((at + 1).min(last), true));
+            } else if key(egui::Key::ArrowLeft) {
+                go = Some((at.saturating_sub(1), true));
+            } else if key(egui::Key::Home) {
+                go = Some((0, true));
+            } else if key(egui::Key::End) {
+                go = Some((last, true));
+            }
+        }
+    }
+    if let Some((i, keyboard)) = go
+        && let Some((tab, _)) = Tab::ALL.get(i)
+    {
+        *current = *tab;
+        if keyboard && i != at {
+            // The new tab takes the focus as it is drawn, selected, in the next frame.
+            ui.data_mut(|d| d.insert_temp(focus_key, i));
+            ui.ctx().request_repaint();
+        }
+    }
+}
+
+/// Where the tab to focus in the next frame is kept, after an arrow key.
+const TAB_FOCUS: &str = "wvp-tab-focus";
+
 /// Draws the bar and the notice below it; returns what was asked for. `page` tells whether a
 /// page hosts the app (the browser), which the file items need.
 pub fn ui(ui: &mut Ui, state: &mut AppState, notice: Option<&Notice>, page: bool) -> Vec<Action> {
@@ -116,9 +176,7 @@ pub fn ui(ui: &mut Ui, state: &mut AppState, notice: Option<&Notice>, page: bool
                 if !compact {
                     ui.label(RichText::new("wvp-explorer").heading().strong());
                     ui.separator();
-                    for (tab, label) in Tab::ALL {
-                        ui.selectable_value(&mut state.tab, tab, label);
-                    }
+                    tab_bar(ui, &mut state.tab);
                     ui.separator();
                     ui.menu_button("File", |ui| {
                         let editable = !state.display.readonly;

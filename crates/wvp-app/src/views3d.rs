@@ -111,27 +111,71 @@ impl OrbitView {
         cam
     }
 
-    /// Applies a drag of `delta` points, a zoom factor and the arrow/plus/minus keys.
-    fn interact(&mut self, ui: &Ui, response: &Response, defaults: Self) -> bool {
+    /// Applies the pointer, touch and keys to the orbit; returns whether it changed.
+    ///
+    /// - A mouse drag orbits; one finger on a touch screen does not (it scrolls the page), two
+    ///   fingers orbit (their mean movement) and pinch to zoom.
+    /// - The wheel zooms only a focused view; unfocused, Ctrl + wheel (egui's zoom gesture, as
+    ///   a trackpad pinch) zooms and a plain wheel is left to the page (the caller shows
+    ///   [`ZOOM_HINT`]). Zoom goes towards the pointer's side of the view only through the
+    ///   framing: the subject stays centred (see [`Self::camera`]).
+    /// - With the focus: arrows orbit, + (or =) and − zoom, 0 or Home reset. The arrow keys are
+    ///   kept from egui's own arrow-key focus navigation while the view has the focus.
+    fn interact(&mut self, ui: &Ui, response: &Response, defaults: Self) -> Interaction {
         let before = *self;
+        let mut wheel_left = false;
         // The core's orbit camera turns by a fixed angle per pixel; do the same here on the
         // stored angles, so the framing can follow the subject.
         let per_point = wvp_core::views::orbit::RADIANS_PER_PIXEL.to_degrees();
-        if response.dragged() {
+        let touches = ui.input(egui::InputState::any_touches);
+        if response.dragged() && !touches {
             let d = response.drag_delta();
             self.yaw_deg -= f64::from(d.x) * per_point;
             self.pitch_deg += f64::from(d.y) * per_point;
         }
-        if response.hovered() || response.has_focus() {
-            let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
-            let factor = f64::from(zoom) * (f64::from(scroll) / 200.0).exp();
+        let focused = response.has_focus();
+        if response.contains_pointer() || focused {
+            if let Some(touch) = ui.input(egui::InputState::multi_touch)
+                && response.contains_pointer()
+            {
+                let d = touch.translation_delta;
+                self.yaw_deg -= f64::from(d.x) * per_point;
+                self.pitch_deg += f64::from(d.y) * per_point;
+            }
+            let zoom = ui.input(egui::InputState::zoom_delta);
+            let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+            let mut factor = f64::from(zoom);
+            if focused {
+                factor *= (f64::from(scroll) / 200.0).exp();
+                if scroll != 0.0 {
+                    // The view used it: no scroll area around it scrolls too.
+                    ui.ctx().input_mut(|i| i.smooth_scroll_delta.y = 0.0);
+                }
+            } else if scroll != 0.0 && response.contains_pointer() {
+                wheel_left = true;
+            }
             if (factor - 1.0).abs() > 1e-6 {
                 self.zoom *= factor;
             }
         }
-        if response.has_focus() {
+        if focused {
+            ui.memory_mut(|m| {
+                m.set_focus_lock_filter(
+                    response.id,
+                    egui::EventFilter {
+                        horizontal_arrows: true,
+                        vertical_arrows: true,
+                        tab: false,
+                        escape: false,
+                    },
+                );
+            });
             ui.input(|i| {
-                let step = 5.0;
+                // Ctrl with + and − is the page's text size (egui's zoom keys), not the view's.
+                if i.modifiers.command || i.modifiers.alt {
+                    return;
+                }
+                let step = KEY_STEP_DEG;
                 if i.key_pressed(egui::Key::ArrowLeft) {
                     self.yaw_deg += step;
                 }
@@ -144,11 +188,13 @@ impl OrbitView {
                 if i.key_pressed(egui::Key::ArrowDown) {
                     self.pitch_deg -= step;
                 }
+                // "+" arrives as Key::Plus (the web's "+", Shift+= on most layouts, the keypad)
+                // or as Key::Equals (the same key without Shift).
                 if i.key_pressed(egui::Key::Plus) || i.key_pressed(egui::Key::Equals) {
-                    self.zoom *= 1.2;
+                    self.zoom *= KEY_ZOOM;
                 }
                 if i.key_pressed(egui::Key::Minus) {
-                    self.zoom /= 1.2;
+                    self.zoom /= KEY_ZOOM;
                 }
                 if i.key_pressed(egui::Key::Num0) || i.key_pressed(egui::Key::Home) {
                     *self = defaults;
@@ -158,13 +204,39 @@ impl OrbitView {
         self.pitch_deg = self.pitch_deg.clamp(-89.0, 89.0);
         self.yaw_deg = self.yaw_deg.rem_euclid(360.0);
         self.zoom = if self.zoom.is_finite() {
-            self.zoom.clamp(0.05, 50.0)
+            self.zoom.clamp(*ZOOM_RANGE.start(), *ZOOM_RANGE.end())
         } else {
             1.0
         };
-        *self != before
+        Interaction {
+            changed: *self != before,
+            wheel_left,
+        }
     }
 }
+
+/// What the pointer and the keys did to a view this frame.
+struct Interaction {
+    /// The orbit changed.
+    changed: bool,
+    /// A plain wheel passed over the unfocused view and was left to the page.
+    wheel_left: bool,
+}
+
+/// How far one arrow key press turns a view, degrees.
+pub const KEY_STEP_DEG: f64 = 5.0;
+
+/// How much one press of + or − zooms a view.
+pub const KEY_ZOOM: f64 = 1.2;
+
+/// The zoom a view keeps within: from a twentieth of the framing to fifty times closer.
+pub const ZOOM_RANGE: std::ops::RangeInclusive<f64> = 0.05..=50.0;
+
+/// The hint shown on an unfocused view while the wheel passes over it.
+pub const ZOOM_HINT: &str = "Ctrl + wheel to zoom";
+
+/// How long [`ZOOM_HINT`] stays after the last wheel step, seconds.
+const HINT_SECONDS: f64 = 1.5;
 
 /// One view's GPU side.
 struct Slot {
@@ -445,8 +517,8 @@ pub fn reset_button(
 }
 
 /// The usual [`reset_button`] hint: one view, turned by drag or arrow keys.
-pub const RESET_HINT: &str =
-    "Or press 0 with the view focused; drag or arrow keys turn it, wheel, pinch or +/− zoom";
+pub const RESET_HINT: &str = "Or press 0 with the view focused; drag, two fingers or arrow keys turn it; Ctrl + wheel, \
+     pinch or +/− zoom (the wheel alone once it is focused)";
 
 /// Shows `scene` in a rect of `size` points: the texture, then its labels. Drag, wheel or
 /// pinch and the keys change `orbit` (the caller rebuilds the camera from it next frame);
@@ -522,18 +594,22 @@ pub fn show(
         }
     }
     if response.has_focus() {
+        // Two rings: the accent outside a ring of the view's background, so the focus shows
+        // against the picture and against the page (3:1 each, see the theme's tests).
         ui.painter().rect_stroke(
             rect,
             2.0,
-            egui::Stroke::new(2.0, p.accent),
+            egui::Stroke::new(3.0, p.accent),
             egui::StrokeKind::Inside,
         );
     }
     if let Some((orbit, defaults)) = orbit {
-        page::add_zoom_zone(ui.ctx(), rect);
-        if orbit.interact(ui, &response, defaults) {
+        page::add_zoom_zone(ui.ctx(), rect, response.has_focus());
+        let done = orbit.interact(ui, &response, defaults);
+        if done.changed {
             ui.ctx().request_repaint();
         }
+        zoom_hint(ui, &response, rect, done.wheel_left);
     }
     Shown {
         response,
@@ -541,6 +617,44 @@ pub fn show(
         size_px,
         pending,
     }
+}
+
+/// Shows [`ZOOM_HINT`] on the view for a moment after a plain wheel passed over it unfocused.
+fn zoom_hint(ui: &Ui, response: &Response, rect: Rect, wheel_left: bool) {
+    let key = response.id.with("wvp-zoom-hint");
+    let now = ui.input(|i| i.time);
+    if wheel_left {
+        ui.data_mut(|d| d.insert_temp(key, now));
+    }
+    let Some(since) = ui.data(|d| d.get_temp::<f64>(key)) else {
+        return;
+    };
+    let left = HINT_SECONDS - (now - since);
+    if left <= 0.0 || response.has_focus() {
+        ui.data_mut(|d| d.remove_temp::<f64>(key));
+        return;
+    }
+    let p = theme::of(ui);
+    let painter = ui.painter_at(rect);
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    let galley = painter.layout_no_wrap(ZOOM_HINT.to_owned(), font, p.text);
+    let at = egui::pos2(
+        rect.center().x - galley.size().x / 2.0,
+        rect.bottom() - galley.size().y - 12.0,
+    );
+    let back = Rect::from_min_size(at, galley.size()).expand(6.0);
+    painter.rect(
+        back,
+        4.0,
+        p.panel,
+        egui::Stroke::new(1.0, p.line),
+        egui::StrokeKind::Outside,
+    );
+    painter.galley(at, galley, p.text);
+    // f32 is plenty for a delay of a second and a half.
+    #[expect(clippy::cast_possible_truncation)]
+    ui.ctx()
+        .request_repaint_after(std::time::Duration::from_secs_f32(left as f32));
 }
 
 /// The pixel of the view's texture under the pointer, if it is over the view.

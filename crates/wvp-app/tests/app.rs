@@ -4,6 +4,7 @@ mod decimal_comma;
 mod errors;
 mod exercises;
 mod glm_copy;
+mod keyboard;
 mod layout;
 mod ui;
 mod views_tabs;

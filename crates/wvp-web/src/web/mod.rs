@@ -161,13 +161,16 @@ fn languages(window: &web_sys::Window) -> Vec<String> {
 }
 
 /// Whether eframe should keep an event from the page (`preventDefault`, `stopPropagation`): a
-/// wheel event only where the pointer is over an area that scrolls that way (otherwise the host
-/// page scrolls), every other event as eframe does by default.
+/// wheel event only where the pointer is over an area that scrolls that way or a view that zooms
+/// with it (otherwise the host page scrolls, or the browser zooms), every other event as eframe
+/// does by default.
 fn explorer_takes(input: &RefCell<PageInput>, e: &egui::Event) -> bool {
     match e {
-        egui::Event::MouseWheel { delta, .. } => {
-            input.try_borrow().map_or(true, |p| p.wants_wheel(*delta))
-        }
+        egui::Event::MouseWheel {
+            delta, modifiers, ..
+        } => input.try_borrow().map_or(true, |p| {
+            p.wants_wheel(*delta, modifiers.command || modifiers.ctrl)
+        }),
         _ => true,
     }
 }

@@ -1,0 +1,232 @@
+//! The keyboard and the wheel through egui_kittest (issue 19, items 3 and 4): a focused 3D view
+//! keeps the focus while its keys orbit and zoom it, the tab bar is one Tab stop that the arrow
+//! keys move within, the wheel zooms a view only when it is focused or with Ctrl, and the page
+//! scrolls the control that gains the focus into sight.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)] // a panic in a test is a failed assertion
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use wvp_app::panels::euler::gimbal;
+use wvp_app::views3d::{KEY_STEP_DEG, KEY_ZOOM};
+use wvp_app::{ExplorerApp, Hooks, StartOptions, Tab};
+use wvp_core::views::EulerOrder;
+
+fn open(size: egui::Vec2, fragment: &str) -> Harness<'static, ExplorerApp> {
+    let start = StartOptions {
+        query: String::new(),
+        fragment: fragment.into(),
+        languages: Vec::new(),
+    };
+    let mut h = Harness::builder()
+        .with_size(size)
+        .wgpu()
+        .build_eframe(move |cc| ExplorerApp::new(cc, Hooks::default(), &start));
+    h.run();
+    h
+}
+
+fn rings_view() -> &'static str {
+    gimbal::view_name(EulerOrder::Course)
+}
+
+fn press(h: &mut Harness<'_, ExplorerApp>, key: egui::Key) {
+    h.key_press(key);
+    h.run();
+}
+
+fn wheel(h: &mut Harness<'_, ExplorerApp>, at: egui::Pos2, dy: f32, modifiers: egui::Modifiers) {
+    h.hover_at(at);
+    h.step();
+    h.event(egui::Event::MouseWheel {
+        unit: egui::MouseWheelUnit::Point,
+        delta: egui::vec2(0.0, dy),
+        phase: egui::TouchPhase::Move,
+        source: egui::MouseWheelSource::Unknown,
+        modifiers,
+    });
+    // egui's smooth scrolling spreads a wheel step over a few frames.
+    h.run_steps(12);
+}
+
+#[test]
+fn a_focused_view_keeps_the_focus_while_the_arrows_orbit_it() {
+    let mut h = open(egui::vec2(1280.0, 900.0), "tab=euler");
+    h.get_by_label(rings_view()).focus();
+    h.run();
+    assert!(h.get_by_label(rings_view()).is_focused());
+    let yaw0 = h.state().state.views.gimbal.yaw_deg;
+    let euler = h.state().state.euler.clone();
+    for n in 1..=3 {
+        press(&mut h, egui::Key::ArrowLeft);
+        assert!(
+            h.get_by_label(rings_view()).is_focused(),
+            "the view still has the focus after {n} arrow presses"
+        );
+        let yaw = h.state().state.views.gimbal.yaw_deg;
+        let want = (yaw0 + f64::from(n) * KEY_STEP_DEG).rem_euclid(360.0);
+        assert!(
+            (yaw - want).abs() < 1e-9,
+            "after {n}: yaw {yaw}, want {want}"
+        );
+    }
+    let pitch0 = h.state().state.views.gimbal.pitch_deg;
+    press(&mut h, egui::Key::ArrowDown);
+    assert!((h.state().state.views.gimbal.pitch_deg - (pitch0 - KEY_STEP_DEG)).abs() < 1e-9);
+    assert!(h.get_by_label(rings_view()).is_focused());
+    assert_eq!(h.state().state.euler, euler, "the keys turn the view only");
+}
+
+#[test]
+fn plus_and_minus_zoom_a_focused_view_and_zero_resets_it() {
+    let mut h = open(egui::vec2(1280.0, 900.0), "tab=euler");
+    h.get_by_label(rings_view()).focus();
+    h.run();
+    let z0 = h.state().state.views.gimbal.zoom;
+    // "+" as the web sends it, and "=" (the same key without Shift).
+    press(&mut h, egui::Key::Plus);
+    let z1 = h.state().state.views.gimbal.zoom;
+    assert!((z1 - z0 * KEY_ZOOM).abs() < 1e-9, "{z0} → {z1}");
+    press(&mut h, egui::Key::Equals);
+    let z2 = h.state().state.views.gimbal.zoom;
+    assert!((z2 - z1 * KEY_ZOOM).abs() < 1e-9, "{z1} → {z2}");
+    press(&mut h, egui::Key::Minus);
+    assert!((h.state().state.views.gimbal.zoom - z1).abs() < 1e-9);
+    press(&mut h, egui::Key::ArrowLeft);
+    press(&mut h, egui::Key::Num0);
+    assert_eq!(h.state().state.views.gimbal, gimbal::DEFAULT_VIEW);
+    assert!(h.get_by_label(rings_view()).is_focused());
+}
+
+#[test]
+fn the_tab_bar_is_one_stop_that_the_arrows_move_within() {
+    let mut h = open(egui::vec2(1280.0, 900.0), "");
+    h.get_by_label("Starship pipeline").focus();
+    h.run();
+    assert!(h.get_by_label("Starship pipeline").is_focused());
+    press(&mut h, egui::Key::ArrowRight);
+    assert_eq!(h.state().state.tab, Tab::Quaternions);
+    assert!(
+        h.get_by_label("Quaternions").is_focused(),
+        "the focus moved with the selection"
+    );
+    press(&mut h, egui::Key::ArrowRight);
+    assert_eq!(h.state().state.tab, Tab::Euler);
+    press(&mut h, egui::Key::ArrowLeft);
+    assert_eq!(h.state().state.tab, Tab::Quaternions);
+    press(&mut h, egui::Key::End);
+    assert_eq!(h.state().state.tab, Tab::Notes);
+    assert!(h.get_by_label("Seed notes").is_focused());
+    press(&mut h, egui::Key::ArrowRight);
+    assert_eq!(h.state().state.tab, Tab::Notes, "no wrap past the last");
+    press(&mut h, egui::Key::Home);
+    assert_eq!(h.state().state.tab, Tab::Pipeline);
+    // Tab leaves the bar at once: the next stop is not another tab.
+    press(&mut h, egui::Key::Tab);
+    assert_eq!(h.state().state.tab, Tab::Pipeline);
+    for (_, label) in Tab::ALL {
+        assert!(
+            h.query_all_by_label(label).all(|n| !n.is_focused()),
+            "{label} has the focus after Tab"
+        );
+    }
+}
+
+/// The number of Tab presses from the first control until the focus comes back to it (or
+/// leaves the page), on `tab`.
+fn tab_stops(tab: &str) -> usize {
+    let mut h = open(egui::vec2(1280.0, 800.0), &format!("tab={tab}"));
+    press(&mut h, egui::Key::Tab);
+    let first = h
+        .ctx
+        .memory(|m| m.focused())
+        .expect("Tab focuses a control");
+    for n in 1..400 {
+        press(&mut h, egui::Key::Tab);
+        match h.ctx.memory(|m| m.focused()) {
+            Some(id) if id == first => return n,
+            None => return n,
+            Some(_) => {}
+        }
+    }
+    panic!("no end to the Tab order of {tab}");
+}
+
+#[test]
+fn tab_stops_per_tab() {
+    let mut counts = Vec::new();
+    for tab in ["pipeline", "quaternions", "euler", "exercises", "notes"] {
+        counts.push((tab, tab_stops(tab)));
+    }
+    println!("Tab stops per tab: {counts:?}");
+    for (tab, n) in counts {
+        // Four tabs fewer than before (one stop for the tab bar); the pipeline had 105.
+        assert!(n > 3, "{tab}: {n}");
+    }
+}
+
+#[test]
+fn the_wheel_over_an_unfocused_view_scrolls_the_page_and_ctrl_wheel_zooms() {
+    let mut h = open(egui::vec2(1280.0, 700.0), "tab=euler");
+    let rect = h.get_by_label(rings_view()).rect();
+    let z0 = h.state().state.views.gimbal.zoom;
+    wheel(&mut h, rect.center(), -120.0, egui::Modifiers::NONE);
+    assert_eq!(
+        h.state().state.views.gimbal.zoom,
+        z0,
+        "a plain wheel leaves an unfocused view's zoom"
+    );
+    let moved = h.get_by_label(rings_view()).rect();
+    assert!(
+        moved.top() < rect.top() - 10.0,
+        "the page scrolled instead: {rect:?} → {moved:?}"
+    );
+    wheel(&mut h, moved.center(), 120.0, egui::Modifiers::CTRL);
+    let z1 = h.state().state.views.gimbal.zoom;
+    assert!(z1 > z0 * 1.01, "Ctrl + wheel zooms: {z0} → {z1}");
+    // Focused, the plain wheel zooms too, and the page stays.
+    h.get_by_label(rings_view()).focus();
+    h.run();
+    let at = h.get_by_label(rings_view()).rect();
+    wheel(&mut h, at.center(), 120.0, egui::Modifiers::NONE);
+    let z2 = h.state().state.views.gimbal.zoom;
+    assert!(z2 > z1 * 1.01, "focused, the wheel zooms: {z1} → {z2}");
+    let still = h.get_by_label(rings_view()).rect();
+    assert!((still.top() - at.top()).abs() < 1.0, "{at:?} → {still:?}");
+    // Within limits, however far the wheel goes.
+    for _ in 0..60 {
+        wheel(&mut h, at.center(), 2000.0, egui::Modifiers::NONE);
+    }
+    let far = h.state().state.views.gimbal.zoom;
+    assert!(
+        (far - wvp_app::views3d::ZOOM_RANGE.end()).abs() < 1e-9,
+        "zoom {far}"
+    );
+}
+
+#[test]
+fn the_control_that_gains_the_focus_is_scrolled_into_sight() {
+    // A short window: most of the pipeline tab lies below the fold.
+    let mut h = open(egui::vec2(1280.0, 600.0), "");
+    let screen = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1280.0, 600.0));
+    let mut below = 0;
+    for _ in 0..80 {
+        press(&mut h, egui::Key::Tab);
+        let Some(id) = h.ctx.memory(|m| m.focused()) else {
+            break;
+        };
+        let rect = h
+            .ctx
+            .read_response(id)
+            .map(|r| r.rect)
+            .expect("the focused control was drawn");
+        assert!(
+            screen.intersects(rect) && rect.bottom() <= 600.0 + 1.0 && rect.top() >= -1.0,
+            "focused control out of sight at {rect:?}"
+        );
+        if rect.top() > 300.0 {
+            below += 1;
+        }
+    }
+    assert!(below > 5, "the Tab walk went down the page: {below}");
+}
