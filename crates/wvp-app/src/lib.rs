@@ -47,6 +47,7 @@ pub use display::{Display, ThemeChoice};
 pub use host::{Hooks, Notice, PageRequest, StartOptions, TextCallback};
 #[cfg(not(target_arch = "wasm32"))]
 pub use options::native_options;
+pub use options::reduce_motion;
 #[cfg(target_arch = "wasm32")]
 pub use options::web_options;
 pub use page::PageInput;
@@ -95,6 +96,7 @@ impl ExplorerApp {
     pub fn with_context(ctx: &egui::Context, hooks: Hooks, start: &StartOptions) -> Self {
         options::install_fonts(ctx);
         theme::install(ctx);
+        ctx.add_plugin(page::TouchGate::default());
         let reader_decimal = wvp_core::format::decimal_for_languages(&start.languages);
         let decoded = link::decode_over(&start.query, &start.fragment, &defaults(reader_decimal));
         let notice = link::describe(&decoded).map(|text| Notice {

@@ -1,4 +1,5 @@
-//! How eframe is set up for the explorer: window and web options, fonts, the theme preference.
+//! How eframe is set up for the explorer: window and web options, fonts, the theme preference,
+//! reduced motion.
 
 use crate::display::ThemeChoice;
 
@@ -52,5 +53,35 @@ pub(crate) fn theme_preference(choice: ThemeChoice) -> egui::ThemePreference {
         ThemeChoice::System => egui::ThemePreference::System,
         ThemeChoice::Light => egui::ThemePreference::Light,
         ThemeChoice::Dark => egui::ThemePreference::Dark,
+    }
+}
+
+/// For a reader who asked for less motion (`prefers-reduced-motion: reduce`): egui's own
+/// animations (scrolling to a focused control, opening sections, fading) jump to their end, in
+/// both themes. The explorer's animations (the Euler steps, slerp's t) never start by themselves:
+/// they play only after the Play button.
+pub fn reduce_motion(ctx: &egui::Context) {
+    for theme in [egui::Theme::Dark, egui::Theme::Light] {
+        ctx.style_mut_of(theme, |style| {
+            style.animation_time = 0.0;
+            style.scroll_animation = egui::style::ScrollAnimation::none();
+        });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reduced_motion_turns_egui_animations_off_in_both_themes() {
+        let ctx = egui::Context::default();
+        crate::theme::install(&ctx);
+        reduce_motion(&ctx);
+        for theme in [egui::Theme::Dark, egui::Theme::Light] {
+            let style = ctx.style_of(theme);
+            assert_eq!(style.animation_time.to_bits(), 0.0_f32.to_bits());
+            assert_eq!(style.scroll_animation, egui::style::ScrollAnimation::none());
+        }
     }
 }

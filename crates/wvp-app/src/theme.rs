@@ -345,6 +345,21 @@ pub fn text_pairs(p: &Palette) -> Vec<(&'static str, Color32, Color32)> {
     pairs
 }
 
+/// Every background the keyboard focus ring (the accent, see [`crate::page::paint_focus_ring`]
+/// and the 3D views' own ring) is drawn against, named for the test report: the page around a
+/// control, and the picture inside a view.
+#[must_use]
+pub fn focus_ring_backgrounds(p: &Palette) -> Vec<(&'static str, Color32)> {
+    vec![
+        ("panel", p.panel),
+        ("striped row", p.faint),
+        ("text field", p.extreme),
+        ("highlighted stage", p.highlight_bg),
+        ("differing cell", p.diff_bg),
+        ("3D view", p.plot_bg),
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -372,6 +387,20 @@ mod tests {
             }
         }
         assert!(failures.is_empty(), "below 4.5:1:\n{}", failures.join("\n"));
+    }
+
+    #[test]
+    fn the_focus_ring_has_3_to_1_against_all_it_is_drawn_on() {
+        let mut failures = Vec::new();
+        for p in [&DARK, &LIGHT] {
+            for (what, bg) in focus_ring_backgrounds(p) {
+                let ratio = contrast(p.accent, bg);
+                if ratio < 3.0 {
+                    failures.push(format!("dark {}: ring on {what} is {ratio:.2}:1", p.dark));
+                }
+            }
+        }
+        assert!(failures.is_empty(), "{}", failures.join("\n"));
     }
 
     #[test]

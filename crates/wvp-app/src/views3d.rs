@@ -145,13 +145,15 @@ impl OrbitView {
             let zoom = ui.input(egui::InputState::zoom_delta);
             let scroll = ui.input(|i| i.smooth_scroll_delta.y);
             let mut factor = f64::from(zoom);
-            if focused {
+            // A finger's swipe reaches egui as wheel steps (see `page::TouchGate`): it scrolls
+            // the page, never zooms.
+            if focused && !touches {
                 factor *= (f64::from(scroll) / 200.0).exp();
                 if scroll != 0.0 {
                     // The view used it: no scroll area around it scrolls too.
                     ui.ctx().input_mut(|i| i.smooth_scroll_delta.y = 0.0);
                 }
-            } else if scroll != 0.0 && response.contains_pointer() {
+            } else if scroll != 0.0 && response.contains_pointer() && !touches {
                 wheel_left = true;
             }
             if (factor - 1.0).abs() > 1e-6 {

@@ -172,8 +172,8 @@ fn the_wheel_over_an_unfocused_view_scrolls_the_page_and_ctrl_wheel_zooms() {
     let z0 = h.state().state.views.gimbal.zoom;
     wheel(&mut h, rect.center(), -120.0, egui::Modifiers::NONE);
     assert_eq!(
-        h.state().state.views.gimbal.zoom,
-        z0,
+        h.state().state.views.gimbal.zoom.to_bits(),
+        z0.to_bits(),
         "a plain wheel leaves an unfocused view's zoom"
     );
     let moved = h.get_by_label(rings_view()).rect();
@@ -229,4 +229,94 @@ fn the_control_that_gains_the_focus_is_scrolled_into_sight() {
         }
     }
     assert!(below > 5, "the Tab walk went down the page: {below}");
+}
+
+/// A one-finger swipe from `from` by `by`, as eframe's web runner reports it: the pointer's
+/// press twice (pointerdown, touchstart), moves, release, with the touch events.
+fn swipe(h: &mut Harness<'_, ExplorerApp>, from: egui::Pos2, by: egui::Vec2) {
+    let touch = |phase, pos| egui::Event::Touch {
+        device_id: egui::TouchDeviceId(1),
+        id: egui::TouchId(7),
+        phase,
+        pos,
+        force: None,
+    };
+    let button = |pos, pressed| egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: egui::Modifiers::NONE,
+    };
+    wvp_app::page::set_touch_pointer(&h.ctx, true);
+    h.event(button(from, true));
+    h.step();
+    h.event(button(from, true));
+    h.event(touch(egui::TouchPhase::Start, from));
+    h.step();
+    let steps = 12;
+    for i in 1..=steps {
+        let p = from + by * (i as f32 / steps as f32);
+        h.event(egui::Event::PointerMoved(p));
+        h.event(touch(egui::TouchPhase::Move, p));
+        h.step();
+    }
+    let end = from + by;
+    h.event(button(end, false));
+    h.event(egui::Event::PointerGone);
+    h.event(touch(egui::TouchPhase::End, end));
+    h.run_steps(12);
+}
+
+#[test]
+fn a_vertical_swipe_over_a_number_or_a_view_scrolls_the_page_and_changes_nothing() {
+    let mut h = open(egui::vec2(390.0, 844.0), "tab=euler");
+    let before = h.state().state.clone();
+    // Upwards, starting just below the field (the "sy" case). The toolbar wraps onto
+    // a few lines at this width: every gesture starts well below it.
+    let pitch = h.get_by_label("Pitch").rect();
+    assert!(pitch.top() > 150.0, "{pitch:?}");
+    swipe(
+        &mut h,
+        pitch.center_bottom() + egui::vec2(0.0, 4.0),
+        egui::vec2(3.0, -40.0),
+    );
+    assert_eq!(
+        h.state().state.euler,
+        before.euler,
+        "the angles did not change"
+    );
+    let now = h.get_by_label("Pitch").rect();
+    assert!(
+        now.top() < pitch.top() - 30.0,
+        "the page scrolled: {pitch:?} → {now:?}"
+    );
+    // Downwards, starting on the field itself: the page scrolls back.
+    swipe(&mut h, now.center(), egui::vec2(-3.0, 40.0));
+    assert_eq!(
+        h.state().state.euler,
+        before.euler,
+        "the angles did not change"
+    );
+    let back = h.get_by_label("Pitch").rect();
+    assert!(
+        back.top() > now.top() + 30.0,
+        "the page scrolled: {now:?} → {back:?}"
+    );
+    // Over the rings' view: the page scrolls, the view does not orbit.
+    h.run();
+    let view = h.get_by_label(rings_view()).rect();
+    let at = egui::pos2(view.center().x, view.top().max(300.0) + 40.0);
+    assert!(at.y < 800.0 && view.contains(at), "{view:?}");
+    let top = view.top();
+    swipe(&mut h, at, egui::vec2(0.0, -150.0));
+    assert_eq!(h.state().state.views.gimbal, before.views.gimbal);
+    assert_eq!(h.state().state.euler, before.euler);
+    let now = h.get_by_label(rings_view()).rect().top();
+    assert!(now < top - 50.0, "the page scrolled: {top} → {now}");
+    // A sideways drag on a number still changes it (the drag is the control's).
+    let mut h = open(egui::vec2(390.0, 844.0), "tab=euler");
+    let pitch = h.get_by_label("Pitch").rect();
+    swipe(&mut h, pitch.center(), egui::vec2(60.0, 0.0));
+    let [_, p, _] = h.state().state.euler.angles_deg;
+    assert!(p > 45.5, "a sideways drag edits the pitch: {p}");
 }

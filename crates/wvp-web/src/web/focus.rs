@@ -14,6 +14,10 @@ pub(super) struct Focus {
     embedded: bool,
     /// eframe's hidden text input, the canvas's sibling.
     text_agent: RefCell<Option<web_sys::HtmlElement>>,
+    /// An empty element just after the explorer that Esc puts the focus on: out of the Tab
+    /// order itself, it makes the next Tab go to the page's element after the explorer (or, in
+    /// an iframe, the host page's element after the frame), not to the top of the page.
+    end: RefCell<Option<web_sys::HtmlElement>>,
 }
 
 impl Focus {
@@ -27,6 +31,7 @@ impl Focus {
         Self {
             embedded,
             text_agent: RefCell::new(None),
+            end: RefCell::new(None),
         }
     }
 }
@@ -56,7 +61,11 @@ impl Shared {
             // Tab reaches the explorer through its canvas only, never a hidden input.
             a.set_tab_index(-1);
         }
+        let after = agent
+            .as_ref()
+            .map_or_else(|| self.canvas.clone().into(), |a| a.clone().into());
         self.focus.text_agent.replace(agent);
+        self.focus.end.replace(self.end_marker(&after));
 
         if self.focus.embedded {
             // A guest takes the keyboard only when the user clicks or tabs into it.
@@ -99,20 +108,43 @@ impl Shared {
         }
     }
 
-    /// Esc with no control focused: the keyboard goes back to the page (or the host page).
+    /// The element Esc leaves the focus on, made once just after `after` (the text input or
+    /// the canvas); `None` where the page has no room for it.
+    fn end_marker(&self, after: &web_sys::Element) -> Option<web_sys::HtmlElement> {
+        let end: web_sys::HtmlElement =
+            self.document.create_element("span").ok()?.dyn_into().ok()?;
+        end.set_class_name("wvp-focus-end");
+        // Focusable from script only: Tab never stops on it.
+        end.set_tab_index(-1);
+        after.after_with_node_1(&end).ok()?;
+        Some(end)
+    }
+
+    /// Esc with no control focused: the keyboard leaves the explorer, so that the next Tab goes
+    /// to the element after it (in a host page: after the frame), Shift+Tab back into it.
     pub(super) fn release_focus(&self) {
-        if self.has_focus() {
-            if let Some(a) = self.focus.text_agent.borrow().as_ref() {
-                a.blur().ok();
-            }
-            self.canvas.blur().ok();
+        if !self.has_focus() {
+            return;
         }
-        if self.focus.embedded
-            && let Ok(Some(parent)) = self.window.parent()
-        {
-            // Without this the host page's focus stays on the iframe element, and its keys
-            // (PageDown, Space) still go to the explorer's now empty document.
-            parent.focus().ok();
+        if let Some(end) = self.focus.end.borrow().as_ref() {
+            focus_without_scroll(end);
+            if self.has_focus() {
+                // The marker could not take it (removed by the page): blur as before.
+                self.canvas.blur().ok();
+            }
+            return;
+        }
+        if let Some(a) = self.focus.text_agent.borrow().as_ref() {
+            a.blur().ok();
+        }
+        self.canvas.blur().ok();
+    }
+
+    /// A pointer is pressed: tells the app whether it is a finger, before eframe reports the
+    /// press (see `wvp_app::page::TouchGate`).
+    pub(super) fn pointer_down(&self, e: &web_sys::PointerEvent) {
+        if let Some(ctx) = self.ctx.borrow().as_ref() {
+            wvp_app::page::set_touch_pointer(ctx, e.pointer_type() == "touch");
         }
     }
 

@@ -94,7 +94,11 @@ impl WebHandle {
                 options,
                 Box::new(move |cc| {
                     *creator.ctx.borrow_mut() = Some(cc.egui_ctx.clone());
-                    Ok(Box::new(ExplorerApp::new(cc, hooks, &start)))
+                    let app = ExplorerApp::new(cc, hooks, &start);
+                    if reduced_motion(&creator.window) {
+                        wvp_app::reduce_motion(&cc.egui_ctx);
+                    }
+                    Ok(Box::new(app))
                 }),
             )
             .await;
@@ -171,8 +175,22 @@ fn explorer_takes(input: &RefCell<PageInput>, e: &egui::Event) -> bool {
         } => input.try_borrow().map_or(true, |p| {
             p.wants_wheel(*delta, modifiers.command || modifiers.ctrl)
         }),
+        // A trackpad's pinch, or Ctrl + wheel while eframe has not seen Ctrl go down (the
+        // frame has no keyboard focus): a view's zoom, else the browser's.
+        egui::Event::Zoom(_) => input
+            .try_borrow()
+            .map_or(true, |p| p.wants_wheel(egui::Vec2::ZERO, true)),
         _ => true,
     }
+}
+
+/// Whether the reader asked for less motion (`prefers-reduced-motion: reduce`).
+fn reduced_motion(window: &web_sys::Window) -> bool {
+    window
+        .match_media("(prefers-reduced-motion: reduce)")
+        .ok()
+        .flatten()
+        .is_some_and(|m| m.matches())
 }
 
 fn strip(s: &str, prefix: char) -> &str {
@@ -391,6 +409,14 @@ impl Shared {
         listeners.push(Listener::new(window, "keydown", true, move |e| {
             if let (Some(s), Some(k)) = (keys.upgrade(), e.dyn_ref::<web_sys::KeyboardEvent>()) {
                 s.key_down(k);
+            }
+        })?);
+        let pointer = Weak::clone(&w);
+        // Capture phase too: the app must know a finger from a mouse before eframe's handler on
+        // the canvas reports the press.
+        listeners.push(Listener::new(window, "pointerdown", true, move |e| {
+            if let (Some(s), Some(p)) = (pointer.upgrade(), e.dyn_ref::<web_sys::PointerEvent>()) {
+                s.pointer_down(p);
             }
         })?);
         listeners.push(Listener::new(window, "hashchange", false, move |_| {
