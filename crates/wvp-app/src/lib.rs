@@ -19,7 +19,8 @@
 //!   the shared [`panels::PanelCx`] plus its own state, and imports nothing above it.
 //! - leaves that anything may use: [`display`] (settings that change no number), [`computed`]
 //!   (the trace of the scene), [`host`] (what the app tells and asks of its page), [`widgets`],
-//!   [`number_input`], [`format`](mod@format), [`theme`], [`layout`], [`page`], [`views3d`], [`notes`];
+//!   [`number_input`], [`format`](mod@format), [`theme`], [`layout`], [`page`], [`views3d`], [`notes`],
+//!   [`skip`];
 //!   `options` sets eframe up (window and web options, fonts, the theme preference).
 
 pub mod computed;
@@ -33,6 +34,7 @@ pub mod number_input;
 mod options;
 pub mod page;
 pub mod panels;
+pub mod skip;
 pub mod state;
 pub mod theme;
 mod toolbar;
@@ -334,6 +336,7 @@ impl ExplorerApp {
             self.request(PageRequest::ReleaseFocus);
         }
 
+        skip::links(ui);
         let actions = toolbar::ui(
             ui,
             &mut self.state,

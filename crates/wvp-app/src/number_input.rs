@@ -167,7 +167,9 @@ impl Watch {
     /// Called after the input (`response`) was added with the value it now holds: the text it
     /// refused, when the user has left it with text that is not a number and the value has
     /// not changed since. Nothing is said while the user is still typing.
+    /// It also marks the first input of the frame for the "Skip to the inputs" link.
     pub fn refused(&self, ui: &Ui, response: &Response, value: f64) -> Option<String> {
+        crate::skip::mark_id(ui.ctx(), crate::skip::Target::Inputs, response.id);
         let key: Id = response.id.with("refused");
         match std::mem::take(&mut *self.0.borrow_mut()) {
             Seen::Refused(text) => ui.data_mut(|d| {

@@ -140,12 +140,14 @@ pub fn scroll_vertical<R>(
     scroll(ui, egui::Vec2b::new(false, true), id, add)
 }
 
-/// A scroll area that scrolls sideways (a wide table), recorded as a wheel zone.
+/// A scroll area that scrolls sideways (a wide table), recorded as a wheel zone; the first of a
+/// frame is where "Skip to the tables" goes unless a table section came before.
 pub fn scroll_horizontal<R>(
     ui: &mut Ui,
     id: impl egui::AsIdSalt,
     add: impl FnOnce(&mut Ui) -> R,
 ) -> R {
+    crate::skip::mark_next(ui, crate::skip::Target::Tables);
     scroll(ui, egui::Vec2b::new(true, false), id, add)
 }
 
@@ -365,6 +367,9 @@ pub fn focus_last(ctx: &egui::Context) {
 /// pressed (Tab order and focus need every control) and when a screen reader listens
 /// (AccessKit on). Returns what `add` returned, or `None` when the part was skipped.
 pub fn section<R>(ui: &mut Ui, id_salt: &str, add: impl FnOnce(&mut Ui) -> R) -> Option<R> {
+    if TABLE_SECTIONS.contains(&id_salt) {
+        crate::skip::mark_next(ui, crate::skip::Target::Tables);
+    }
     let id = ui.scope_id().with(("wvp-section", id_salt));
     let width = ui.available_width();
     let known: Option<Vec2> = ui.data(|d| d.get_temp(id));
@@ -393,6 +398,10 @@ pub fn section<R>(ui: &mut Ui, id_salt: &str, add: impl FnOnce(&mut Ui) -> R) ->
     ui.data_mut(|d| d.insert_temp(id, Vec2::new(width, height)));
     Some(out.inner)
 }
+
+/// The sections that open a tab's tables (the pipeline's Step I, the Euler tab's numbers), for
+/// "Skip to the tables".
+const TABLE_SECTIONS: [&str; 2] = ["step 1", "numbers"];
 
 /// How far beyond the visible area, in points, [`section`] still lays parts out.
 const OVERSCAN: f32 = 64.0;

@@ -535,6 +535,7 @@ pub fn show(
 ) -> Shown {
     let p = theme::of(ui);
     let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
+    crate::skip::mark_id(ui.ctx(), crate::skip::Target::Views, response.id);
     let size_px = pixels(ui, size);
     let ppp = ui.ctx().pixels_per_point();
     let pending = gpu.is_some() && !Gpu::can_draw(ui.ctx());

@@ -6,7 +6,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // a panic in a test is a failed assertion
 
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT as _, Queryable};
 use wvp_app::panels::euler::gimbal;
 use wvp_app::views3d::{KEY_STEP_DEG, KEY_ZOOM};
 use wvp_app::{ExplorerApp, Hooks, StartOptions, Tab};
@@ -319,4 +319,58 @@ fn a_vertical_swipe_over_a_number_or_a_view_scrolls_the_page_and_changes_nothing
     swipe(&mut h, pitch.center(), egui::vec2(60.0, 0.0));
     let [_, p, _] = h.state().state.euler.angles_deg;
     assert!(p > 45.5, "a sideways drag edits the pitch: {p}");
+}
+
+/// The node that has the keyboard focus, if any.
+fn focused_label(h: &Harness<'_, ExplorerApp>) -> Option<String> {
+    let id = h.ctx.memory(|m| m.focused())?;
+    h.query_all(egui_kittest::kittest::By::new())
+        .find(|n| n.is_focused())
+        .map(|n| {
+            format!(
+                "{:?} {}",
+                n.accesskit_node().role(),
+                n.accesskit_node().label().unwrap_or_default()
+            )
+        })
+        .or_else(|| Some(format!("{id:?}")))
+}
+
+#[test]
+fn the_skip_links_come_first_and_move_the_focus_to_their_targets() {
+    let mut h = open(egui::vec2(1280.0, 600.0), "tab=euler");
+    press(&mut h, egui::Key::Tab);
+    assert!(
+        h.get_by_label("Skip to the inputs").is_focused(),
+        "the first stop: {:?}",
+        focused_label(&h)
+    );
+    press(&mut h, egui::Key::Enter);
+    let at = focused_label(&h).unwrap_or_default();
+    assert!(at.starts_with("SpinButton"), "an input has the focus: {at}");
+    // Back to the top: the third link goes to the rings' view, which scrolls into sight.
+    let mut h = open(egui::vec2(1280.0, 400.0), "tab=euler");
+    for _ in 0..3 {
+        press(&mut h, egui::Key::Tab);
+    }
+    assert!(h.get_by_label("Skip to the views").is_focused());
+    press(&mut h, egui::Key::Enter);
+    let view = h.get_by_label(rings_view());
+    assert!(view.is_focused(), "{:?}", focused_label(&h));
+    let r = view.rect();
+    assert!(
+        r.top() < 400.0 && r.bottom() > 0.0,
+        "the view is in sight: {r:?}"
+    );
+    // The second goes to the tables: a control below the inputs.
+    let mut h = open(egui::vec2(1280.0, 800.0), "tab=euler");
+    press(&mut h, egui::Key::Tab);
+    press(&mut h, egui::Key::Tab);
+    assert!(h.get_by_label("Skip to the tables").is_focused());
+    press(&mut h, egui::Key::Enter);
+    assert!(
+        h.ctx.memory(|m| m.focused()).is_some(),
+        "a control of the tables has the focus"
+    );
+    assert!(!h.get_by_label("Skip to the tables").is_focused());
 }
