@@ -89,7 +89,7 @@ native_tests() {
 
 browser_test() {
     # scorm.test.mjs answers the real page with keys from the wvp binary that cargo test built.
-    (cd tests/browser && node --test --test-reporter=tap explorer.test.mjs scorm.test.mjs)
+    (cd tests/browser && node --test --test-reporter=tap explorer.test.mjs scorm.test.mjs pointer.test.mjs)
 }
 
 # --- Runner --------------------------------------------------------------------------------------

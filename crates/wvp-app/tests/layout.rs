@@ -53,7 +53,7 @@ fn open_with(width: f32, height: f32, ppp: f32, fragment: &str, gpu: bool) -> Pa
 }
 
 /// The sizes of the issue, in points (CSS pixels at the page's zoom), with the device scale.
-const SIZES: [(&str, f32, f32, f32); 10] = [
+const SIZES: [(&str, f32, f32, f32); 11] = [
     ("2560x1440", 2560.0, 1440.0, 1.0),
     ("1920x1080", 1920.0, 1080.0, 1.0),
     ("1366x768", 1366.0, 768.0, 1.0),
@@ -64,6 +64,8 @@ const SIZES: [(&str, f32, f32, f32); 10] = [
     ("800x600 iframe", 800.0, 600.0, 1.0),
     ("390x844 phone", 390.0, 844.0, 1.0),
     ("360x740 small phone", 360.0, 740.0, 1.0),
+    // WCAG 1.4.10 reflow: 320 CSS pixels wide (1280 at 400 %).
+    ("320x640 reflow", 320.0, 640.0, 1.0),
 ];
 
 fn label_rect(h: &Harness<'_, ExplorerApp>, text: &str) -> Option<egui::Rect> {
