@@ -554,7 +554,9 @@ describe('a good guest on a course page', () => {
     assert.equal(await hostFocus(), 'explorer');
     await press('Escape');
     assert.notEqual(await frameFocus(), 'CANVAS', 'the canvas kept the focus');
-    assert.equal(await hostFocus(), 'BODY', 'the host page did not get the keyboard back');
+    // The focus waits on an empty marker after the canvas (so that Tab goes on past the frame,
+    // pointer.test.mjs): the host page's keys reach it through the frame's unscrollable page.
+    assert.equal(await frameFocus(), 'SPAN', 'the focus is not on the marker after the explorer');
     await scrollTop();
     await g.host.keyboard.press('PageDown');
     await scrolledDown();

@@ -34,7 +34,7 @@ async function settle(target, quietMs = 300, timeoutMs = 15_000) {
 }
 
 /** The explorer's state as its link has it (what differs from the defaults). */
-const stateOf = (target) => target.evaluate(() => window.wvp.state);
+const stateOf = (target) => target.evaluate(() => window.wvp.state());
 
 /** Where the rings' view of the Euler tab is in an 800 × 600 frame (dark theme), a spot on it
  * away from the rings: measured on a screenshot. */
@@ -117,7 +117,8 @@ describe('the wheel in a scrolling host page', () => {
     const box = await first.boundingBox();
     await page.mouse.move(box.x + OBSERVER_AT.x, box.y + OBSERVER_AT.y);
     await settle(frame);
-    await notches(page, 8);
+    // The explorer's own column scrolls first, to its end; then the course page.
+    await notches(page, 60);
     const scrolled = await page.evaluate(() => window.scrollY);
     assert.ok(scrolled > 100, `the course page scrolled by ${scrolled} px only`);
     const state = await stateOf(frame);
@@ -125,7 +126,7 @@ describe('the wheel in a scrolling host page', () => {
     await page.close();
   });
 
-  it('lets Esc then Tab leave the frame for the host page's next element', async () => {
+  it('lets Esc then Tab leave the frame for the next element of the host page', async () => {
     const { page, frame } = await hostPage(g, 'tab=euler&theme=dark');
     const hostFocus = () =>
       page.evaluate(() => document.activeElement?.id || document.activeElement?.tagName);

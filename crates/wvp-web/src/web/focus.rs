@@ -18,6 +18,8 @@ pub(super) struct Focus {
     /// order itself, it makes the next Tab go to the page's element after the explorer (or, in
     /// an iframe, the host page's element after the frame), not to the top of the page.
     end: RefCell<Option<web_sys::HtmlElement>>,
+    /// The marker's `blur` listener, which takes it out of the Tab order again.
+    end_blur: RefCell<Option<super::dom::Listener>>,
 }
 
 impl Focus {
@@ -32,6 +34,7 @@ impl Focus {
             embedded,
             text_agent: RefCell::new(None),
             end: RefCell::new(None),
+            end_blur: RefCell::new(None),
         }
     }
 }
@@ -114,9 +117,16 @@ impl Shared {
         let end: web_sys::HtmlElement =
             self.document.create_element("span").ok()?.dyn_into().ok()?;
         end.set_class_name("wvp-focus-end");
-        // Focusable from script only: Tab never stops on it.
+        // Out of the Tab order, but in it while it has the focus: Chromium moves on from an
+        // element outside the order to the frame's first control, not past the frame.
         end.set_tab_index(-1);
         after.after_with_node_1(&end).ok()?;
+        let marker = end.clone();
+        let blur = super::dom::Listener::new(end.as_ref(), "blur", false, move |_| {
+            marker.set_tab_index(-1);
+        })
+        .ok()?;
+        self.focus.end_blur.replace(Some(blur));
         Some(end)
     }
 
@@ -127,6 +137,7 @@ impl Shared {
             return;
         }
         if let Some(end) = self.focus.end.borrow().as_ref() {
+            end.set_tab_index(0);
             focus_without_scroll(end);
             if self.has_focus() {
                 // The marker could not take it (removed by the page): blur as before.
@@ -138,6 +149,14 @@ impl Shared {
             a.blur().ok();
         }
         self.canvas.blur().ok();
+    }
+
+    /// Removes the Esc marker from the page (the explorer is stopped).
+    pub(super) fn remove_end_marker(&self) {
+        self.focus.end_blur.take();
+        if let Some(end) = self.focus.end.take() {
+            end.remove();
+        }
     }
 
     /// A pointer is pressed: tells the app whether it is a finger, before eframe reports the

@@ -431,6 +431,7 @@ impl Shared {
     /// Stops everything this bridge started on the page.
     fn teardown(&self) {
         self.address.stop(&self.window);
+        self.remove_end_marker();
         self.listeners.borrow_mut().clear();
         self.requests.close();
         self.global.remove(&self.window);
