@@ -137,18 +137,19 @@ pub fn links(ui: &mut Ui) {
     for target in Target::ALL {
         let id = link_id(target);
         let has_focus = focused == Some(id);
-        let galley =
-            ctx.fonts_mut(|f| f.layout_no_wrap(target.label().to_owned(), font.clone(), p.strong));
+        // Laid out only while shown: otherwise a link costs an empty widget a frame.
+        let galley = has_focus.then(|| {
+            ctx.fonts_mut(|f| f.layout_no_wrap(target.label().to_owned(), font.clone(), p.strong))
+        });
         let padding = egui::vec2(10.0, 6.0);
         // Out of sight (and out of the pointer's way) until focused: a point at the corner.
-        let rect = if has_focus {
-            egui::Rect::from_min_size(at, galley.size() + 2.0 * padding)
-        } else {
-            egui::Rect::from_min_size(at, egui::Vec2::ZERO)
+        let rect = match &galley {
+            Some(g) => egui::Rect::from_min_size(at, g.size() + 2.0 * padding),
+            None => egui::Rect::from_min_size(at, egui::Vec2::ZERO),
         };
         let response = ui.interact(rect, id, egui::Sense::click());
         response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Link, true, target.label()));
-        if has_focus {
+        if let Some(galley) = galley {
             let painter = ctx.layer_painter(LayerId::new(egui::Order::Foreground, id));
             painter.rect_filled(rect, 4.0, p.panel);
             painter.rect_stroke(
