@@ -19,7 +19,8 @@
 //!   the shared [`panels::PanelCx`] plus its own state, and imports nothing above it.
 //! - leaves that anything may use: [`display`] (settings that change no number), [`computed`]
 //!   (the trace of the scene), [`host`] (what the app tells and asks of its page), [`widgets`],
-//!   [`number_input`], [`format`](mod@format), [`theme`], [`layout`], [`page`], [`views3d`], [`notes`];
+//!   [`number_input`], [`format`](mod@format), [`theme`], [`layout`], [`page`], [`views3d`], [`notes`],
+//!   [`skip`];
 //!   `options` sets eframe up (window and web options, fonts, the theme preference).
 
 pub mod a11y;
@@ -34,6 +35,7 @@ pub mod number_input;
 mod options;
 pub mod page;
 pub mod panels;
+pub mod skip;
 pub mod state;
 pub mod theme;
 mod toolbar;
@@ -48,6 +50,7 @@ pub use display::{Display, ThemeChoice};
 pub use host::{Hooks, Notice, PageRequest, StartOptions, TextCallback};
 #[cfg(not(target_arch = "wasm32"))]
 pub use options::native_options;
+pub use options::reduce_motion;
 #[cfg(target_arch = "wasm32")]
 pub use options::web_options;
 pub use page::PageInput;
@@ -96,6 +99,7 @@ impl ExplorerApp {
     pub fn with_context(ctx: &egui::Context, hooks: Hooks, start: &StartOptions) -> Self {
         options::install_fonts(ctx);
         theme::install(ctx);
+        ctx.add_plugin(page::TouchGate::default());
         let reader_decimal = wvp_core::format::decimal_for_languages(&start.languages);
         let decoded = link::decode_over(&start.query, &start.fragment, &defaults(reader_decimal));
         let notice = link::describe(&decoded).map(|text| Notice {
@@ -333,6 +337,7 @@ impl ExplorerApp {
             self.request(PageRequest::ReleaseFocus);
         }
 
+        skip::links(ui);
         let actions = toolbar::ui(
             ui,
             &mut self.state,
@@ -413,6 +418,7 @@ impl ExplorerApp {
         if back_in {
             page::focus_last(&ctx);
         }
+        page::paint_focus_ring(&ctx);
         if let Some(page) = &self.hooks.page_input {
             *page.borrow_mut() = page::end_frame(&ctx);
         }

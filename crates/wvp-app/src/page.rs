@@ -2,7 +2,8 @@
 //! frame to route its keyboard and wheel events (the web entry reads [`PageInput`]).
 //!
 //! - The mouse wheel scrolls the host page unless the pointer is over an area of the explorer
-//!   that can itself scroll further that way (a scroll area, a zoomable view).
+//!   that can itself scroll further that way (a scroll area), or over a 3D view that zooms with
+//!   it (a focused view, or any view with Ctrl).
 //! - Tab past the last control, or Shift+Tab past the first, leaves the explorer instead of
 //!   wrapping around inside it.
 
@@ -18,6 +19,22 @@ pub struct WheelZone {
     pub room_before: Vec2,
     /// See [`Self::room_before`].
     pub room_after: Vec2,
+    /// What the area does with the wheel.
+    pub kind: ZoneKind,
+}
+
+/// What an area that takes the wheel does with it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ZoneKind {
+    /// It scrolls (while it has room that way); Ctrl + wheel is left to the browser's zoom.
+    #[default]
+    Scroll,
+    /// A 3D view: Ctrl + wheel zooms it, and a plain wheel too once it has the keyboard focus
+    /// (otherwise the page around it scrolls).
+    Zoom {
+        /// The view has the keyboard focus.
+        focused: bool,
+    },
 }
 
 /// Where the keyboard focus is among the explorer's controls.
@@ -48,21 +65,27 @@ pub struct PageInput {
 }
 
 impl PageInput {
-    /// Whether a wheel event of `delta` (egui's sign: positive scrolls towards the top/left)
-    /// belongs to the explorer; otherwise the host page should scroll.
+    /// Whether a wheel event of `delta` (egui's sign: positive scrolls towards the top/left),
+    /// with Ctrl (or Cmd) held when `zoom`, belongs to the explorer; otherwise the host page
+    /// should scroll (or the browser zoom).
     #[must_use]
-    pub fn wants_wheel(&self, delta: Vec2) -> bool {
+    pub fn wants_wheel(&self, delta: Vec2, zoom: bool) -> bool {
         let Some(p) = self.pointer else {
             return false;
         };
         self.zones.iter().any(|z| {
-            z.rect.contains(p) && {
-                let can = |d: f32, before: f32, after: f32| {
-                    (d > 0.0 && before > 0.5) || (d < 0.0 && after > 0.5)
-                };
-                can(delta.y, z.room_before.y, z.room_after.y)
-                    || can(delta.x, z.room_before.x, z.room_after.x)
-            }
+            z.rect.contains(p)
+                && match z.kind {
+                    ZoneKind::Zoom { focused } => zoom || focused,
+                    ZoneKind::Scroll => {
+                        let can = |d: f32, before: f32, after: f32| {
+                            (d > 0.0 && before > 0.5) || (d < 0.0 && after > 0.5)
+                        };
+                        !zoom
+                            && (can(delta.y, z.room_before.y, z.room_after.y)
+                                || can(delta.x, z.room_before.x, z.room_after.x))
+                    }
+                }
         })
     }
 
@@ -95,14 +118,15 @@ pub fn add_zone(ctx: &egui::Context, zone: WheelZone) {
     });
 }
 
-/// Records a view that zooms with the wheel: it always consumes it.
-pub fn add_zoom_zone(ctx: &egui::Context, rect: Rect) {
+/// Records a view that zooms with Ctrl + wheel, and with the plain wheel while `focused`.
+pub fn add_zoom_zone(ctx: &egui::Context, rect: Rect, focused: bool) {
     add_zone(
         ctx,
         WheelZone {
             rect,
             room_before: Vec2::splat(f32::INFINITY),
             room_after: Vec2::splat(f32::INFINITY),
+            kind: ZoneKind::Zoom { focused },
         },
     );
 }
@@ -116,12 +140,14 @@ pub fn scroll_vertical<R>(
     scroll(ui, egui::Vec2b::new(false, true), id, add)
 }
 
-/// A scroll area that scrolls sideways (a wide table), recorded as a wheel zone.
+/// A scroll area that scrolls sideways (a wide table), recorded as a wheel zone; the first of a
+/// frame is where "Skip to the tables" goes unless a table section came before.
 pub fn scroll_horizontal<R>(
     ui: &mut Ui,
     id: impl egui::AsIdSalt,
     add: impl FnOnce(&mut Ui) -> R,
 ) -> R {
+    crate::skip::mark_next(ui, crate::skip::Target::Tables);
     scroll(ui, egui::Vec2b::new(true, false), id, add)
 }
 
@@ -144,7 +170,12 @@ pub fn scroll<R>(
     let out = egui::ScrollArea::new(directions)
         .id_salt(id)
         .scroll_bar_visibility(visibility)
-        .show(ui, add);
+        .show(ui, |ui| {
+            let before = widgets_so_far(ui);
+            let r = add(ui);
+            bring_focus_into_view(ui, before);
+            r
+        });
     let offset = out.state.clamped_offset();
     let viewport = out.inner_rect.size();
     let max = (out.content_size - viewport).max(Vec2::ZERO);
@@ -173,10 +204,100 @@ pub fn scroll<R>(
             rect: Rect::from_min_size(out.inner_rect.min, size),
             room_before: pick(offset),
             room_after: pick(max - offset),
+            kind: ZoneKind::Scroll,
         },
     );
     out.inner
 }
+
+/// How many widgets of `ui`'s layer were made so far this pass, when a control may gain the
+/// focus in this pass (one has it or a key was pressed); otherwise `None`, at no cost.
+fn widgets_so_far(ui: &Ui) -> Option<usize> {
+    let ctx = ui.ctx();
+    let may_gain = ctx.memory(|m| m.focused().is_some())
+        || ctx.input(|i| {
+            i.events
+                .iter()
+                .any(|e| matches!(e, egui::Event::Key { .. }))
+        });
+    may_gain.then(|| {
+        let layer = ui.layer_id();
+        ctx.viewport(|vp| vp.this_pass.widgets.get_layer(layer).count())
+    })
+}
+
+/// Scrolls the area `ui` is the content of so that the control that gained the keyboard focus
+/// in this pass is in sight, when it is one of the widgets made after the first `before`
+/// (inside this area). The innermost area scrolls first: a table's sideways area, then the page.
+fn bring_focus_into_view(ui: &Ui, before: Option<usize>) {
+    let Some(before) = before else {
+        return;
+    };
+    let ctx = ui.ctx();
+    let Some(id) = ctx.memory(|m| m.focused()) else {
+        return;
+    };
+    if ctx.memory(|m| m.had_focus_last_frame(id)) {
+        return;
+    }
+    let layer = ui.layer_id();
+    let rect = ctx.viewport(|vp| {
+        vp.this_pass
+            .widgets
+            .get_layer(layer)
+            .skip(before)
+            .find(|w| w.id == id)
+            .map(|w| w.rect)
+    });
+    if let Some(rect) = rect {
+        // A margin, so the focus ring shows whole.
+        ui.scroll_to_rect(rect.expand(FOCUS_MARGIN), None);
+    }
+}
+
+/// The room kept around a control scrolled into sight, points.
+const FOCUS_MARGIN: f32 = 8.0;
+
+/// Draws the keyboard focus indicator around the focused control, over everything in its layer:
+/// a ring of the accent colour with a gap of the page's background between it and the control,
+/// so that it has the contrast of the accent on the page (at least 3:1, see the theme's tests)
+/// whatever the control's own fill, and a selected tab with the focus looks unlike one without.
+pub fn paint_focus_ring(ctx: &egui::Context) {
+    let Some(id) = ctx.memory(|m| m.focused()) else {
+        return;
+    };
+    let Some(w) = ctx.viewport(|vp| vp.this_pass.widgets.get(id).copied()) else {
+        return;
+    };
+    if !w.interact_rect.is_positive() {
+        return;
+    }
+    let dark = ctx.global_style().visuals.dark_mode;
+    let p = crate::theme::palette(dark);
+    let rect = w.rect;
+    // Clipped where the control is (a scroll area's edge), plus the ring's own width.
+    let clip = w.interact_rect.expand(RING_GAP + RING_WIDTH + 1.0);
+    let painter = ctx.layer_painter(w.layer_id).with_clip_rect(clip);
+    let radius = 4.0;
+    painter.rect_stroke(
+        rect,
+        radius,
+        egui::Stroke::new(RING_GAP, p.panel),
+        egui::StrokeKind::Outside,
+    );
+    painter.rect_stroke(
+        rect.expand(RING_GAP),
+        radius + RING_GAP,
+        egui::Stroke::new(RING_WIDTH, p.accent),
+        egui::StrokeKind::Outside,
+    );
+}
+
+/// The width of the focus ring, points.
+pub const RING_WIDTH: f32 = 2.0;
+
+/// The gap between a control and its focus ring, points.
+pub const RING_GAP: f32 = 1.5;
 
 /// The state after a frame: the zones recorded, the pointer and the focus.
 #[must_use]
@@ -246,6 +367,9 @@ pub fn focus_last(ctx: &egui::Context) {
 /// pressed (Tab order and focus need every control) and when a screen reader listens
 /// (AccessKit on). Returns what `add` returned, or `None` when the part was skipped.
 pub fn section<R>(ui: &mut Ui, id_salt: &str, add: impl FnOnce(&mut Ui) -> R) -> Option<R> {
+    if TABLE_SECTIONS.contains(&id_salt) {
+        crate::skip::mark_next(ui, crate::skip::Target::Tables);
+    }
     let id = ui.scope_id().with(("wvp-section", id_salt));
     let width = ui.available_width();
     let known: Option<Vec2> = ui.data(|d| d.get_temp(id));
@@ -275,6 +399,10 @@ pub fn section<R>(ui: &mut Ui, id_salt: &str, add: impl FnOnce(&mut Ui) -> R) ->
     Some(out.inner)
 }
 
+/// The sections that open a tab's tables (the pipeline's Step I, the Euler tab's numbers), for
+/// "Skip to the tables".
+const TABLE_SECTIONS: [&str; 2] = ["step 1", "numbers"];
+
 /// How far beyond the visible area, in points, [`section`] still lays parts out.
 const OVERSCAN: f32 = 64.0;
 
@@ -294,6 +422,191 @@ fn may_skip(ui: &Ui, id: Id) -> bool {
         && ctx.accesskit_node_builder(id, |_| ()).is_none()
 }
 
+// --- Touch ------------------------------------------------------------------------------------
+
+/// Tells the touch gate that the pointer pressed next is a finger (`true`) or a mouse or pen:
+/// the web page calls this from its own `pointerdown` listener, which runs before eframe's.
+pub fn set_touch_pointer(ctx: &egui::Context, touch: bool) {
+    ctx.data_mut(|d| d.insert_temp(touch_pointer_id(), touch));
+}
+
+fn touch_pointer_id() -> Id {
+    Id::unique("wvp-touch-pointer")
+}
+
+/// How far, in points, a finger moves before its gesture counts as a scroll or a drag.
+pub const TOUCH_SLOP: f32 = 8.0;
+
+/// What one finger on the screen is doing.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+enum Gesture {
+    /// No finger, or a mouse.
+    #[default]
+    Idle,
+    /// A finger is down at `start` and has not moved far: a tap, a scroll or a drag to come.
+    /// egui has not seen its press yet.
+    Pending { start: Pos2 },
+    /// It moved vertically first: it scrolls the page, and egui never sees its press.
+    Scrolling { last: Pos2 },
+    /// It moved sideways first: egui sees it as a drag of the control under it (a number's
+    /// value, a table's sideways scroll).
+    Dragging,
+    /// Two or more fingers: egui's multi-touch (a view's orbit and pinch); no press delivered
+    /// unless one was before the second finger came.
+    Multi { pressed: bool },
+}
+
+/// An [`egui::Plugin`] that makes one finger scroll the page: a touch that starts by moving
+/// vertically reaches egui as wheel steps (the page's scroll areas scroll, no number changes
+/// and no view orbits); one that starts sideways is the drag it was (a number's horizontal
+/// drag); a tap is a click; two fingers pass to egui's multi-touch. Mouse input passes as it
+/// is. Installed by the app on its context.
+#[derive(Debug, Default)]
+pub struct TouchGate {
+    gesture: Gesture,
+    fingers: usize,
+}
+
+impl TouchGate {
+    /// The events of one frame's input, with the one-finger gestures rewritten.
+    fn filter(&mut self, events: Vec<egui::Event>, touch_pointer: bool) -> Vec<egui::Event> {
+        use egui::{Event, PointerButton, TouchPhase};
+        // A press is a finger's when the page said so, or when a touch starts with it.
+        let touch_batch = touch_pointer
+            || events.iter().any(|e| {
+                matches!(
+                    e,
+                    Event::Touch {
+                        phase: TouchPhase::Start,
+                        ..
+                    }
+                )
+            });
+        let mut out = Vec::with_capacity(events.len());
+        for e in events {
+            match e {
+                Event::Touch { phase, .. } => {
+                    match phase {
+                        TouchPhase::Start => self.fingers += 1,
+                        TouchPhase::End | TouchPhase::Cancel => {
+                            self.fingers = self.fingers.saturating_sub(1);
+                        }
+                        TouchPhase::Move => {}
+                    }
+                    if self.fingers >= 2 {
+                        self.gesture = match self.gesture {
+                            Gesture::Dragging => Gesture::Multi { pressed: true },
+                            Gesture::Multi { pressed } => Gesture::Multi { pressed },
+                            _ => Gesture::Multi { pressed: false },
+                        };
+                    }
+                    out.push(e);
+                }
+                Event::PointerButton {
+                    pos,
+                    button: PointerButton::Primary,
+                    pressed: true,
+                    ..
+                } => {
+                    if !touch_batch {
+                        // A mouse or a pen: as it is.
+                        self.gesture = Gesture::Idle;
+                        out.push(e);
+                    } else if self.gesture == Gesture::Idle {
+                        self.gesture = Gesture::Pending { start: pos };
+                        out.push(Event::PointerMoved(pos));
+                    }
+                    // Otherwise a finger already down: eframe reports a finger's press twice
+                    // (pointerdown, then touchstart).
+                }
+                Event::PointerMoved(pos) => match self.gesture {
+                    Gesture::Pending { start } => {
+                        let d = pos - start;
+                        if d.length() > TOUCH_SLOP {
+                            if d.y.abs() >= d.x.abs() {
+                                self.gesture = Gesture::Scrolling { last: pos };
+                                out.push(wheel(d));
+                            } else {
+                                self.gesture = Gesture::Dragging;
+                                out.push(press(start, true));
+                                out.push(e);
+                            }
+                        } else {
+                            out.push(e);
+                        }
+                    }
+                    Gesture::Scrolling { last } => {
+                        self.gesture = Gesture::Scrolling { last: pos };
+                        out.push(wheel(pos - last));
+                    }
+                    Gesture::Idle | Gesture::Dragging | Gesture::Multi { .. } => out.push(e),
+                },
+                Event::PointerButton {
+                    button: PointerButton::Primary,
+                    pressed: false,
+                    pos,
+                    ..
+                } => {
+                    match self.gesture {
+                        Gesture::Pending { start } => {
+                            // A tap: the click it was.
+                            out.push(press(start, true));
+                            out.push(press(pos, false));
+                        }
+                        Gesture::Scrolling { .. } | Gesture::Multi { pressed: false } => {}
+                        Gesture::Idle | Gesture::Dragging | Gesture::Multi { pressed: true } => {
+                            out.push(e);
+                        }
+                    }
+                    if self.fingers <= 1 {
+                        self.gesture = Gesture::Idle;
+                    }
+                }
+                other => out.push(other),
+            }
+        }
+        if self.fingers == 0 && matches!(self.gesture, Gesture::Multi { .. }) {
+            self.gesture = Gesture::Idle;
+        }
+        out
+    }
+}
+
+fn press(pos: Pos2, pressed: bool) -> egui::Event {
+    egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: egui::Modifiers::NONE,
+    }
+}
+
+/// A finger's movement of `d` as a wheel step: the content follows the finger.
+fn wheel(d: Vec2) -> egui::Event {
+    egui::Event::MouseWheel {
+        unit: egui::MouseWheelUnit::Point,
+        delta: d,
+        phase: egui::TouchPhase::Move,
+        source: egui::MouseWheelSource::Unknown,
+        modifiers: egui::Modifiers::NONE,
+    }
+}
+
+impl egui::Plugin for TouchGate {
+    fn debug_name(&self) -> &'static str {
+        "wvp touch gate"
+    }
+
+    fn input_hook(&mut self, ctx: &egui::Context, input: &mut egui::RawInput) {
+        if input.events.is_empty() {
+            return;
+        }
+        let touch = ctx.data(|d| d.get_temp::<bool>(touch_pointer_id()).unwrap_or(false));
+        let events = std::mem::take(&mut input.events);
+        input.events = self.filter(events, touch);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -303,6 +616,7 @@ mod tests {
             rect: Rect::from_min_size(Pos2::ZERO, Vec2::splat(100.0)),
             room_before: Vec2::new(0.0, before),
             room_after: Vec2::new(0.0, after),
+            kind: ZoneKind::Scroll,
         }
     }
 
@@ -315,18 +629,55 @@ mod tests {
         };
         let down = Vec2::new(0.0, -40.0);
         let up = Vec2::new(0.0, 40.0);
-        assert!(p.wants_wheel(down), "room below: the area scrolls");
-        assert!(!p.wants_wheel(up), "at the top: the host page scrolls");
+        assert!(p.wants_wheel(down, false), "room below: the area scrolls");
+        assert!(
+            !p.wants_wheel(up, false),
+            "at the top: the host page scrolls"
+        );
+        assert!(
+            !p.wants_wheel(down, true),
+            "Ctrl + wheel over a scroll area: the browser zooms"
+        );
         p.zones = vec![zone(300.0, 0.0)];
-        assert!(!p.wants_wheel(down), "at the bottom: the host page scrolls");
+        assert!(
+            !p.wants_wheel(down, false),
+            "at the bottom: the host page scrolls"
+        );
         p.pointer = Some(Pos2::new(150.0, 50.0));
         p.zones = vec![zone(300.0, 300.0)];
         assert!(
-            !p.wants_wheel(up),
+            !p.wants_wheel(up, false),
             "outside every area: the host page scrolls"
         );
         p.pointer = None;
-        assert!(!p.wants_wheel(up));
+        assert!(!p.wants_wheel(up, false));
+    }
+
+    #[test]
+    fn a_view_takes_the_wheel_only_when_focused_or_with_ctrl() {
+        let view = |focused| WheelZone {
+            rect: Rect::from_min_size(Pos2::ZERO, Vec2::splat(100.0)),
+            room_before: Vec2::splat(f32::INFINITY),
+            room_after: Vec2::splat(f32::INFINITY),
+            kind: ZoneKind::Zoom { focused },
+        };
+        let mut p = PageInput {
+            zones: vec![view(false)],
+            pointer: Some(Pos2::new(50.0, 50.0)),
+            focus: FocusPlace::None,
+        };
+        let down = Vec2::new(0.0, -40.0);
+        assert!(!p.wants_wheel(down, false), "unfocused: the page scrolls");
+        assert!(p.wants_wheel(down, true), "Ctrl + wheel zooms the view");
+        p.zones = vec![view(true)];
+        assert!(p.wants_wheel(down, false), "focused: the wheel zooms it");
+        // An unfocused view at the bottom of a scrolled area: the host page scrolls.
+        p.zones = vec![zone(300.0, 0.0), view(false)];
+        assert!(!p.wants_wheel(down, false));
+        assert!(
+            p.wants_wheel(Vec2::new(0.0, 40.0), false),
+            "the area scrolls back up"
+        );
     }
 
     #[test]
