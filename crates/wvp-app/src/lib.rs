@@ -476,6 +476,12 @@ impl ExplorerApp {
         self.ui_state.exercises.session(&state).map(|s| &s.exercise)
     }
 
+    /// The exercise in progress: what was entered and the last marks (for the text view).
+    pub fn exercise_session(&mut self) -> Option<&panels::exercises::session::Session> {
+        let state = self.state.exercises;
+        self.ui_state.exercises.session(&state).map(|s| &*s)
+    }
+
     /// Checks `answer` against the current exercise exactly as the Check button would, shows it
     /// in the tab's cells with its marks, and tells the page (as after the button); `None` before
     /// a topic is picked.

@@ -4,10 +4,10 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use wasm_bindgen::prelude::JsValue;
-use wvp_app::{PageRequest, ThemeChoice};
+use wvp_app::PageRequest;
 
 use super::focus::focus_without_scroll;
-use super::text_view::{self, Shown};
+use super::text_view;
 use super::{Shared, files};
 
 /// What the requests opened on the page: kept to be reused, and closed with the bridge.
@@ -93,29 +93,15 @@ impl Shared {
             .is_ok_and(|t| t.as_ref().is_some_and(text_view::TextView::is_open))
     }
 
-    /// Fills the text view with the app's trace, in the decimals and the theme the app shows it
+    /// Fills the text view with the app's tab, in the decimals and the theme the app shows it
     /// in, then opens it when `open`.
     fn fill_text_view(&self, open: bool) -> Result<(), JsValue> {
         let views = self.requests.text_view.borrow();
         let Some(view) = views.as_ref() else {
             return Ok(());
         };
-        let filled = self.read_app(|a| {
-            let theme = match a.state.display.theme {
-                ThemeChoice::System => "system",
-                ThemeChoice::Light => "light",
-                ThemeChoice::Dark => "dark",
-            };
-            let shown = match a.trace() {
-                Ok(t) => Shown::Trace(t),
-                Err(error) => Shown::Error {
-                    error,
-                    steps: a.steps(),
-                },
-            };
-            view.render(shown, a.state.display.digits(), theme)
-        });
-        filled.unwrap_or_else(|| view.render(Shown::NotYet, 2.into(), "system"))?;
+        self.read_app(|a| view.render(Some(a)))
+            .unwrap_or_else(|| view.render(None))?;
         // With the app released: moving the focus makes eframe's handlers run, and they need it.
         if open {
             view.open();
