@@ -398,14 +398,34 @@ describe('text view of every tab', () => {
     assert.ok(v.headings.some((h) => /^H2 .* · variant 3$/.test(h)), `${v.headings}`);
     assert.ok(v.tables.includes('The givens'), `${v.tables}`);
     const question = JSON.parse(JSON.stringify(await g.p.evaluate(() => window.wvp.exercise?.question?.() ?? null)));
-    if (question?.parts) {
-      for (const part of question.parts) {
-        assert.ok(v.headings.includes(`H3 ${part.label}`), `no part "${part.label}" among ${v.headings}`);
-      }
+    assert.ok(question?.parts?.length > 0, 'window.wvp.exercise.question() has no parts');
+    for (const part of question.parts) {
+      assert.ok(v.headings.includes(`H3 ${part.label}`), `no part "${part.label}" among ${v.headings}`);
     }
-    assert.ok(v.tables.some((c) => c.startsWith('Entered for ')), `${v.tables}`);
+    assert.match(v.text, /Nothing entered yet/);
     assert.equal(v.uncaptioned, 0);
     assert.equal(v.unscoped, 0);
+    // A check, as the Check button makes it: the entered cells and the marks in words.
+    await g.p.keyboard.press('Escape');
+    const id = await g.p.evaluate(() => {
+      const part = window.wvp.exercise.question().parts[0];
+      window.wvp.exercise.submit({ [part.id]: Array(part.shape.matrix.rows * part.shape.matrix.cols).fill(7) });
+      return part.id;
+    });
+    await settle(g.p);
+    await openTextView(g.p);
+    v = await textViewOutline(g.p);
+    const label = question.parts.find((p) => p.id === id).label;
+    const cells = await g.p.evaluate(
+      (caption) =>
+        [...document.querySelectorAll('#wvp-text-view table')]
+          .find((t) => t.caption?.textContent === caption)
+          ?.querySelectorAll('td').length ?? 0,
+      `Entered for ${label}`,
+    );
+    assert.equal(cells, 16, 'the 16 entered cells of the first part');
+    assert.match(v.text, /All 16 cells are wrong|is wrong/);
+    assert.match(v.text, /Score \d+(\.\d+)? of \d+/);
   });
 
   it('follows an edit while it is open', async () => {

@@ -87,6 +87,15 @@ fn shape_in_words(shape: &Shape, decimals: usize) -> String {
     }
 }
 
+/// A cell's text as entered, "empty" for none.
+fn shown(text: &str) -> &str {
+    if text.trim().is_empty() {
+        "empty"
+    } else {
+        text
+    }
+}
+
 /// Part `i`: what to enter, what was entered, and the marks in words.
 fn part(
     c: &web_sys::Element,
@@ -97,39 +106,40 @@ fn part(
     let p = &session.exercise.parts[i];
     let sec = html::section(c, 3, &p.label)?;
     html::para(&sec, None, &shape_in_words(&p.shape, p.decimals))?;
-    let entered: Vec<Row> = match session.entries.get(i) {
-        Some(Entry::Cells(cells)) => cells
-            .iter()
-            .enumerate()
-            .map(|(k, text)| {
-                let shown = if text.trim().is_empty() {
-                    "empty"
-                } else {
-                    text.as_str()
-                };
-                Row::pair(cell_name(&p.shape, k), shown)
-            })
-            .collect(),
-        Some(Entry::Choice(picked)) => vec![Row::pair(
-            "Picked",
-            picked.clone().unwrap_or_else(|| "nothing".into()),
-        )],
-        Some(Entry::Set(ticked)) => match &p.shape {
-            Shape::Set(options) => options
+    let caption = format!("Entered for {}", p.label);
+    match (session.entries.get(i), &p.shape) {
+        (Some(Entry::Cells(cells)), _) if cells.iter().all(|c| c.trim().is_empty()) => {
+            html::para(&sec, None, "Nothing entered yet")?;
+        }
+        (Some(Entry::Cells(cells)), Shape::Matrix { cols, .. }) => {
+            let rows: Vec<Vec<String>> = cells
+                .chunks((*cols).max(1))
+                .map(|r| r.iter().map(|c| shown(c).to_owned()).collect())
+                .collect();
+            html::matrix(&sec, &caption, true, &rows)?;
+        }
+        (Some(Entry::Cells(cells)), shape) => {
+            let rows: Vec<Row> = cells
+                .iter()
+                .enumerate()
+                .map(|(k, text)| Row::pair(cell_name(shape, k), shown(text)))
+                .collect();
+            html::table(&sec, &caption, &["Cell", "Entered"], &rows)?;
+        }
+        (Some(Entry::Choice(picked)), _) => {
+            let picked = picked.as_deref().unwrap_or("nothing yet");
+            html::para(&sec, None, &format!("Picked: {picked}"))?;
+        }
+        (Some(Entry::Set(ticked)), Shape::Set(options)) => {
+            let rows: Vec<Row> = options
                 .iter()
                 .zip(ticked)
                 .map(|(o, t)| Row::pair(o.clone(), if *t { "ticked" } else { "not ticked" }))
-                .collect(),
-            _ => Vec::new(),
-        },
-        None => Vec::new(),
-    };
-    html::table(
-        &sec,
-        &format!("Entered for {}", p.label),
-        &["Cell", "Entered"],
-        &entered,
-    )?;
+                .collect();
+            html::table(&sec, &caption, &["Option", "Ticked"], &rows)?;
+        }
+        _ => {}
+    }
 
     let mut marks = Vec::new();
     let mine: Vec<_> = session.unread.iter().filter(|u| u.part == i).collect();
