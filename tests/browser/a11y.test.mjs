@@ -22,11 +22,8 @@ const TABS = ['pipeline', 'quaternions', 'euler', 'exercises', 'notes'];
 const THEMES = ['light', 'dark'];
 const FIXTURES = fileURLToPath(new URL('./fixtures', import.meta.url));
 const TRANSCRIPT = fileURLToPath(new URL('./transcripts/starship.txt', import.meta.url));
-/**
- * The mirrored elements of the layer (branch a11y-layer): every element the layer makes has an
- * id with this prefix (`egui_a11y_dom::Options::id_prefix`).
- */
-const MIRRORED = '[id^="a11y-"]';
+/** The mirrored elements: those egui-a11y-dom puts in its layer, each with an id of its own. */
+const MIRRORED = '.eguia11y-layer [id]';
 /** Where "Text view" is in the toolbar at 1280 × 800 (as in explorer.test.mjs), without the layer. */
 const TEXT_VIEW_AT = [863, 14];
 
@@ -620,7 +617,7 @@ describe('Tab from the top of a host page', () => {
         role: e?.getAttribute('role') ?? e?.tagName.toLowerCase(),
         name: (e?.getAttribute('aria-label') ?? e?.textContent ?? '').trim(),
         id: e?.id ?? '',
-        top: e?.getBoundingClientRect().top ?? -1,
+        mirrored: Boolean(e?.closest('.eguia11y-layer')),
       };
     });
     return { in: 'frame', ...el };
@@ -655,7 +652,8 @@ describe('Tab from the top of a host page', () => {
     assert.deepEqual(last, { in: 'host', id: 'after' }, `the focus did not leave the frame after ${stops.length} stops`);
     const inFrame = stops.filter((s) => s.in === 'frame');
     console.log(`# ${inFrame.length} Tab stops in the frame`);
-    assert.ok(inFrame.every((s) => s.id.startsWith('a11y-') && s.name), 'a stop that is no named mirrored control');
+    const unnamed = inFrame.filter((s) => !s.mirrored || !s.name);
+    assert.deepEqual(unnamed, [], 'stops that are no named mirrored control');
     // In order: the stops follow the layer's DOM order (egui's order, which is the visual one).
     const order = await g.frame.evaluate(
       (selector) => [...document.querySelectorAll(selector)].map((e) => e.id),
