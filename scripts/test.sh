@@ -10,7 +10,7 @@ cd "$REPO_ROOT"
 # --- Steps ---------------------------------------------------------------------------------------
 
 # The crates that build for the browser; wvp-app without its native window.
-WASM_CRATES=(-p wvp-core -p wvp-render -p wvp-app -p wvp-web)
+WASM_CRATES=(-p wvp-core -p wvp-render -p wvp-app -p wvp-web -p egui-a11y-dom)
 
 # Native lints without a second build of the dependency tree: clippy's driver compiles the
 # workspace's own crates (RUSTC_WORKSPACE_WRAPPER, as `cargo clippy` does, but in build mode), and
@@ -63,6 +63,8 @@ dependency_direction() {
     forbid_deps "every crate but xtask" 'xtask|wasm-bindgen-cli-support|walrus' --workspace --exclude xtask
     # It needs nothing of the explorer either, so building it never waits for the explorer.
     forbid_deps xtask 'wvp-.*' -p xtask
+    # The screen reader layer serves any egui web app: it knows nothing of the explorer.
+    forbid_deps egui-a11y-dom 'wvp-.*' -p egui-a11y-dom
 }
 
 native_tests() {
@@ -89,7 +91,7 @@ native_tests() {
 
 browser_test() {
     # scorm.test.mjs answers the real page with keys from the wvp binary that cargo test built.
-    (cd tests/browser && node --test --test-reporter=tap explorer.test.mjs scorm.test.mjs)
+    (cd tests/browser && node --test --test-reporter=tap explorer.test.mjs scorm.test.mjs layer.test.mjs)
 }
 
 # --- Runner --------------------------------------------------------------------------------------

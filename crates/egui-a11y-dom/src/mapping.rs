@@ -332,7 +332,7 @@ fn tag_for(role: Role) -> (Tag, Option<&'static str>) {
 /// A number as CSS and ARIA write it: no trailing `.0`, no exponent for ordinary values.
 #[must_use]
 pub fn number(v: f64) -> String {
-    if v.is_finite() && v == v.trunc() && v.abs() < 1e15 {
+    if v.is_finite() && v.fract().abs() < f64::EPSILON && v.abs() < 1e15 {
         // Exact: an integer below 2^53 prints as one.
         #[expect(clippy::cast_possible_truncation)]
         let i = v as i64;
@@ -371,7 +371,11 @@ pub fn parse_number(text: &str) -> Option<f64> {
 /// `aria-errormessage`, `aria-describedby`, `aria-controls`); `has_children` says whether
 /// the element will contain elements of its own (then its name cannot be its text).
 #[must_use]
-pub fn describe(node: &NodeRef<'_>, dom_id: &dyn Fn(NodeId) -> String, has_children: bool) -> Element {
+pub fn describe(
+    node: &NodeRef<'_>,
+    dom_id: &dyn Fn(NodeId) -> String,
+    has_children: bool,
+) -> Element {
     let data = node.data();
     let role = node.role();
     let (tag, input_type) = tag_for(role);
@@ -627,7 +631,11 @@ pub fn describe(node: &NodeRef<'_>, dom_id: &dyn Fn(NodeId) -> String, has_child
 }
 
 fn ids(nodes: &[NodeId], dom_id: &dyn Fn(NodeId) -> String) -> String {
-    nodes.iter().map(|&n| dom_id(n)).collect::<Vec<_>>().join(" ")
+    nodes
+        .iter()
+        .map(|&n| dom_id(n))
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 #[cfg(test)]

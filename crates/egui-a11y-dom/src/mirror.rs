@@ -217,7 +217,11 @@ impl Mirror {
 
     /// Forgets everything and returns the operations that empty the layer.
     pub fn clear(&mut self) -> Vec<Op> {
-        let ops = self.root.map(|id| Op::Remove { id }).into_iter().collect();
+        let ops = self
+            .order()
+            .into_iter()
+            .map(|id| Op::Remove { id })
+            .collect();
         self.tree = None;
         self.nodes.clear();
         self.root = None;
@@ -263,12 +267,12 @@ impl Mirror {
         work.remove(&changes.removed);
         work.sync(&changes.changed);
         work.reconcile();
-        let mut dirty: Vec<u64> = if scale_changed {
+        let dirty: Vec<u64> = if scale_changed {
             work.nodes.keys().copied().collect()
         } else {
             std::mem::take(&mut work.placed).into_iter().collect()
         };
-        work.place(&mut dirty);
+        work.place(&dirty);
         let mut ops = work.ops;
 
         let focus = tree.state().focus_id().and_then(|_| {
@@ -330,9 +334,11 @@ impl<'a> Work<'a> {
         if *self.root == Some(id) {
             *self.root = None;
         }
+        // The elements inside go with it; each is named, so the page forgets them too.
         let mut stack = m.children;
         while let Some(c) = stack.pop() {
             if let Some(cm) = self.nodes.remove(&c) {
+                self.ops.push(Op::Remove { id: c });
                 stack.extend(cm.children);
             }
         }
@@ -391,8 +397,7 @@ impl<'a> Work<'a> {
             (e.tag, e.kind)
         };
         let has_children = tag.has_children()
-            && n
-                .children()
+            && n.children()
                 .any(|c| !matches!(c.role(), accesskit::Role::TextRun));
         let element = describe(&n, &dom_id, has_children);
         let parent = n.parent().map(|p| p.locate().0.0);
@@ -407,7 +412,11 @@ impl<'a> Work<'a> {
             // Another tag: a new element; the children that stay are moved into it.
             let m = self.nodes.remove(&id);
             self.ops.push(Op::Remove { id });
-            if let Some(p) = m.as_ref().and_then(|m| m.parent).and_then(|p| self.nodes.get_mut(&p)) {
+            if let Some(p) = m
+                .as_ref()
+                .and_then(|m| m.parent)
+                .and_then(|p| self.nodes.get_mut(&p))
+            {
                 p.children.retain(|&c| c != id);
             }
             if let Some(m) = m {
@@ -448,10 +457,11 @@ impl<'a> Work<'a> {
                     self.structure.insert(id);
                 }
                 // A parent that changed is reconciled through that parent.
-                if m.parent != parent && !is_root {
-                    if let Some(p) = parent {
-                        self.structure.insert(p);
-                    }
+                if m.parent != parent
+                    && !is_root
+                    && let Some(p) = parent
+                {
+                    self.structure.insert(p);
                 }
                 self.placed.insert(id);
             }
@@ -538,7 +548,7 @@ impl<'a> Work<'a> {
     }
 
     /// Places the boxes of `dirty` (and of the children of any that moved), parents first.
-    fn place(&mut self, dirty: &mut Vec<u64>) {
+    fn place(&mut self, dirty: &[u64]) {
         let depth = |nodes: &HashMap<u64, Mirrored>, mut id: u64| {
             let mut d = 0_usize;
             while let Some(p) = nodes.get(&id).and_then(|m| m.parent) {
@@ -547,7 +557,10 @@ impl<'a> Work<'a> {
             }
             d
         };
-        let mut keyed: Vec<(usize, u64)> = dirty.iter().map(|&id| (depth(self.nodes, id), id)).collect();
+        let mut keyed: Vec<(usize, u64)> = dirty
+            .iter()
+            .map(|&id| (depth(self.nodes, id), id))
+            .collect();
         keyed.sort_unstable();
         let mut done = HashSet::new();
         for (_, id) in keyed {

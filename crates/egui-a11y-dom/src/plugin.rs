@@ -71,13 +71,20 @@ impl Switch {
     }
 
     /// Sends `action` on node `node` to egui in the next frame (and asks for that frame).
-    pub fn action(&self, node: u64, action: accesskit::Action, data: Option<accesskit::ActionData>) {
-        self.event(egui::Event::AccessKitActionRequest(accesskit::ActionRequest {
-            action,
-            target_tree: accesskit::TreeId::ROOT,
-            target_node: accesskit::NodeId(node),
-            data,
-        }));
+    pub fn action(
+        &self,
+        node: u64,
+        action: accesskit::Action,
+        data: Option<accesskit::ActionData>,
+    ) {
+        self.event(egui::Event::AccessKitActionRequest(
+            accesskit::ActionRequest {
+                action,
+                target_tree: accesskit::TreeId::ROOT,
+                target_node: accesskit::NodeId(node),
+                data,
+            },
+        ));
     }
 
     /// Sends any event to egui in the next frame (Enter after an edit, for one).

@@ -315,8 +315,8 @@ fn removal_reorder_and_focus() {
     );
     assert_eq!(m.order(), vec![0, 3, 2, 1]);
 
-    // Clearing removes the root (and so everything).
-    assert_eq!(m.clear(), vec![Op::Remove { id: 0 }]);
+    // Clearing removes everything.
+    assert_eq!(m.clear(), [0, 3, 2, 1].map(|id| Op::Remove { id }).to_vec());
     assert!(m.order().is_empty());
 }
 

@@ -34,6 +34,10 @@ const DISPLAY_FIELDS: [&str; 7] = [
     "decimals", "decimal", "compare", "theme", "scale", "compact", "readonly",
 ];
 
+/// Keys the page reads itself and the state does not hold: `a11y=on` turns the screen reader
+/// layer on at start (crates/wvp-web).
+const PAGE_KEYS: [&str; 1] = ["a11y"];
+
 /// The exercise's keys, which a link writes short: `ex=world_matrix&seed=3&key=1`.
 const EXERCISE_SHORTHANDS: [(&str, &str); 3] = [("ex", "topic"), ("seed", "seed"), ("key", "key")];
 
@@ -53,14 +57,14 @@ pub fn decode_over(query: &str, fragment: &str, defaults: &AppState) -> Decoded 
         query.strip_prefix('?').unwrap_or(query),
         fragment.strip_prefix('#').unwrap_or(fragment),
     ];
+    let key_is =
+        |p: &&str, names: &[&str]| names.contains(&p.split_once('=').map_or(*p, |(k, _)| k));
     let mut pairs: Vec<&str> = text
         .iter()
         .flat_map(|t| t.split('&'))
-        .filter(|p| !p.is_empty())
+        .filter(|p| !p.is_empty() && !key_is(p, &PAGE_KEYS))
         .collect();
     // `ex=` opens the Exercises tab, unless the link names another.
-    let key_is =
-        |p: &&str, names: &[&str]| names.contains(&p.split_once('=').map_or(*p, |(k, _)| k));
     if pairs.iter().any(|p| key_is(p, &["ex"]))
         && !pairs.iter().any(|p| key_is(p, &["tab", "panel"]))
     {

@@ -129,6 +129,15 @@ mod tests {
     }
 
     #[test]
+    fn the_screen_reader_key_is_the_pages_not_a_bad_pair() {
+        // `a11y=on` turns the screen reader layer on (crates/wvp-web): no notice, no state.
+        let d = decode("?a11y=on&tab=euler", "");
+        assert!(d.ignored.is_empty(), "{:?}", d.ignored);
+        assert_eq!(d.state.tab, Tab::Euler);
+        assert_eq!(decode("?a11y=on", "").state, AppState::default());
+    }
+
+    #[test]
     fn bad_pairs_are_ignored_with_a_reason_and_the_rest_applies() {
         let d = decode(
             "",

@@ -8,6 +8,7 @@
 //! Nothing here computes: the app owns the state and its codec; this only moves text between the
 //! app ([`Hooks`], [`ExplorerApp`]'s methods) and the browser.
 
+mod a11y;
 mod address;
 mod dom;
 mod exercise;
@@ -58,6 +59,7 @@ impl WebHandle {
         let window = web_sys::window().ok_or_else(|| JsValue::from_str("no global window"))?;
         let shared = Shared::new(self.runner.clone(), window, canvas.clone())?;
         shared.install_global()?;
+        shared.install_a11y_global()?;
         if let Some(old) = self.shared.replace(Some(Rc::clone(&shared))) {
             old.teardown();
         }
@@ -94,6 +96,7 @@ impl WebHandle {
                 options,
                 Box::new(move |cc| {
                     *creator.ctx.borrow_mut() = Some(cc.egui_ctx.clone());
+                    creator.install_a11y(&cc.egui_ctx, &start.query);
                     Ok(Box::new(ExplorerApp::new(cc, hooks, &start)))
                 }),
             )
@@ -211,6 +214,8 @@ struct Shared {
     address: address::Address,
     focus: focus::Focus,
     requests: requests::Requests,
+    /// The screen reader layer.
+    a11y: a11y::A11y,
 }
 
 impl Shared {
@@ -237,6 +242,7 @@ impl Shared {
             address: address::Address::default(),
             focus,
             requests: requests::Requests::default(),
+            a11y: a11y::A11y::default(),
         });
         shared.install_url_writer();
         Ok(shared)
@@ -406,5 +412,6 @@ impl Shared {
         self.requests.close();
         self.global.remove(&self.window);
         self.exercise.clear();
+        self.remove_a11y();
     }
 }
