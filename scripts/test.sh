@@ -91,7 +91,7 @@ native_tests() {
 
 browser_test() {
     # scorm.test.mjs answers the real page with keys from the wvp binary that cargo test built.
-    (cd tests/browser && node --test --test-reporter=tap explorer.test.mjs scorm.test.mjs layer.test.mjs)
+    (cd tests/browser && node --test --test-reporter=tap explorer.test.mjs scorm.test.mjs layer.test.mjs a11y.test.mjs)
 }
 
 # --- Runner --------------------------------------------------------------------------------------
