@@ -149,6 +149,7 @@ impl TextView {
                     scene: &app.state.scene,
                     trace: app.trace(),
                     steps: app.steps(),
+                    observer_stop: app.state.views.stop,
                     digits,
                 },
             ),

@@ -6,11 +6,12 @@ use wasm_bindgen::prelude::JsValue;
 use wvp_app::AppState;
 use wvp_app::format::{Digits, num, quaternion, short_in, tuple};
 use wvp_app::panels::euler::gimbal;
+use wvp_app::panels::euler::motion as motion_panel;
 use wvp_core::euler::{EulerExtraction, ZyxExtraction, extract_course_order, extract_slide_zyx};
 use wvp_core::glam::DVec3;
-use wvp_core::views::EulerOrder;
 use wvp_core::views::gimbal::Gimbal;
 use wvp_core::views::motion::MotionPair;
+use wvp_core::views::{EulerOrder, describe};
 use wvp_core::{EulerAngles, glm};
 
 use super::html::{self, Row};
@@ -56,9 +57,11 @@ pub fn render(c: &web_sys::Element, state: &AppState, digits: Digits) -> Result<
         errors.push(err.to_string());
         return html::errors(c, &errors);
     }
-    rings(c, e, glm_rings, p, &mut errors)?;
+    let mut described = Vec::new();
+    rings(c, e, glm_rings, p, &mut errors, &mut described)?;
     numbers(c, e, p, &mut errors)?;
-    motion(c, state, e, p, &mut errors)?;
+    motion(c, state, e, p, &mut errors, &mut described)?;
+    html::views(c, &described)?;
     html::errors(c, &errors)
 }
 
@@ -69,6 +72,7 @@ fn rings(
     glm_rings: bool,
     p: Digits,
     errors: &mut Vec<String>,
+    described: &mut Vec<(&'static str, String)>,
 ) -> Result<(), JsValue> {
     let sec = html::section(c, 2, "Euler angles: R = Ry(yaw) · Rx(pitch) · Rz(roll)")?;
     let orders: &[EulerOrder] = if glm_rings {
@@ -82,6 +86,8 @@ fn rings(
                 let text = lock_status(&g, p);
                 let class = g.lock.locked.then_some("text-view-lock");
                 html::para(&sec, class, &format!("{}: {text}", order.formula()))?;
+                let words = describe::words(p.decimal);
+                described.push((gimbal::view_name(*order), describe::gimbal(&g, &words)));
             }
             Err(err) => errors.push(err.to_string()),
         }
@@ -206,6 +212,7 @@ fn motion(
     e: EulerAngles,
     p: Digits,
     errors: &mut Vec<String>,
+    described: &mut Vec<(&'static str, String)>,
 ) -> Result<(), JsValue> {
     let s = &state.euler;
     let sec = html::section(c, 2, "World space q' = Δq · q, local space q' = q · Δq")?;
@@ -221,6 +228,10 @@ fn motion(
         }
     };
     (pair.world, pair.local, pair.steps) = (s.world, s.local, s.steps);
+    described.push((
+        motion_panel::VIEW_NAME,
+        describe::motion(&pair, &describe::words(p.decimal)),
+    ));
     html::para(&sec, None, &format!("Δq = {}", quaternion(pair.delta, 4)))?;
     let plural = if pair.steps == 1 { "" } else { "s" };
     html::para(&sec, None, &format!("{} step{plural} of Δq", pair.steps))?;

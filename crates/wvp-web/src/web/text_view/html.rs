@@ -138,3 +138,19 @@ pub fn errors(parent: &web_sys::Element, messages: &[String]) -> Result<(), JsVa
     }
     Ok(())
 }
+
+/// The tab's 3D views in words, each under its accessible name: the descriptions the core
+/// computes from the data each view draws (`wvp_core::views::describe`), the same the views
+/// give as their images' labels.
+pub fn views(parent: &web_sys::Element, described: &[(&str, String)]) -> Result<(), JsValue> {
+    if described.is_empty() {
+        return Ok(());
+    }
+    let s = section(parent, 2, "Views")?;
+    s.set_class_name("text-view-views");
+    for (name, text) in described {
+        let v = section(&s, 3, name)?;
+        para(&v, None, text)?;
+    }
+    Ok(())
+}

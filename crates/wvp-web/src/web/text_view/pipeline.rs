@@ -5,12 +5,15 @@
 
 use wasm_bindgen::prelude::JsValue;
 use wvp_app::format::{Digits, localize, num, short_in};
+use wvp_app::panels::pipeline as pipeline_panel;
 use wvp_app::panels::pipeline::labels::{self, CAMERA, MODEL, PROJECTION, SCREEN, SHIP};
 use wvp_core::export::stage_values;
 use wvp_core::pipeline::{
     MatrixInfo, MatrixKey, MatrixSteps, StageKey, StepError, Trace, VertexTrace,
 };
 use wvp_core::scene::{PixelY, Projection, Rotation, View};
+use wvp_core::views::morph::PipelineSpace;
+use wvp_core::views::{describe, observer};
 use wvp_core::{DepthRange, Scene, SceneError};
 
 use super::super::dom::add;
@@ -26,6 +29,8 @@ pub struct Pipeline<'a> {
     pub trace: Result<&'a Trace, &'a SceneError>,
     /// Steps I, II and III, each from its own inputs.
     pub steps: &'a MatrixSteps,
+    /// The journey's stop: which space the observer view shows.
+    pub observer_stop: f64,
     /// The page's decimals and decimal separator.
     pub digits: Digits,
 }
@@ -62,12 +67,33 @@ pub fn render(c: &web_sys::Element, p: &Pipeline<'_>) -> Result<(), JsValue> {
                      translation in the last column"
                 ),
             )?;
+            views(c, trace, p.observer_stop, digits)?;
             stage_table(c, trace, digits)?;
             matrices(c, trace, digits)
         }
         // The steps whose inputs are good stand, as in the explorer's tables.
         Err(_) => standing_steps(c, p.steps, digits),
     }
+}
+
+/// The observer view and the camera image in words.
+fn views(c: &web_sys::Element, trace: &Trace, stop: f64, digits: Digits) -> Result<(), JsValue> {
+    let vertices = trace.vertices();
+    let words = describe::words(digits.decimal);
+    let observer = observer::observer(trace).map_or_else(
+        |e| format!("The observer view cannot be drawn: {e}"),
+        |scene| describe::observer(&scene, &vertices, PipelineSpace::nearest(stop), &words),
+    );
+    html::views(
+        c,
+        &[
+            (pipeline_panel::observer::VIEW_NAME, observer),
+            (
+                pipeline_panel::camera_image::VIEW_NAME,
+                describe::camera_image(trace, &vertices),
+            ),
+        ],
+    )
 }
 
 /// Each input with its value, as its field shows it ([`short_in`]), labelled as the editor

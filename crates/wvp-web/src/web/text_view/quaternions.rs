@@ -7,9 +7,10 @@
 use wasm_bindgen::prelude::JsValue;
 use wvp_app::AppState;
 use wvp_app::format::{Digits, num, quaternion, short_in, tuple};
-use wvp_app::panels::quaternions::slerp;
+use wvp_app::panels::quaternions::{axis_angle, slerp};
 use wvp_core::glam::{DMat3, DVec3};
 use wvp_core::quaternion::Basis;
+use wvp_core::views::{arcs, describe};
 use wvp_core::{MathError, Quaternion, steps};
 
 use super::html::{self, Row};
@@ -55,8 +56,10 @@ pub fn render(c: &web_sys::Element, state: &AppState, digits: Digits) -> Result<
     let mut errors = Vec::new();
     algebra(c, s.q1, s.q2, (s.scalar, s.alpha), p, &mut errors)?;
     basis(c)?;
-    rotation(c, s, p, &mut errors)?;
-    interpolation(c, state, p, &mut errors)?;
+    let mut described = Vec::new();
+    rotation(c, s, p, &mut errors, &mut described)?;
+    interpolation(c, state, p, &mut errors, &mut described)?;
+    html::views(c, &described)?;
     html::errors(c, &errors)
 }
 
@@ -140,6 +143,7 @@ fn rotation(
     s: &wvp_app::panels::quaternions::State,
     p: Digits,
     errors: &mut Vec<String>,
+    described: &mut Vec<(&'static str, String)>,
 ) -> Result<(), JsValue> {
     let sec = html::section(c, 2, "Rotation from axis and angle")?;
     let aa = match steps::axis_angle(DVec3::from_array(s.axis), s.angle_deg.to_radians()) {
@@ -176,6 +180,13 @@ fn rotation(
         ),
     )?;
     let v = DVec3::from_array(s.vector);
+    match arcs::axis_angle(q, v, 64) {
+        Ok(picture) => described.push((
+            axis_angle::VIEW_NAME,
+            describe::axis_angle(&picture, &describe::words(p.decimal)),
+        )),
+        Err(e) => errors.push(e.to_string()),
+    }
     match steps::sandwich(q, v) {
         Err(e) => errors.push(e.to_string()),
         Ok(sw) => {
@@ -242,6 +253,7 @@ fn interpolation(
     state: &AppState,
     p: Digits,
     errors: &mut Vec<String>,
+    described: &mut Vec<(&'static str, String)>,
 ) -> Result<(), JsValue> {
     let s = &state.quaternions;
     let sec = html::section(c, 2, "Slerp versus matrix lerp")?;
@@ -260,6 +272,9 @@ fn interpolation(
             return Ok(());
         }
     };
+    let words = describe::words(p.decimal);
+    described.push((slerp::VIEW_NAMES[0], describe::slerp(&b, &words)));
+    described.push((slerp::VIEW_NAMES[1], describe::matrix_lerp(&b, &words)));
     let [x, y, z] = b.lerp_axis_lengths;
     let rows = [
         Row::pair("t", num(t, p.with(3))),
