@@ -24,6 +24,8 @@ const FIXTURES = fileURLToPath(new URL('./fixtures', import.meta.url));
 const TRANSCRIPT = fileURLToPath(new URL('./transcripts/starship.txt', import.meta.url));
 /** The mirrored elements: those egui-a11y-dom puts in its layer, each with an id of its own. */
 const MIRRORED = '.eguia11y-layer [id]';
+/** The DevTools Protocol's name of an ARIA role, where the two differ. */
+const CDP_ROLE = { img: 'image' };
 /** Where "Text view" is in the toolbar at 1280 × 800 (as in explorer.test.mjs), without the layer. */
 const TEXT_VIEW_AT = [863, 14];
 
@@ -86,6 +88,8 @@ async function settle(target, quietMs = 300, timeoutMs = 15_000) {
 
 /** Loads `query` + `fragment` of the explorer in `page` and waits for its first quiet frame. */
 async function open(page, url) {
+  // A new document each time: a URL that differs only in its fragment would not reload.
+  await page.goto('about:blank');
   await page.goto(url);
   await waitForFirstFrame(page);
   await settle(page);
@@ -124,6 +128,12 @@ async function axTree(page, frameId) {
   }
 }
 
+/**
+ * Chromium's DevTools Protocol hands some strings (valuetext) over as UTF-8 bytes read as
+ * Latin-1 ("120Â°" for "120°", on a plain page too): read them back as UTF-8.
+ */
+const latin1 = (s) => Buffer.from(s, 'latin1').toString('utf8');
+
 const text = (v) => (v?.value === undefined || v?.value === null ? '' : String(v.value)).trim();
 
 /**
@@ -136,31 +146,30 @@ function readingOrder(nodes) {
   const root = nodes.find((n) => !n.parentId);
   const out = [];
   const silent = new Set(['none', 'generic', 'GenericContainer', 'InlineTextBox', 'LineBreak', 'RootWebArea']);
-  const walk = (n, parentName) => {
+  const walk = (n, parent) => {
     if (!n) {
       return;
     }
     const role = text(n.role);
     const name = text(n.name);
-    const value = text(n.value);
-    const spoken =
-      !n.ignored &&
-      !(silent.has(role) && !name) &&
-      !(role === 'StaticText' && (name === parentName || !name)) &&
-      role !== 'InlineTextBox';
+    // A screen reader says a value's text where there is one ("120°", not 120).
+    const valuetext = n.properties?.find((p) => p.name === 'valuetext')?.value.value;
+    const value = valuetext ? latin1(String(valuetext)) : text(n.value);
+    const repeats = role === 'StaticText' && (!name || name === parent.name || name === parent.value);
+    const spoken = !n.ignored && !(silent.has(role) && !name) && !repeats && role !== 'InlineTextBox';
     if (spoken) {
-      out.push({ role, name, value, backendDOMNodeId: n.backendDOMNodeId });
+      out.push({ role, name, value, description: text(n.description), backendDOMNodeId: n.backendDOMNodeId });
     }
     for (const id of n.childIds ?? []) {
-      walk(byId.get(id), name || parentName);
+      walk(byId.get(id), spoken && role !== 'StaticText' ? { name, value } : parent);
     }
   };
-  walk(root, '');
+  walk(root, { name: '', value: '' });
   return out;
 }
 
-/** One line as a screen reader would say it: "role: name = value". */
-const say = (e) => `${e.role}: ${e.name}${e.value ? ` = ${e.value}` : ''}`;
+/** One line as a screen reader would say it: "role: name = value (description)". */
+const say = (e) => `${e.role}: ${e.name}${e.value ? ` = ${e.value}` : ''}${e.description ? ` (${e.description})` : ''}`;
 
 /** A number as the explorer shows it with 2 decimals: real minus sign, "−0.00" as "0.00". */
 function shown(x, decimals = 2) {
@@ -500,33 +509,67 @@ describe('the accessibility tree, with the layer on', () => {
     g.ready();
     for (const tab of TABS) {
       await open(g.p, `${g.app.url}?a11y=on&theme=light#tab=${tab}`);
-      // What the layer put in the DOM for each egui node: role, name and value as ARIA says them.
-      const expected = await g.p.evaluate((selector) => {
-        const cdpRole = { spinbutton: 'spinbutton', slider: 'slider', textbox: 'textbox' };
-        return [...document.querySelectorAll(selector)]
-          .filter((el) => el.getAttribute('role') || ['BUTTON', 'INPUT'].includes(el.tagName))
-          .map((el, i) => {
-            el.dataset.axCheck = String(i);
-            const role =
-              el.getAttribute('role') ??
-              (el.tagName === 'BUTTON' ? 'button' : cdpRole[{ number: 'spinbutton', range: 'slider' }[el.type] ?? 'textbox']);
-            const name = el.getAttribute('aria-label') ?? el.textContent.trim();
-            const value = el.tagName === 'INPUT' ? el.value : (el.getAttribute('aria-valuetext') ?? el.getAttribute('aria-valuenow') ?? '');
-            return { i, role, name, value };
+      const cdp = await g.p.context().newCDPSession(g.p);
+      try {
+        await cdp.send('Accessibility.enable');
+        const { nodes } = await cdp.send('Accessibility.getFullAXTree');
+        const byElement = new Map(nodes.filter((n) => n.backendDOMNodeId).map((n) => [n.backendDOMNodeId, n]));
+        // What the layer says of each egui node with a role, from its element's ARIA: the role,
+        // the name (its label, or its text where the role takes the name from the content) and
+        // the value (valuetext, valuenow or an input's value).
+        const { result } = await cdp.send('Runtime.evaluate', {
+          expression: `[...document.querySelectorAll(${JSON.stringify(MIRRORED)})].filter(
+            (el) => el.getAttribute('role') || el.tagName === 'BUTTON' || el.tagName === 'INPUT')`,
+        });
+        const { result: items } = await cdp.send('Runtime.getProperties', { objectId: result.objectId, ownProperties: true });
+        const fromContent = new Set(['button', 'tab', 'heading', 'cell', 'columnheader', 'rowheader', 'link', 'checkbox', 'radio', 'menuitem', 'option']);
+        const checked = {};
+        const missing = [];
+        for (const item of items.filter((i) => /^\d+$/.test(i.name))) {
+          const { node } = await cdp.send('DOM.describeNode', { objectId: item.value.objectId });
+          const { result: e } = await cdp.send('Runtime.callFunctionOn', {
+            objectId: item.value.objectId,
+            returnByValue: true,
+            functionDeclaration: `function () {
+              const role = this.getAttribute('role') ?? (this.tagName === 'BUTTON' ? 'button' : 'textbox');
+              return {
+                role,
+                label: this.getAttribute('aria-label'),
+                text: this.textContent.trim(),
+                valuetext: this.getAttribute('aria-valuetext'),
+                valuenow: this.getAttribute('aria-valuenow'),
+                input: this.tagName === 'INPUT' ? this.value : null,
+              };
+            }`,
           });
-      }, MIRRORED);
-      assert.ok(expected.length > 10, `${tab}: only ${expected.length} mirrored widgets`);
-      const nodes = await axTree(g.p);
-      const spoken = nodes.filter((n) => !n.ignored).map((n) => ({ role: text(n.role), name: text(n.name), value: text(n.value) }));
-      const missing = expected.filter(
-        (e) => !spoken.some((n) => n.role === e.role && n.name === e.name && (!e.value || n.value === e.value)),
-      );
-      const roles = {};
-      for (const e of expected) {
-        roles[e.role] = (roles[e.role] ?? 0) + 1;
+          const want = e.value;
+          const name = want.label ?? (fromContent.has(want.role) ? want.text : null);
+          const ax = byElement.get(node.backendNodeId);
+          const prop = (n) => ax?.properties?.find((p) => p.name === n)?.value.value;
+          const valuetext = latin1(String(prop('valuetext') ?? ''));
+          const got = { role: text(ax?.role), name: text(ax?.name), value: text(ax?.value), valuetext };
+          const ok =
+            ax &&
+            !ax.ignored &&
+            got.role === (CDP_ROLE[want.role] ?? want.role) &&
+            (name === null || got.name === name) &&
+            (want.valuetext === null || got.valuetext === want.valuetext) &&
+            // Chromium keeps valuenow as a 32-bit float (0.707 reads 0.7070000171661377).
+            (want.valuenow === null ||
+              Math.abs(Number(got.value) - Number(want.valuenow)) <= 1e-6 * Math.max(1, Math.abs(Number(want.valuenow)))) &&
+            (want.input === null || want.valuenow !== null || got.value === want.input);
+          checked[want.role] = (checked[want.role] ?? 0) + 1;
+          if (!ok) {
+            missing.push({ want: { ...want, name }, got });
+          }
+        }
+        const total = Object.values(checked).reduce((a, b) => a + b, 0);
+        console.log(`# ${tab}: ${total} mirrored widgets with a role, ${nodes.length} AX nodes, ${missing.length} without their node; ${JSON.stringify(checked)}`);
+        assert.ok(total > 10, `${tab}: only ${total} mirrored widgets`);
+        assert.deepEqual(missing.slice(0, 10), [], `${tab}: ${missing.length} mirrored widgets without their AX node`);
+      } finally {
+        await cdp.detach();
       }
-      console.log(`# ${tab}: ${expected.length} mirrored widgets, ${spoken.length} AX nodes, ${JSON.stringify(roles)}`);
-      assert.deepEqual(missing, [], `${tab}: mirrored widgets without their AX node`);
     }
   });
 
@@ -574,7 +617,7 @@ describe('the accessibility tree, with the layer on', () => {
     await writeFile(
       TRANSCRIPT,
       `# What a screen reader says on the Starship pipeline tab (?a11y=on, 1280 × 800), in reading\n` +
-        `# order: role: name = value. Written by tests/browser/a11y.test.mjs; do not edit.\n${lines.join('\n')}\n`,
+        `# order: role: name = value (description). Written by tests/browser/a11y.test.mjs; do not edit.\n${lines.join('\n')}\n`,
     );
     assert.ok(lines.length > 50, `only ${lines.length} lines`);
     const at = lines.findIndex((l) => l.includes('M_W'));
@@ -607,9 +650,12 @@ describe('Tab from the top of a host page', () => {
 
   /** Where the focus is: on the host (its id) or in the frame (role and name of the element). */
   const where = async () => {
-    const host = await g.host.evaluate(() => document.activeElement?.id || document.activeElement?.tagName);
-    if (host !== 'IFRAME') {
-      return { in: 'host', id: host };
+    const host = await g.host.evaluate(() => ({
+      frame: document.activeElement?.tagName === 'IFRAME',
+      id: document.activeElement?.id || document.activeElement?.tagName,
+    }));
+    if (!host.frame) {
+      return { in: 'host', id: host.id };
     }
     const el = await g.frame.evaluate(() => {
       const e = document.activeElement;
@@ -651,19 +697,28 @@ describe('Tab from the top of a host page', () => {
     const last = stops.at(-1);
     assert.deepEqual(last, { in: 'host', id: 'after' }, `the focus did not leave the frame after ${stops.length} stops`);
     const inFrame = stops.filter((s) => s.in === 'frame');
-    console.log(`# ${inFrame.length} Tab stops in the frame`);
-    const unnamed = inFrame.filter((s) => !s.mirrored || !s.name);
-    assert.deepEqual(unnamed, [], 'stops that are no named mirrored control');
+    console.log(`# ${inFrame.length} Tab stops in the frame: ${inFrame.map((s) => `${s.role} "${s.name}"`).join(', ')}`);
+    // Every problem at once, so that one run names them all.
+    const problems = inFrame
+      .filter((s) => !s.mirrored || !s.name || ['span', 'div'].includes(s.role))
+      .map((s) => `a stop that is no named mirrored control with a role: ${s.role} "${s.name}" (${s.id})`);
     // In order: the stops follow the layer's DOM order (egui's order, which is the visual one).
     const order = await g.frame.evaluate(
       (selector) => [...document.querySelectorAll(selector)].map((e) => e.id),
       MIRRORED,
     );
     const positions = inFrame.map((s) => order.indexOf(s.id)).filter((p) => p >= 0);
-    assert.deepEqual(positions, [...positions].sort((a, b) => a - b), 'the Tab order is not the layer\'s order');
-    for (const name of ['Starship pipeline', 'Euler angles', 'Yaw', 'Text view']) {
-      assert.ok(inFrame.some((s) => s.name === name), `Tab never reaches "${name}"`);
+    positions.forEach((p, i) => {
+      if (i > 0 && p < positions[i - 1]) {
+        problems.push(`stop ${i} comes before stop ${i - 1} in the layer's order`);
+      }
+    });
+    for (const name of ['Starship pipeline', 'Euler angles', 'Yaw', 'Text view', "Reset to the slide's values"]) {
+      if (!inFrame.some((s) => s.name === name)) {
+        problems.push(`Tab never reaches "${name}"`);
+      }
     }
+    assert.deepEqual(problems, []);
   });
 
   it('logs no errors', () => {
