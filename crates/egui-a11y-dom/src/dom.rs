@@ -252,7 +252,9 @@ impl Layer {
             f64::from(c.offset_width()),
             f64::from(c.offset_height()),
         );
-        let mut s = self.state.borrow_mut();
+        let Ok(mut s) = self.state.try_borrow_mut() else {
+            return;
+        };
         if s.fitted != b {
             s.fitted = b;
             let style = self.root.style();
@@ -263,7 +265,9 @@ impl Layer {
     }
 
     fn apply(&self, op: Op) -> Result<(), JsValue> {
-        let mut s = self.state.borrow_mut();
+        let Ok(mut s) = self.state.try_borrow_mut() else {
+            return Err(JsValue::from_str("the layer's state is busy"));
+        };
         match op {
             Op::Create {
                 id,
@@ -293,7 +297,7 @@ impl Layer {
                 if let Some(v) = &element.value {
                     set_field(&el, v);
                 }
-                if let Some(old) = s.elements.insert(
+                let old = s.elements.insert(
                     id,
                     Mirrored {
                         el,
@@ -302,7 +306,10 @@ impl Layer {
                         kind: element.kind,
                         value: element.value,
                     },
-                ) {
+                );
+                // Removing an element may fire focus events, whose handlers read the state.
+                drop(s);
+                if let Some(old) = old {
                     old.el.remove();
                 }
             }
@@ -379,13 +386,21 @@ impl Layer {
                     .and_then(|b| s.elements.get(&b))
                     .map(|m| m.el.clone().into())
                     .filter(|b: &web_sys::Node| b.parent_node().as_ref() == Some(&parent));
+                drop(s);
+                // Moving the focused element takes the focus from it: it gets it back.
+                let had_focus = self.is_active(&el);
                 parent.insert_before(&el, before.as_ref())?;
+                if had_focus && !self.is_active(&el) {
+                    focus_without_scroll(&el);
+                }
             }
             Op::Remove { id } => {
-                if let Some(m) = s.elements.remove(&id) {
+                let m = s.elements.remove(&id);
+                s.editing.remove(&id);
+                drop(s);
+                if let Some(m) = m {
                     m.el.remove();
                 }
-                s.editing.remove(&id);
             }
             Op::Focus { id } => {
                 s.egui_focus = id;
@@ -406,7 +421,9 @@ impl Layer {
     /// Fields committed before this frame show egui's value again (it may have refused the
     /// typed text).
     fn resync(&self) {
-        let mut s = self.state.borrow_mut();
+        let Ok(mut s) = self.state.try_borrow_mut() else {
+            return;
+        };
         for id in std::mem::take(&mut s.resync) {
             if let Some(m) = s.elements.get(&id)
                 && let Some(v) = &m.value
@@ -429,11 +446,9 @@ impl Layer {
     }
 
     fn clear(&self) {
-        let mut s = self.state.borrow_mut();
-        s.elements.clear();
-        s.editing.clear();
-        s.resync.clear();
-        s.egui_focus = None;
+        if let Ok(mut s) = self.state.try_borrow_mut() {
+            *s = State::default();
+        }
         while let Some(c) = self.root.first_child() {
             if self.root.remove_child(&c).is_err() {
                 break;
@@ -462,7 +477,9 @@ impl Layer {
             .dyn_into()
             .ok()?;
         let id: u64 = el.id().strip_prefix(&self.prefix)?.parse().ok()?;
-        let s = self.state.borrow();
+        // Events that the layer's own changes fire (a focused element removed) find the state
+        // busy: they are dropped, never a panic.
+        let s = self.state.try_borrow().ok()?;
         let m = s.elements.get(&id)?;
         Some((id, el, m.tag, m.kind))
     }
@@ -501,14 +518,19 @@ impl Layer {
             "click" if kind == Kind::Clickable => sw.action(id, Action::Click, None),
             "focusin" => {
                 sw.set_layer_focused(true);
-                let already = self.state.borrow().egui_focus == Some(id);
+                let already = self
+                    .state
+                    .try_borrow()
+                    .map_or(true, |s| s.egui_focus == Some(id));
                 if !already {
                     sw.action(id, Action::Focus, None);
                     sw.action(id, Action::ScrollIntoView, None);
                 }
             }
             "input" => {
-                self.state.borrow_mut().editing.insert(id);
+                if let Ok(mut s) = self.state.try_borrow_mut() {
+                    s.editing.insert(id);
+                }
                 if kind == Kind::Text {
                     let v = field(&el);
                     sw.action(id, Action::SetValue, Some(ActionData::Value(v.into())));
@@ -565,11 +587,12 @@ impl Layer {
 
     /// The field's text goes to egui: a number as `SetValue`, a text with Enter after it.
     fn commit(&self, id: u64, el: &web_sys::HtmlElement, kind: Kind, enter: bool) {
-        let was_editing = {
-            let mut s = self.state.borrow_mut();
-            s.resync.push(id);
-            s.editing.remove(&id)
+        let Ok(mut s) = self.state.try_borrow_mut() else {
+            return;
         };
+        s.resync.push(id);
+        let was_editing = s.editing.remove(&id);
+        drop(s);
         match kind {
             Kind::Number if was_editing || enter => {
                 if let Some(v) = parse_number(&field(el)) {

@@ -376,7 +376,7 @@ fn the_plugin_mirrors_real_egui_widgets_and_their_actions_reach_the_app() {
     let mut clicks = 0;
     let mut value = 10.0_f64;
     let mut text = String::from("hello");
-    let mut frame = |ctx: &egui::Context, clicks: &mut i32, value: &mut f64, text: &mut String| {
+    let frame = |ctx: &egui::Context, clicks: &mut i32, value: &mut f64, text: &mut String| {
         let mut out = ctx.run_ui(egui::RawInput::default(), |ui| {
             if ui.button("Press me").clicked() {
                 *clicks += 1;
