@@ -524,17 +524,22 @@ describe('a good guest on a course page', () => {
 
   it('lets Tab leave past the last control and Shift+Tab past the first', async () => {
     g.ready();
-    // Forwards: into the canvas, onto the first control, and back out before the explorer.
+    // Forwards: onto the screen reader layer's "Turn on" button (the frame's first stop, see
+    // layer.test.mjs), into the canvas, onto the first control, and back out before the explorer.
     await g.host.focus('#before');
     await press('Tab');
     assert.equal(await hostFocus(), 'explorer', 'Tab from the link before should enter the explorer');
+    assert.equal(await frameFocus(), 'BUTTON', 'the first stop is the "Turn on" button');
+    await press('Tab');
     assert.equal(await frameFocus(), 'CANVAS');
     await press('Tab'); // the first control
     await press('Tab'); // the second: in the middle, Tab stays inside
     assert.equal(await hostFocus(), 'explorer', 'Tab left from a control in the middle');
     await press('Shift+Tab'); // the first again
+    await press('Shift+Tab'); // the "Turn on" button
+    assert.equal(await frameFocus(), 'BUTTON', 'Shift+Tab from the first control should leave the canvas');
     await press('Shift+Tab');
-    assert.equal(await hostFocus(), 'before', 'Shift+Tab from the first control should leave');
+    assert.equal(await hostFocus(), 'before', 'Shift+Tab from the "Turn on" button should leave');
 
     // Backwards: into the canvas from after it, onto the last control, and out after it.
     await g.host.focus('#after');

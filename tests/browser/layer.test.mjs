@@ -190,7 +190,7 @@ describe('the screen reader layer with a11y=on', () => {
     }
     const yaw = of('spinbutton').find((n) => n.name === 'Yaw');
     assert.ok(yaw, `no spinbutton "Yaw": ${JSON.stringify(of('spinbutton'))}`);
-    assert.equal(yaw.value, '120°');
+    assert.equal(yaw.value, 120);
     assert.ok(of('spinbutton').length >= 15, `spinbuttons: ${of('spinbutton').length}`);
     assert.ok(of('slider').some((n) => n.name), JSON.stringify(of('slider')));
     assert.ok(of('radio').length >= 2, 'no radio buttons (Depth)');
@@ -234,7 +234,7 @@ describe('the screen reader layer with a11y=on', () => {
     await p.keyboard.press('ArrowUp');
     await until(p, () => window.wvp.state().includes('yaw_deg=91'));
     const ax = (await axNodes()).find((n) => n.role === 'spinbutton' && n.name === 'Yaw');
-    assert.equal(ax.value, '91°');
+    assert.equal(ax.value, 91);
   });
 
   it('costs little script time per frame (measured, printed)', async () => {

@@ -575,6 +575,26 @@ impl Layer {
                         self.commit(id, &el, kind, true);
                         true
                     }
+                    // Other keys on a control that is no field go to egui, whose focus is on
+                    // that widget: a custom widget's own keys (a 3D view's orbit) work from the
+                    // layer too. Tab stays the browser's; Enter and Space are the click above
+                    // (or the native button's), not a second one in egui.
+                    (Kind::Clickable | Kind::Static, _)
+                        if !matches!(key.as_str(), "Tab" | "Enter" | " ") =>
+                    {
+                        if let Some(egui_key) = egui::Key::from_name(&key) {
+                            for pressed in [true, false] {
+                                sw.event(egui::Event::Key {
+                                    key: egui_key,
+                                    physical_key: None,
+                                    pressed,
+                                    repeat: false,
+                                    modifiers: modifiers(k),
+                                });
+                            }
+                        }
+                        false
+                    }
                     _ => false,
                 };
                 if handled {
@@ -618,6 +638,15 @@ impl Layer {
             }
             _ => {}
         }
+    }
+}
+
+/// egui's modifiers of a key event (Shift only: the others leave it to the browser above).
+fn modifiers(e: &web_sys::KeyboardEvent) -> egui::Modifiers {
+    if e.shift_key() {
+        egui::Modifiers::SHIFT
+    } else {
+        egui::Modifiers::NONE
     }
 }
 
