@@ -178,12 +178,15 @@ fn fill_cell(n: &mut Node, role: Role, (row, column): (usize, usize), text: &str
     n.clear_value();
 }
 
+/// A recorded cell: its widget's id and rect, its role and its name (if not its own text).
+type Cell = (Id, Rect, Role, Option<String>);
+
 /// A table whose cells egui already made (an `egui::Grid`'s): the cells, row by row, are
 /// gathered under row nodes of the grid's `Ui` when [`TableRows::finish`] is called in it.
 #[derive(Default)]
 pub struct TableRows {
     on: bool,
-    rows: Vec<Vec<(Id, Rect, Role, Option<String>)>>,
+    rows: Vec<Vec<Cell>>,
 }
 
 impl TableRows {
@@ -279,9 +282,13 @@ pub fn image(ui: &Ui, response: &Response, name: &str, describe: impl FnOnce() -
     if !on(ui) {
         return;
     }
+    // A view that did not say what it is gets egui's node of a widget (bounds, focus and
+    // click actions) first.
+    if !ui.ctx().has_accesskit_node(response.id) {
+        response.widget_info(|| egui::WidgetInfo::labeled(Role::Image, true, name));
+    }
     let text = describe();
     set(ui, response.id, |n| {
-        n.set_bounds(bounds(response.rect));
         n.set_role(Role::Image);
         n.set_label(name);
         n.set_description(text);
