@@ -318,6 +318,9 @@ describe('text view of every tab', () => {
     for (const h of ['H2 Inputs', 'H2 Errors', 'H2 Stage table', 'H2 Matrices', 'H3 M_W · World matrix']) {
       assert.ok(v.headings.some((x) => x.startsWith(h)), `no "${h}" among ${v.headings}`);
     }
+    assert.ok(v.headings.includes('H3 Observer view'), `${v.headings}`);
+    assert.match(v.text, /Observer, world space: the camera at \(0, 3, 0\) looks along/);
+    assert.match(v.text, /Camera image, 960 × 540 pixels, y down: A at \(343, 275\)/);
     assert.equal(v.uncaptioned, 0, 'a table without a caption');
     assert.equal(v.unscoped, 0, 'a header cell without a scope');
   });
@@ -376,6 +379,9 @@ describe('text view of every tab', () => {
     );
     assert.match(v.text, /Gimbal lock: pitch = ±90°, only yaw − roll = 90(\.00)?° is determined/);
     assert.ok(v.tables.includes('R = Ry(yaw) · Rx(pitch) · Rz(roll)'), `${v.tables}`);
+    // The views in words, as their images' descriptions.
+    assert.ok(v.headings.includes("H3 Gimbal rings in the course's order"), `${v.headings}`);
+    assert.match(v.text, /Gimbal rings, R = Ry\(yaw\) · Rx\(pitch\) · Rz\(roll\): yaw 120°, pitch 90°, roll 30°; gimbal lock/);
     assert.ok(v.tables.includes('The two copies after the steps'), `${v.tables}`);
     assert.equal(v.uncaptioned, 0);
     assert.equal(v.unscoped, 0);
