@@ -11,6 +11,7 @@
 //! pixels per CSS pixel. A node without bounds sits at its parent's origin with no size.
 
 use std::collections::{HashMap, HashSet};
+use std::hash::{BuildHasherDefault, Hasher};
 
 use accesskit::{NodeId, TreeId, TreeUpdate};
 use accesskit_consumer::{NodeRef, Tree, TreeChangeHandler, TreeState};
@@ -139,10 +140,32 @@ impl TreeChangeHandler for Changes {
     }
 }
 
+/// egui's node ids are hashes already: hashing them again is wasted work on every node of every
+/// frame.
+#[derive(Default)]
+struct IdHasher(u64);
+
+impl Hasher for IdHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = self.0.rotate_left(8) ^ u64::from(b);
+        }
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = v;
+    }
+}
+
 /// The state of the layer as the operations so far have left it.
 pub struct Mirror {
     prefix: String,
     tree: Option<Tree>,
+    /// Each node as the last update had it: egui sends every node every frame, and the
+    /// consumer is given only those that differ (its diff costs per node it is given).
+    last: HashMap<NodeId, accesskit::Node, BuildHasherDefault<IdHasher>>,
     nodes: HashMap<u64, Mirrored>,
     root: Option<u64>,
     focus: Option<u64>,
@@ -157,6 +180,7 @@ impl Mirror {
         Self {
             prefix: prefix.to_owned(),
             tree: None,
+            last: HashMap::default(),
             nodes: HashMap::new(),
             root: None,
             focus: None,
@@ -223,6 +247,7 @@ impl Mirror {
             .map(|id| Op::Remove { id })
             .collect();
         self.tree = None;
+        self.last.clear();
         self.nodes.clear();
         self.root = None;
         self.focus = None;
@@ -231,15 +256,32 @@ impl Mirror {
 
     /// Applies one frame's tree. `scale` is the device pixels per CSS pixel (the page's
     /// `devicePixelRatio`, egui's native pixels per point).
-    pub fn update(&mut self, update: TreeUpdate, scale: f64) -> Vec<Op> {
+    pub fn update(&mut self, mut update: TreeUpdate, scale: f64) -> Vec<Op> {
         let mut changes = Changes::default();
         match &mut self.tree {
-            Some(tree) => tree.update_and_process_changes(update, &mut changes),
+            Some(tree) => {
+                // Only what differs from the last update: AccessKit's updates are incremental
+                // (a node left out is unchanged; one no longer anyone's child is removed).
+                let last = &mut self.last;
+                update.nodes.retain(|(id, node)| {
+                    if last.get(id) == Some(node) {
+                        false
+                    } else {
+                        last.insert(*id, node.clone());
+                        true
+                    }
+                });
+                tree.update_and_process_changes(update, &mut changes);
+                for id in &changes.removed {
+                    self.last.remove(id);
+                }
+            }
             None => {
                 if update.tree.is_none() {
                     // An incremental update before any full tree: nothing to apply it to.
                     return Vec::new();
                 }
+                self.last = update.nodes.iter().cloned().collect();
                 let tree = Tree::new(update, true);
                 let mut stack = vec![tree.state().root()];
                 while let Some(n) = stack.pop() {
