@@ -177,7 +177,13 @@ describe('the wheel in a scrolling host page', () => {
     const skipClip = { x: 0, y: 0, width: 240, height: 50 };
     const unfocused = await ringPixels(tabClip);
     await page.focus('#before');
-    // Into the canvas, the three skip links, then the tab bar.
+    // The screen reader layer's "Turn on" button (the frame's first stop), into the canvas, the
+    // three skip links, then the tab bar.
+    await page.keyboard.press('Tab');
+    assert.equal(
+      await frame.evaluate(() => document.activeElement?.textContent),
+      'Turn on screen reader support',
+    );
     await page.keyboard.press('Tab');
     await settle(frame, 150);
     await page.keyboard.press('Tab');
