@@ -222,8 +222,8 @@ pub fn ui(
                 true,
                 &mut *orbit,
                 DEFAULT_VIEW,
-                "Or press 0 with a view focused; drag or arrow keys turn both, wheel, pinch or +/− \
-                 zoom",
+                "Or press 0 with a view focused; drag or arrow keys turn both, Ctrl + wheel, pinch \
+                 or +/− zoom",
             );
             widgets::tag(ui, "faint: the frames at t = 0 and t = 1", pal.weak);
             widgets::tag(ui, "slerp's box", pal.ok);
