@@ -66,6 +66,8 @@ function focused(page) {
     const a = document.activeElement;
     return {
       tag: a?.tagName,
+      role: a?.getAttribute('role') ?? a?.tagName.toLowerCase(),
+      selected: a?.getAttribute('aria-selected'),
       inLayer: Boolean(a?.closest(layer)),
       id: a?.id,
       name: a?.getAttribute('aria-label') ?? a?.textContent ?? '',
@@ -128,10 +130,20 @@ describe('the screen reader layer, off until asked', () => {
     }
     console.log(`Tab from "Turn on": ${stops.map((s) => `${s.tag} "${s.name}"`).join(' → ')}`);
     assert.ok(stops.every((s) => s.inLayer), JSON.stringify(stops));
+    // The skip links come first; the tab list is one stop, its selected tab (the other tabs
+    // are reached with the arrow keys, as in any tab list), then the tool bar.
     assert.deepEqual(
-      stops.map((s) => s.name),
-      ['Starship pipeline', 'Quaternions', 'Euler angles', 'Exercises', 'Seed notes', 'File'],
+      stops.map((s) => `${s.role} ${s.name}`),
+      [
+        'link Skip to the inputs',
+        'link Skip to the tables',
+        'link Skip to the views',
+        'tab Starship pipeline',
+        'button File',
+        'button Copy link',
+      ],
     );
+    assert.equal(stops[3].selected, 'true', 'the tab stop is not the selected tab');
     assert.equal(new Set(stops.map((s) => s.id)).size, stops.length, 'a stop repeated');
   });
 
@@ -184,9 +196,12 @@ describe('the screen reader layer with a11y=on', () => {
     // eframe's own hidden text input is the one unnamed textbox; every mirrored control has a name.
     const unnamed = nodes.filter((n) => ['button', 'spinbutton', 'slider', 'radio', 'checkbox'].includes(n.role) && !n.name.trim());
     assert.deepEqual(unnamed, []);
+    const tabs = of('tab').map((n) => n.name);
+    assert.deepEqual(tabs, ['Starship pipeline', 'Quaternions', 'Euler angles', 'Exercises', 'Seed notes']);
+    assert.equal(of('tablist').length, 1, 'the tabs are in no tab list');
     const names = of('button').map((n) => n.name);
-    for (const tab of ['Starship pipeline', 'Quaternions', 'Euler angles', 'Exercises', 'Seed notes', 'Copy link']) {
-      assert.ok(names.includes(tab), `no button "${tab}" in ${names.join(', ')}`);
+    for (const b of ['File', 'Copy link', 'Text view']) {
+      assert.ok(names.includes(b), `no button "${b}" in ${names.join(', ')}`);
     }
     const yaw = of('spinbutton').find((n) => n.name === 'Yaw');
     assert.ok(yaw, `no spinbutton "Yaw": ${JSON.stringify(of('spinbutton'))}`);
@@ -200,7 +215,7 @@ describe('the screen reader layer with a11y=on', () => {
     g.ready();
     // The mirrored "Euler angles" tab lies where egui drew it: inside the tab bar, its size.
     const box = await g.p.evaluate((layer) => {
-      const e = [...document.querySelectorAll(`${layer} button`)].find((b) => b.textContent === 'Euler angles');
+      const e = [...document.querySelectorAll(`${layer} [role=tab]`)].find((b) => b.textContent === 'Euler angles');
       return e.getBoundingClientRect().toJSON();
     }, LAYER);
     assert.ok(box.y >= 0 && box.y < 30 && box.height > 15 && box.height < 40, JSON.stringify(box));
@@ -210,12 +225,12 @@ describe('the screen reader layer with a11y=on', () => {
   it('switches the tab when the mirrored tab is clicked', async () => {
     g.ready();
     const p = g.p;
-    const id = await mirrored(p, 'button', 'Euler angles');
+    const id = await mirrored(p, '[role=tab]', 'Euler angles');
     assert.ok(id, 'no mirrored "Euler angles"');
     // A screen reader clicks the element itself (no pointer: the layer takes none).
     await p.evaluate((i) => document.getElementById(i).click(), id);
     await until(p, () => window.wvp.state().includes('tab=euler'));
-    const back = await mirrored(p, 'button', 'Starship pipeline');
+    const back = await mirrored(p, '[role=tab]', 'Starship pipeline');
     await p.evaluate((i) => document.getElementById(i).click(), back);
     await until(p, () => !window.wvp.state().includes('tab='));
   });

@@ -70,6 +70,7 @@ impl Handle {
             let had_focus = l.contains_focus();
             self.switch.turn_off();
             l.clear();
+            l.restore_canvas_tab_order();
             l.button.set_hidden(false);
             if had_focus {
                 l.button.focus().ok();
@@ -83,6 +84,7 @@ impl Handle {
         self.switch.turn_off();
         if let Some(l) = LAYERS.with(|t| t.borrow_mut().remove(&self.key)) {
             l.listeners.borrow_mut().clear();
+            l.restore_canvas_tab_order();
             l.root.remove();
             l.button.remove();
         }
@@ -93,6 +95,7 @@ fn turn_on(key: u32, move_focus: bool) {
     if let Some(l) = layer(key) {
         l.switch.turn_on(move_focus);
         l.button.set_hidden(true);
+        l.take_canvas_out_of_tab_order();
     }
 }
 
@@ -141,6 +144,7 @@ pub fn install(
         prefix,
         state: RefCell::new(State::default()),
         listeners: RefCell::new(Vec::new()),
+        canvas_tabindex: RefCell::new(None),
     });
     l.listen(key)?;
     LAYERS.with(|t| t.borrow_mut().insert(key, l));
@@ -240,9 +244,31 @@ struct Layer {
     prefix: String,
     state: RefCell<State>,
     listeners: RefCell<Vec<Listener>>,
+    /// While the layer is on: the canvas's `tabindex` attribute from before (`Some(None)`
+    /// where it had none). The mirrored elements are the Tab stops then; the canvas would be
+    /// one more after them, which Tab would cycle through egui's own focus.
+    canvas_tabindex: RefCell<Option<Option<String>>>,
 }
 
 impl Layer {
+    /// The layer is on: the canvas leaves the Tab order (a click still focuses it).
+    fn take_canvas_out_of_tab_order(&self) {
+        let mut saved = self.canvas_tabindex.borrow_mut();
+        if saved.is_none() {
+            *saved = Some(self.canvas.get_attribute("tabindex"));
+            self.canvas.set_attribute("tabindex", "-1").ok();
+        }
+    }
+
+    /// The layer is off: the canvas's `tabindex` is what it was.
+    fn restore_canvas_tab_order(&self) {
+        match self.canvas_tabindex.borrow_mut().take() {
+            Some(Some(v)) => self.canvas.set_attribute("tabindex", &v).ok(),
+            Some(None) => self.canvas.remove_attribute("tabindex").ok(),
+            None => None,
+        };
+    }
+
     /// The layer covers the canvas: same offset parent (they are siblings), same box.
     fn fit(&self) {
         let c = &self.canvas;

@@ -303,6 +303,50 @@ fn has_orientation(role: Role) -> bool {
     )
 }
 
+/// Roles that ARIA (and axe) require `aria-valuenow` on; a separator only when it can take
+/// the focus (a static one is a plain divider).
+fn needs_numeric_value(role: Role, focusable: bool) -> bool {
+    matches!(role, Role::Slider | Role::ScrollBar | Role::Meter)
+        || (role == Role::Splitter && focusable)
+}
+
+/// The role `node` is presented with, which differs from its AccessKit role where the ARIA
+/// equivalent would be invalid or say nothing:
+/// - a disclosure triangle (egui's `CollapsingHeader`) is a button (with `aria-expanded`);
+/// - a label or unknown node that can be clicked and focused and has a name (egui's
+///   `Label::sense(Sense::click())`) is a button: a Tab stop must say what it is;
+/// - an unknown node with no name (egui's bare `ui.interact`, such as the toggle icon of
+///   `CollapsingState::show_header`) is presented as nothing (see [`describe`]);
+/// - a range (slider, scroll bar, meter, focusable separator) with no numeric value, which
+///   ARIA requires, is a generic container (egui's scroll bars carry no position);
+/// - a combo box that says neither whether it is expanded nor which popup it controls (egui's
+///   `ComboBox`, whose popup is a separate layer) is a button with `aria-haspopup`, which
+///   needs neither.
+#[must_use]
+pub fn presented_role(node: &NodeRef<'_>) -> Role {
+    let data = node.data();
+    let role = node.role();
+    let focusable = data.supports_action(accesskit::Action::Focus);
+    let clickable = data.supports_action(accesskit::Action::Click);
+    match role {
+        Role::DisclosureTriangle => Role::Button,
+        Role::Label | Role::Unknown if focusable && clickable && has_name(node) => Role::Button,
+        Role::ComboBox if data.is_expanded().is_none() && data.controls().is_empty() => {
+            Role::Button
+        }
+        r if needs_numeric_value(r, focusable) && data.numeric_value().is_none() => {
+            Role::GenericContainer
+        }
+        r => r,
+    }
+}
+
+/// Whether the node has a name of its own: a label, or a label's text.
+fn has_name(node: &NodeRef<'_>) -> bool {
+    node.label().is_some_and(|l| !l.trim().is_empty())
+        || node.data().value().is_some_and(|v| !v.trim().is_empty())
+}
+
 /// The tag, and the `type` of an `<input>`, for a role.
 fn tag_for(role: Role) -> (Tag, Option<&'static str>) {
     use Role as R;
@@ -377,7 +421,8 @@ pub fn describe(
     has_children: bool,
 ) -> Element {
     let data = node.data();
-    let role = node.role();
+    let original = node.role();
+    let role = presented_role(node);
     let (tag, input_type) = tag_for(role);
     let mut attrs: Vec<(&'static str, String)> = Vec::new();
     let mut text = None;
@@ -395,8 +440,17 @@ pub fn describe(
     }
 
     // The name.
-    let label = node.label().filter(|l| !l.is_empty());
-    let own_value = data.value().map(str::to_owned);
+    // A label presented as a button is named by its text (egui puts a label's text in its
+    // value); the value is not said again.
+    // So is a combo box presented as a button that has no label: its choice names it.
+    let promoted_label = role != original
+        && (original == Role::Label || (original == Role::ComboBox && node.label().is_none()));
+    let label = node.label().filter(|l| !l.is_empty()).or_else(|| {
+        promoted_label
+            .then(|| data.value().map(str::to_owned))
+            .flatten()
+    });
+    let own_value = data.value().map(str::to_owned).filter(|_| !promoted_label);
     let text_like = matches!(tag, Tag::Span) || name_prohibited(role);
     if text_like {
         // Text: a label's value, or whatever label the node has.
@@ -576,6 +630,9 @@ pub fn describe(
         };
         attrs.push(("aria-current", v.to_owned()));
     }
+    if original == Role::ComboBox && role == Role::Button && data.has_popup().is_none() {
+        attrs.push(("aria-haspopup", "listbox".to_owned()));
+    }
     if data.is_multiselectable() {
         attrs.push(("aria-multiselectable", "true".to_owned()));
     }
@@ -598,7 +655,14 @@ pub fn describe(
     // Focus: native for buttons and fields, `tabindex` for the rest that egui can focus.
     let focusable = data.supports_action(accesskit::Action::Focus);
     let native = matches!(tag, Tag::Button | Tag::Input | Tag::TextArea);
-    if focusable && !native {
+    // A focusable node that has no role and no name would be a Tab stop that a screen reader
+    // announces as nothing: egui may still focus it (a click), so it stays focusable from
+    // script, out of the Tab order.
+    let silent =
+        matches!(role, Role::Unknown | Role::GenericContainer) && !has_name(node) && !has_children;
+    if focusable && silent {
+        attrs.push(("tabindex", "-1".to_owned()));
+    } else if focusable && !native {
         attrs.push(("tabindex", "0".to_owned()));
     } else if !focusable && native {
         attrs.push(("tabindex", "-1".to_owned()));
@@ -802,6 +866,107 @@ mod tests {
         assert_eq!(e.attr("aria-selected"), Some("true"));
         assert_eq!(e.kind, Kind::Clickable);
         assert_eq!(e.text.as_deref(), Some("Euler angles"));
+    }
+
+    #[test]
+    fn a_disclosure_triangle_is_a_button_that_says_whether_it_is_open() {
+        let mut d = Node::new(Role::DisclosureTriangle);
+        d.set_label("Inputs");
+        d.set_expanded(true);
+        d.add_action(Action::Click);
+        d.add_action(Action::Focus);
+        let e = one(d);
+        assert_eq!(e.tag, Tag::Button);
+        assert_eq!(e.kind, Kind::Clickable);
+        assert_eq!(e.attr("role"), None);
+        assert_eq!(e.attr("aria-expanded"), Some("true"));
+        assert_eq!(e.text.as_deref(), Some("Inputs"));
+        assert_eq!(e.attr("tabindex"), None);
+    }
+
+    #[test]
+    fn a_clickable_label_is_a_button_named_by_its_text() {
+        // egui's `Label::sense(Sense::click())`: the text is the label's value.
+        let mut l = Node::new(Role::Label);
+        l.set_value("Step II · Camera space");
+        l.add_action(Action::Click);
+        l.add_action(Action::Focus);
+        let e = one(l);
+        assert_eq!(e.tag, Tag::Button);
+        assert_eq!(e.kind, Kind::Clickable);
+        assert_eq!(e.text.as_deref(), Some("Step II · Camera space"));
+        assert_eq!(e.attr("aria-description"), None);
+        // A label that is only clickable (no focus) stays text.
+        let mut t = Node::new(Role::Label);
+        t.set_value("near");
+        t.add_action(Action::Click);
+        assert_eq!(one(t).tag, Tag::Span);
+    }
+
+    #[test]
+    fn a_focusable_node_without_role_or_name_is_no_tab_stop() {
+        // The toggle icon of egui's `CollapsingState::show_header`: a bare `ui.interact`.
+        let mut u = Node::new(Role::Unknown);
+        u.add_action(Action::Click);
+        u.add_action(Action::Focus);
+        let e = one(u);
+        assert_eq!(e.tag, Tag::Span);
+        assert_eq!(e.attr("tabindex"), Some("-1"));
+        assert_eq!(e.attr("role"), None);
+        assert_eq!(e.text, None);
+    }
+
+    #[test]
+    fn a_range_without_a_number_is_no_range() {
+        // egui's scroll bars: `WidgetInfo::new(Role::ScrollBar)`, no value.
+        let mut b = Node::new(Role::ScrollBar);
+        b.add_action(Action::Click);
+        let e = one(b);
+        assert_eq!(e.attr("role"), None);
+        assert_eq!(e.attr("aria-valuenow"), None);
+        let mut b = Node::new(Role::ScrollBar);
+        b.set_numeric_value(0.5);
+        assert_eq!(one(b).attr("role"), Some("scrollbar"));
+        // A static separator needs no value; a slider with one keeps its role.
+        assert_eq!(
+            one(Node::new(Role::Splitter)).attr("role"),
+            Some("separator")
+        );
+        let mut s = Node::new(Role::Slider);
+        s.set_numeric_value(1.0);
+        assert_eq!(one(s).attr("aria-valuenow"), Some("1"));
+    }
+
+    #[test]
+    fn a_combo_box_without_its_popup_is_a_button_with_a_popup() {
+        // egui's `ComboBox`: no expanded state, no link to its popup.
+        let mut c = Node::new(Role::ComboBox);
+        c.set_label("Exercise");
+        c.set_value("1 · Euler angles");
+        c.add_action(Action::Click);
+        c.add_action(Action::Focus);
+        let e = one(c);
+        assert_eq!(e.tag, Tag::Button);
+        assert_eq!(e.attr("role"), None);
+        assert_eq!(e.attr("aria-haspopup"), Some("listbox"));
+        assert_eq!(e.attr("aria-description"), Some("1 · Euler angles"));
+        assert_eq!(e.text.as_deref(), Some("Exercise"));
+        // Without a label, its choice names it.
+        let mut c = Node::new(Role::ComboBox);
+        c.set_value("1 · Euler angles");
+        c.add_action(Action::Click);
+        let e = one(c);
+        assert_eq!(e.text.as_deref(), Some("1 · Euler angles"));
+        assert_eq!(e.attr("aria-description"), None);
+        // One that says both stays a combo box.
+        let mut c = Node::new(Role::ComboBox);
+        c.set_label("Exercise");
+        c.set_expanded(false);
+        c.set_controls(vec![NodeId(9)]);
+        let e = one(c);
+        assert_eq!(e.attr("role"), Some("combobox"));
+        assert_eq!(e.attr("aria-expanded"), Some("false"));
+        assert_eq!(e.attr("aria-controls"), Some("ak-9"));
     }
 
     #[test]

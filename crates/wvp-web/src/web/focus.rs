@@ -63,6 +63,10 @@ impl Shared {
         if let Some(a) = &agent {
             // Tab reaches the explorer through its canvas only, never a hidden input.
             a.set_tab_index(-1);
+            // It holds the focus while egui edits text: a screen reader names it then, and a
+            // form field must have a name (WCAG 4.1.2). Typing and IME are unchanged.
+            a.set_attribute("aria-label", "Text entry of the explorer")
+                .ok();
         }
         let after = agent
             .as_ref()
