@@ -305,6 +305,16 @@ pub fn collapsing(
                 state.toggle(ui);
                 state.store(ui.ctx());
             }
+            // A screen reader says whether the section is open ("collapsed", "expanded").
+            if crate::a11y::on(ui) {
+                let open = egui::collapsing_header::CollapsingState::load_with_default_open(
+                    ui.ctx(),
+                    id,
+                    default_open,
+                )
+                .is_open();
+                crate::a11y::set(ui, r.id, |n| n.set_expanded(open));
+            }
         })
         .body(body);
 }

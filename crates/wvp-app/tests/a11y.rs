@@ -405,3 +405,25 @@ fn a_ring_drag_is_announced_as_its_angle() {
         "{said}"
     );
 }
+
+#[test]
+fn a_section_header_says_whether_it_is_open() {
+    let h = open("");
+    // The header's label (not the text run inside it), found by how its text starts.
+    let expanded = |start: &str| {
+        let found: Vec<Option<bool>> = h
+            .query_all_by(|n| {
+                n.role() != Role::TextRun
+                    && n.label()
+                        .or_else(|| n.value())
+                        .is_some_and(|t| t.starts_with(start))
+            })
+            .map(|n| n.accesskit_node().data().is_expanded())
+            .collect();
+        assert_eq!(found.len(), 1, "one header {start:?}");
+        found[0]
+    };
+    // The editor's sections start open, the seed notes closed.
+    assert_eq!(expanded("Ship (world matrix)"), Some(true));
+    assert_eq!(expanded("Seed note · clarification · 960×540"), Some(false));
+}
