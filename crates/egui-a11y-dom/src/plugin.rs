@@ -77,10 +77,9 @@ impl Switch {
         self.control.on.load(Ordering::Relaxed)
     }
 
-    /// Turns the layer on: egui builds its AccessKit tree in the next frame (and from then on
-    /// as the module's documentation says). With
-    /// `move_focus`, the keyboard focus goes to the first mirrored control once it exists
-    /// (the user pressed "Turn on screen reader support").
+    /// Turns the layer on: egui builds its AccessKit tree in the next frame, then as the
+    /// module's documentation says. With `move_focus`, the keyboard focus goes to the first
+    /// mirrored control once it exists (the user pressed "Turn on screen reader support").
     pub fn turn_on(&self, move_focus: bool) {
         if !self.is_on() {
             self.control.epoch.fetch_add(1, Ordering::Relaxed);
