@@ -152,8 +152,9 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
             widgets::heading(ui, "World space q' = Δq · q, local space q' = q · Δq");
             ui.add(
                 egui::Label::new(
-                    "Two copies of the ship start from the angles above; each step turns the left \
-                     one by Δq about a fixed world axis and the right one about its own axis",
+                    "Two copies of the ship start from the angles above; each step turns the \
+                     world-space copy by Δq about a fixed world axis and the local-space copy \
+                     about its own axis",
                 )
                 .wrap(),
             );
