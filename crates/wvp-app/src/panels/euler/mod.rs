@@ -244,25 +244,57 @@ fn numbers(ui: &mut Ui, e: EulerAngles, p: Digits, notes: &crate::notes::Notes) 
 
     ui.separator();
     widgets::heading(ui, "Angles back from the matrix");
+    for line in extraction_lines(e, p) {
+        match line {
+            Extracted::Line(text) => {
+                ui.label(text);
+            }
+            Extracted::Lock(text) => {
+                let r = ui.colored_label(theme::of(ui).warn, text);
+                crate::a11y::live(ui, &r, egui::accesskit::Live::Polite);
+            }
+            Extracted::Error(text) => widgets::error(ui, &text),
+        }
+    }
+}
+
+/// One line of "Angles back from the matrix", as the panel and the text view show it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Extracted {
+    /// A result.
+    Line(String),
+    /// The gimbal-lock result of the course order (a warning and a live region on the panel).
+    Lock(String),
+    /// An extraction the core refused, in its words.
+    Error(String),
+}
+
+/// The angles the core extracts back from `e`'s matrix: the course order's two solutions (or its
+/// lock), then the slide's ZYX algorithm, with `p` decimals.
+#[must_use]
+pub fn extraction_lines(e: EulerAngles, p: Digits) -> Vec<Extracted> {
+    let mut lines = Vec::with_capacity(3);
     match extract_course_order(e.to_mat3()) {
         Ok(EulerExtraction::Regular { first, second }) => {
-            ui.label(format!("Course order, solution 1: {}", degs(first, p)));
-            ui.label(format!("Course order, solution 2: {}", degs(second, p)));
+            lines.push(Extracted::Line(format!(
+                "Course order, solution 1: {}",
+                degs(first, p)
+            )));
+            lines.push(Extracted::Line(format!(
+                "Course order, solution 2: {}",
+                degs(second, p)
+            )));
         }
         Ok(EulerExtraction::GimbalLock { angles, combined }) => {
-            let r = ui.colored_label(
-                theme::of(ui).warn,
-                format!(
-                    "Gimbal lock: pitch = ±90°, only yaw {} roll = {}° is determined. With roll \
-                     set to 0: {}",
-                    if angles.pitch > 0.0 { "−" } else { "+" },
-                    num(combined.to_degrees(), p),
-                    degs(angles, p)
-                ),
-            );
-            crate::a11y::live(ui, &r, egui::accesskit::Live::Polite);
+            lines.push(Extracted::Lock(format!(
+                "Gimbal lock: pitch = ±90°, only yaw {} roll = {}° is determined. With roll set \
+                 to 0: {}",
+                if angles.pitch > 0.0 { "−" } else { "+" },
+                num(combined.to_degrees(), p),
+                degs(angles, p)
+            )));
         }
-        Err(err) => widgets::error(ui, &err.to_string()),
+        Err(err) => lines.push(Extracted::Error(err.to_string())),
     }
     match extract_slide_zyx(e.to_mat3()) {
         Ok(r) => {
@@ -270,14 +302,15 @@ fn numbers(ui: &mut Ui, e: EulerAngles, p: Digits, notes: &crate::notes::Notes) 
                 ZyxExtraction::Regular { first, .. } => (first, false),
                 ZyxExtraction::GimbalLock { angles } => (angles, true),
             };
-            ui.label(format!(
+            lines.push(Extracted::Line(format!(
                 "Slide's algorithm (for Rz(φ)·Ry(θ)·Rx(ψ)){}: ψ = {}°, θ = {}°, φ = {}°",
                 if lock { ", lock branch" } else { "" },
                 num(a.psi.to_degrees(), p),
                 num(a.theta.to_degrees(), p),
                 num(a.phi.to_degrees(), p)
-            ));
+            )));
         }
-        Err(err) => widgets::error(ui, &err.to_string()),
+        Err(err) => lines.push(Extracted::Error(err.to_string())),
     }
+    lines
 }

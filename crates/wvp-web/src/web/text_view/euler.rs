@@ -5,9 +5,8 @@
 use wasm_bindgen::prelude::JsValue;
 use wvp_app::AppState;
 use wvp_app::format::{Digits, num, quaternion, short_in, tuple};
-use wvp_app::panels::euler::gimbal;
 use wvp_app::panels::euler::motion as motion_panel;
-use wvp_core::euler::{EulerExtraction, ZyxExtraction, extract_course_order, extract_slide_zyx};
+use wvp_app::panels::euler::{Extracted, gimbal};
 use wvp_core::glam::DVec3;
 use wvp_core::views::gimbal::Gimbal;
 use wvp_core::views::motion::MotionPair;
@@ -170,37 +169,11 @@ fn numbers(
 
     let sec = html::section(c, 2, "Angles back from the matrix")?;
     let mut lines = Vec::new();
-    match extract_course_order(e.to_mat3()) {
-        Ok(EulerExtraction::Regular { first, second }) => {
-            lines.push(format!("Course order, solution 1: {}", degs(first, p)));
-            lines.push(format!("Course order, solution 2: {}", degs(second, p)));
+    for line in wvp_app::panels::euler::extraction_lines(e, p) {
+        match line {
+            Extracted::Line(text) | Extracted::Lock(text) => lines.push(text),
+            Extracted::Error(text) => errors.push(text),
         }
-        Ok(EulerExtraction::GimbalLock { angles, combined }) => {
-            lines.push(format!(
-                "Gimbal lock: pitch = ±90°, only yaw {} roll = {}° is determined. With roll set \
-                 to 0: {}",
-                if angles.pitch > 0.0 { "−" } else { "+" },
-                num(combined.to_degrees(), p),
-                degs(angles, p)
-            ));
-        }
-        Err(err) => errors.push(err.to_string()),
-    }
-    match extract_slide_zyx(e.to_mat3()) {
-        Ok(r) => {
-            let (a, lock) = match r {
-                ZyxExtraction::Regular { first, .. } => (first, false),
-                ZyxExtraction::GimbalLock { angles } => (angles, true),
-            };
-            lines.push(format!(
-                "Slide's algorithm (for Rz(φ)·Ry(θ)·Rx(ψ)){}: ψ = {}°, θ = {}°, φ = {}°",
-                if lock { ", lock branch" } else { "" },
-                num(a.psi.to_degrees(), p),
-                num(a.theta.to_degrees(), p),
-                num(a.phi.to_degrees(), p)
-            ));
-        }
-        Err(err) => errors.push(err.to_string()),
     }
     html::list(&sec, &lines)
 }
