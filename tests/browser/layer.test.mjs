@@ -284,7 +284,60 @@ describe('the screen reader layer with a11y=on', () => {
         `(${off.frames} frames), on ${perFrame(on).toFixed(2)} ms (${on.frames} frames): ` +
         `+${(perFrame(on) - perFrame(off)).toFixed(2)} ms`,
     );
+    // The same script time per scene change: the layer's own frames (the one after a burst that
+    // brings the layer up to date) count here, where per frame they would dilute the figure.
+    console.log(
+      `script time per scene change (30 changes): layer off ${(off.ms / 30).toFixed(2)} ms, ` +
+        `on ${(on.ms / 30).toFixed(2)} ms: +${((on.ms - off.ms) / 30).toFixed(2)} ms`,
+    );
     assert.ok(on.frames > 0 && off.frames > 0);
+  });
+
+  it('announces an edit within 500 ms, also at the end of a burst of edits (measured, printed)', async () => {
+    g.ready();
+    // A burst of yaw changes, one per frame, then the time from the last change to the mirrored
+    // Yaw field showing it: the layer builds a tree at most every so often while frames keep
+    // coming, so the last change of a burst waits the longest. Bursts of different lengths end
+    // at different points of that interval; the worst one counts.
+    const latencies = await g.p.evaluate(async (layer) => {
+      const yaw = [...document.querySelectorAll(`${layer} input[role=spinbutton]`)].find(
+        (e) => e.getAttribute('aria-label') === 'Yaw',
+      );
+      const frame = () => new Promise((r) => requestAnimationFrame(r));
+      const set = (deg) => {
+        const s = window.wvp.getScene();
+        s.ship.rotation.euler.yaw_deg = deg;
+        window.wvp.setScene(s);
+      };
+      const out = [];
+      // Distinct values: burst b sets 20 + 8b, 21 + 8b, ... (b values).
+      for (let burst = 1; burst <= 8; burst++) {
+        let deg = 0;
+        let t0 = 0;
+        for (let i = 0; i < burst; i++) {
+          deg = 20 + 8 * burst + i;
+          t0 = performance.now();
+          set(deg);
+          await frame();
+        }
+        while (!yaw.isConnected || !yaw.value.startsWith(String(deg))) {
+          if (performance.now() - t0 > 5000) {
+            break;
+          }
+          await new Promise((r) => setTimeout(r, 2));
+        }
+        out.push(performance.now() - t0);
+        // Let the layer settle before the next burst.
+        await new Promise((r) => setTimeout(r, 300));
+      }
+      return out;
+    }, LAYER);
+    const worst = Math.max(...latencies);
+    console.log(
+      `last edit of a burst to the layer: worst ${worst.toFixed(0)} ms, ` +
+        `all ${latencies.map((l) => l.toFixed(0)).join(' ')} ms`,
+    );
+    assert.ok(worst < 500, `an edit took ${worst.toFixed(0)} ms to reach the layer`);
   });
 
   it('logs no errors', () => {
