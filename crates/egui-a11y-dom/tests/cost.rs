@@ -90,7 +90,10 @@ fn frame_cost_with_the_layer_off_and_on() {
     );
     assert!(every > 0.0 && throttled > 0.0 && off > 0.0);
     // The throttled figure is what it says: fewer trees than frames, but some.
-    assert!((5..=30).contains(&throttled_trees), "{throttled_trees} trees");
+    assert!(
+        (5..=30).contains(&throttled_trees),
+        "{throttled_trees} trees"
+    );
 }
 
 /// Does nothing with the changes: the consumer's diff alone.

@@ -7,7 +7,14 @@ use crate::mapping::Tag;
 use crate::mirror::Op;
 
 impl Layer {
-    pub(super) fn apply(&self, op: Op) -> Result<(), JsValue> {
+    /// Applies `op`. `active` is the document's focused element, read once per frame and
+    /// read again here after an operation that may move the focus (each read is a call into
+    /// the page).
+    pub(super) fn apply(
+        &self,
+        op: Op,
+        active: &mut Option<web_sys::Element>,
+    ) -> Result<(), JsValue> {
         let Ok(mut s) = self.state.try_borrow_mut() else {
             return Err(JsValue::from_str("the layer's state is busy"));
         };
@@ -54,6 +61,7 @@ impl Layer {
                 drop(s);
                 if let Some(old) = old {
                     old.el.remove();
+                    *active = self.document.active_element();
                 }
             }
             Op::SetAttr { id, name, value } => {
@@ -87,11 +95,11 @@ impl Layer {
                 let editing = s.editing.contains(&id);
                 if let Some(m) = s.elements.get_mut(&id) {
                     m.value = Some(value.clone());
-                    let active = self.document.active_element();
-                    let is_active = active
-                        .as_ref()
-                        .is_some_and(|a| AsRef::<web_sys::Element>::as_ref(&m.el) == a);
-                    if !(editing && is_active) {
+                    let is_active = editing
+                        && active
+                            .as_ref()
+                            .is_some_and(|a| AsRef::<web_sys::Element>::as_ref(&m.el) == a);
+                    if !is_active {
                         set_field(&m.el, &value);
                     }
                 }
@@ -130,7 +138,9 @@ impl Layer {
                     .filter(|b: &web_sys::Node| b.parent_node().as_ref() == Some(&parent));
                 drop(s);
                 // Moving the focused element takes the focus from it: it gets it back.
-                let had_focus = self.is_active(&el);
+                let had_focus = active
+                    .as_ref()
+                    .is_some_and(|a| AsRef::<web_sys::Element>::as_ref(&el) == a);
                 parent.insert_before(&el, before.as_ref())?;
                 if had_focus && !self.is_active(&el) {
                     focus_without_scroll(&el);
@@ -142,6 +152,7 @@ impl Layer {
                 drop(s);
                 if let Some(m) = m {
                     m.el.remove();
+                    *active = self.document.active_element();
                 }
             }
             Op::Focus { id } => {
@@ -155,6 +166,7 @@ impl Layer {
                 {
                     focus_without_scroll(&el);
                 }
+                *active = self.document.active_element();
             }
         }
         Ok(())

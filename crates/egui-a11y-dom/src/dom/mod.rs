@@ -149,19 +149,28 @@ pub fn install(
     Ok(handle)
 }
 
+/// How often the layer looks whether the canvas moved, in milliseconds, when egui's root did
+/// not change size.
+const REFIT_MS: f64 = 1000.0;
+
 /// The plugin's end: finds its layer by key.
 struct DomSink {
     key: u32,
 }
 
 impl Sink for DomSink {
-    fn apply(&mut self, ops: Vec<Op>, _mirror: &Mirror, focus_first: bool) {
+    fn apply(&mut self, ops: Vec<Op>, mirror: &Mirror, focus_first: bool) {
         let Some(l) = layer(self.key) else {
             return;
         };
-        l.fit();
+        let root = mirror.root();
+        let resized = ops
+            .iter()
+            .any(|op| matches!(op, Op::SetRect { id, .. } if Some(*id) == root));
+        l.fit(resized);
+        let mut active = l.document.active_element();
         for op in ops {
-            if let Err(err) = l.apply(op) {
+            if let Err(err) = l.apply(op, &mut active) {
                 log::warn!("accessibility layer: {err:?}");
             }
         }
@@ -193,6 +202,8 @@ struct State {
     egui_focus: Option<u64>,
     /// The layer's box (left, top, width, height), to move it only when the canvas moves.
     fitted: (f64, f64, f64, f64),
+    /// When the canvas's box was last read (`Date.now()`, milliseconds).
+    fitted_at: f64,
 }
 
 struct Layer {
@@ -230,7 +241,17 @@ impl Layer {
     }
 
     /// The layer covers the canvas: same offset parent (they are siblings), same box.
-    fn fit(&self) {
+    ///
+    /// Reading the canvas's box makes the browser lay out the page then and there when
+    /// anything changed since its last layout (the frame's own writes, eframe's text agent),
+    /// so the box is read only when egui's root changed size (`resized`: the canvas did) and
+    /// otherwise at most once every [`REFIT_MS`], for a canvas that moved without resizing.
+    fn fit(&self, resized: bool) {
+        let now = js_sys::Date::now();
+        match self.state.try_borrow_mut() {
+            Ok(mut s) if resized || now - s.fitted_at >= REFIT_MS => s.fitted_at = now,
+            _ => return,
+        }
         let c = &self.canvas;
         let b = (
             f64::from(c.offset_left()),

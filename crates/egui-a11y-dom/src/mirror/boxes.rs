@@ -1,16 +1,14 @@
 //! Where each element goes: its box from the node's bounds, relative to its parent element, in
 //! CSS pixels.
 
-use std::collections::{HashMap, HashSet};
-
-use super::Mirrored;
 use super::ops::{CssRect, Op};
 use super::work::Work;
+use super::{IdMap, IdSet, Mirrored};
 
 impl Work<'_> {
     /// Places the boxes of `dirty` (and of the children of any that moved), parents first.
     pub(super) fn place(&mut self, dirty: &[u64]) {
-        let depth = |nodes: &HashMap<u64, Mirrored>, mut id: u64| {
+        let depth = |nodes: &IdMap<Mirrored>, mut id: u64| {
             let mut d = 0_usize;
             while let Some(p) = nodes.get(&id).and_then(|m| m.parent) {
                 d += 1;
@@ -23,13 +21,13 @@ impl Work<'_> {
             .map(|&id| (depth(self.nodes, id), id))
             .collect();
         keyed.sort_unstable();
-        let mut done = HashSet::new();
+        let mut done = IdSet::default();
         for (_, id) in keyed {
             self.place_one(id, &mut done);
         }
     }
 
-    fn place_one(&mut self, id: u64, done: &mut HashSet<u64>) {
+    fn place_one(&mut self, id: u64, done: &mut IdSet) {
         if !done.insert(id) {
             return;
         }

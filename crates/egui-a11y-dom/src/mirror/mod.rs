@@ -61,6 +61,12 @@ impl TreeChangeHandler for Changes {
     }
 }
 
+/// A map keyed by node id, hashed as it is.
+type IdMap<V> = HashMap<u64, V, BuildHasherDefault<IdHasher>>;
+
+/// A set of node ids, hashed as they are.
+type IdSet = HashSet<u64, BuildHasherDefault<IdHasher>>;
+
 /// egui's node ids are hashes already: hashing them again is wasted work on every node of every
 /// frame.
 #[derive(Default)]
@@ -84,10 +90,7 @@ impl Hasher for IdHasher {
 pub struct Mirror {
     prefix: String,
     tree: Option<Tree>,
-    /// Each node as the last update had it: egui sends every node every frame, and the
-    /// consumer is given only those that differ (its diff costs per node it is given).
-    last: HashMap<NodeId, accesskit::Node, BuildHasherDefault<IdHasher>>,
-    nodes: HashMap<u64, Mirrored>,
+    nodes: IdMap<Mirrored>,
     root: Option<u64>,
     focus: Option<u64>,
     /// Device pixels per CSS pixel at the last update.
@@ -101,8 +104,7 @@ impl Mirror {
         Self {
             prefix: prefix.to_owned(),
             tree: None,
-            last: HashMap::default(),
-            nodes: HashMap::new(),
+            nodes: IdMap::default(),
             root: None,
             focus: None,
             scale: 1.0,
@@ -140,6 +142,13 @@ impl Mirror {
         })
     }
 
+    /// The root node, once mirrored: its element is the layer's first child, the size of
+    /// egui's whole screen.
+    #[must_use]
+    pub fn root(&self) -> Option<u64> {
+        self.root
+    }
+
     /// The node egui's focus is on, if mirrored.
     #[must_use]
     pub fn focus(&self) -> Option<u64> {
@@ -168,7 +177,6 @@ impl Mirror {
             .map(|id| Op::Remove { id })
             .collect();
         self.tree = None;
-        self.last.clear();
         self.nodes.clear();
         self.root = None;
         self.focus = None;
@@ -183,26 +191,22 @@ impl Mirror {
             Some(tree) => {
                 // Only what differs from the last update: AccessKit's updates are incremental
                 // (a node left out is unchanged; one no longer anyone's child is removed).
-                let last = &mut self.last;
+                // egui sends every node every frame, and the consumer's diff costs per node it
+                // is given; its tree holds each node as the last update had it, so that is
+                // what a node is compared with (no copy of the tree of our own).
+                let state = tree.state();
                 update.nodes.retain(|(id, node)| {
-                    if last.get(id) == Some(node) {
-                        false
-                    } else {
-                        last.insert(*id, node.clone());
-                        true
-                    }
+                    state
+                        .node_by_tree_local_id(*id, TreeId::ROOT)
+                        .is_none_or(|old| old.data() != node)
                 });
                 tree.update_and_process_changes(update, &mut changes);
-                for id in &changes.removed {
-                    self.last.remove(id);
-                }
             }
             None => {
                 if update.tree.is_none() {
                     // An incremental update before any full tree: nothing to apply it to.
                     return Vec::new();
                 }
-                self.last = update.nodes.iter().cloned().collect();
                 let tree = Tree::new(update, true);
                 let mut stack = vec![tree.state().root()];
                 while let Some(n) = stack.pop() {
@@ -223,8 +227,8 @@ impl Mirror {
             nodes: &mut self.nodes,
             root: &mut self.root,
             ops: Vec::new(),
-            structure: HashSet::new(),
-            placed: HashSet::new(),
+            structure: IdSet::default(),
+            placed: IdSet::default(),
             scale,
         };
         work.remove(&changes.removed);

@@ -1,26 +1,24 @@
 //! One update's work on the mirror's state: elements created, described again, removed, and
 //! put in the tree's order.
 
-use std::collections::{HashMap, HashSet};
-
 use accesskit::{NodeId, TreeId};
 use accesskit_consumer::{NodeRef, TreeState};
 
-use super::Mirrored;
 use super::ops::{Op, diff};
+use super::{IdMap, IdSet, Mirrored};
 use crate::mapping::{describe, tag_of};
 
 /// One update's work on the mirror's state.
 pub(super) struct Work<'a> {
     pub(super) prefix: &'a str,
     pub(super) state: &'a TreeState,
-    pub(super) nodes: &'a mut HashMap<u64, Mirrored>,
+    pub(super) nodes: &'a mut IdMap<Mirrored>,
     pub(super) root: &'a mut Option<u64>,
     pub(super) ops: Vec<Op>,
     /// Elements whose children must be put in order.
-    pub(super) structure: HashSet<u64>,
+    pub(super) structure: IdSet,
     /// Elements whose box must be placed again.
-    pub(super) placed: HashSet<u64>,
+    pub(super) placed: IdSet,
     pub(super) scale: f64,
 }
 
