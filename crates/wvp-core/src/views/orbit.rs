@@ -1,8 +1,10 @@
 //! The observer's own camera: it circles a target, looks at it, and never turns upside down.
 //!
-//! The eye sits at `target + distance · (cos φ · sin θ, sin φ, cos φ · cos θ)` for yaw θ and
-//! pitch φ: yaw 0, pitch 0 looks from +z towards −z; positive pitch looks from above. The matrix
-//! it produces is for wgpu (NDC z ∈ [0, 1], y up), built with the core's own
+//! The eye sits at `look + distance · (cos φ · sin θ, sin φ, cos φ · cos θ)` for yaw θ and
+//! pitch φ: yaw 0, pitch 0 looks from +z towards −z; positive pitch looks from above. The point
+//! looked at is `look = target + pan.x · right + pan.y · up`, the target shifted in the plane
+//! facing the eye (zooming towards the pointer shifts it, as map apps do). The matrix it
+//! produces is for wgpu (NDC z ∈ [0, 1], y up), built with the core's own
 //! [`crate::camera::look_at`] and [`crate::projection::perspective`].
 
 use glam::{DMat4, DVec2, DVec3};
@@ -20,6 +22,11 @@ pub const RADIANS_PER_PIXEL: f64 = 0.008;
 /// The near plane at this fraction of the distance, the far plane at its inverse times the
 /// distance: everything within 100 distances of the target shows.
 pub const NEAR_FRACTION: f64 = 0.01;
+/// A fitted camera ([`OrbitCamera::fitted_sphere`] and the others) comes up to this many times
+/// closer than its framing distance.
+pub const MAX_ZOOM_IN: f64 = 50.0;
+/// A fitted camera goes back to this many times its framing distance.
+pub const MAX_ZOOM_OUT: f64 = 20.0;
 
 /// An orbiting camera.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -38,6 +45,9 @@ pub struct OrbitCamera {
     pub min_distance: f64,
     /// The farthest zoom.
     pub max_distance: f64,
+    /// The point looked at, as a shift from `target` along the eye's right and up, world units
+    /// (0: the target itself). Orbiting keeps it: the target stays where it is on screen.
+    pub pan: DVec2,
 }
 
 impl Default for OrbitCamera {
@@ -52,8 +62,20 @@ impl Default for OrbitCamera {
             fov_y: 45f64.to_radians(),
             min_distance: 0.05,
             max_distance: 1e4,
+            pan: DVec2::ZERO,
         }
     }
+}
+
+/// From the target towards the eye, and the eye's right and up, for yaw and pitch (radians;
+/// pitch clamped to ±[`PITCH_LIMIT`], so right and up always exist).
+fn basis(yaw: f64, pitch: f64) -> (DVec3, DVec3, DVec3) {
+    let pitch = pitch.clamp(-PITCH_LIMIT, PITCH_LIMIT);
+    let (sy, cy) = yaw.sin_cos();
+    let (sp, cp) = pitch.sin_cos();
+    let w = DVec3::new(cp * sy, sp, cp * cy);
+    let right = DVec3::new(cy, 0.0, -sy);
+    (w, right, right.cross(-w))
 }
 
 impl OrbitCamera {
@@ -62,7 +84,24 @@ impl OrbitCamera {
     pub fn eye(&self) -> DVec3 {
         let (sy, cy) = self.yaw.sin_cos();
         let (sp, cp) = self.pitch.sin_cos();
-        self.target + DVec3::new(cp * sy, sp, cp * cy) * self.distance
+        self.look() + DVec3::new(cp * sy, sp, cp * cy) * self.distance
+    }
+
+    /// The point looked at, world space: the target shifted by [`Self::pan`].
+    #[must_use]
+    pub fn look(&self) -> DVec3 {
+        if self.pan == DVec2::ZERO {
+            return self.target;
+        }
+        let (_, right, up) = basis(self.yaw, self.pitch);
+        self.target + right * self.pan.x + up * self.pan.y
+    }
+
+    /// The eye's right and up, world space, unit length.
+    #[must_use]
+    pub fn right_up(&self) -> (DVec3, DVec3) {
+        let (_, right, up) = basis(self.yaw, self.pitch);
+        (right, up)
     }
 
     /// The near and far distances of its projection.
@@ -71,19 +110,20 @@ impl OrbitCamera {
         (self.distance * NEAR_FRACTION, self.distance / NEAR_FRACTION)
     }
 
-    /// M_V of the observer: look-at from the eye to the target with world y up.
+    /// M_V of the observer: look-at from the eye to [`Self::look`] with world y up.
     ///
     /// # Errors
     /// [`ViewError::NonFinite`] for a non-finite state, [`ViewError::Math`] if look-at fails
     /// (a zero distance).
     pub fn view_from_world(&self) -> Result<DMat4, ViewError> {
         finite_vec("the orbit target", self.target)?;
+        finite_vec("the orbit pan", self.pan.extend(0.0))?;
         finite("the orbit yaw", self.yaw)?;
         finite("the orbit pitch", self.pitch)?;
         finite("the orbit distance", self.distance)?;
         let pitch = self.pitch.clamp(-PITCH_LIMIT, PITCH_LIMIT);
-        let eye = Self { pitch, ..*self }.eye();
-        Ok(look_at(eye, self.target, DVec3::Y)?.view_from_world)
+        let clamped = Self { pitch, ..*self };
+        Ok(look_at(clamped.eye(), clamped.look(), DVec3::Y)?.view_from_world)
     }
 
     /// wgpu's `clip_from_world` for a viewport of `aspect` = width / height: a perspective with
@@ -152,6 +192,79 @@ impl OrbitCamera {
         }
     }
 
+    /// Multiplies the distance by `factor` (< 1 zooms in), within the zoom limits, towards the
+    /// point `ndc` of a viewport of `aspect` = width / height (NDC: x right, y up, both in
+    /// [−1, 1], the centre 0): the point of the plane through [`Self::look`] facing the eye
+    /// that lies under `ndc` stays under it, so the zoom goes towards the pointer. The pan
+    /// moves by what the distance really changed, so at a zoom limit nothing moves.
+    ///
+    /// The centre is a plain [`Self::zoom`]. A factor that is not finite and positive is
+    /// ignored; a point that is not finite, or a bad aspect, zooms towards the centre.
+    pub fn zoom_towards(&mut self, factor: f64, ndc: DVec2, aspect: f64) {
+        let before = self.distance;
+        self.zoom(factor);
+        if !(ndc.is_finite() && aspect.is_finite() && aspect > 0.0) {
+            return;
+        }
+        // The point under `ndc` on the plane through the look point lies
+        // d · tan(fov/2) · (aspect · x, y) from it along right and up; with the look point
+        // shifted by (d − d') times that, the point is the same at the new distance d'.
+        let half = (self.fov_y / 2.0).tan();
+        let pan = self.pan + (before - self.distance) * half * DVec2::new(aspect * ndc.x, ndc.y);
+        if pan.is_finite() {
+            self.pan = pan;
+        }
+    }
+
+    /// [`Self::zoom_towards`] the point `at` of a viewport of `size`, both in the same units
+    /// (pixels or points; x right, y down from the top-left corner, as
+    /// [`super::screen::project_to_pixels`] gives). An empty or non-finite size zooms towards
+    /// the centre.
+    pub fn zoom_at(&mut self, factor: f64, at: DVec2, size: DVec2) {
+        let ndc = DVec2::new(at.x / size.x * 2.0 - 1.0, 1.0 - at.y / size.y * 2.0);
+        self.zoom_towards(factor, ndc, size.x / size.y);
+    }
+
+    /// This camera taken as a framing, zoomed in `zoom` times (within its limits) and with the
+    /// look point shifted by `pan` times its distance along right and up: a view keeps its
+    /// zoom and pan relative to a framing that follows its subject. A zoom that is not finite
+    /// and positive, or a non-finite pan, is left out. [`Self::relative_to`] undoes it.
+    #[must_use]
+    pub fn framed(&self, zoom: f64, pan: DVec2) -> Self {
+        let mut cam = *self;
+        cam.zoom(1.0 / zoom);
+        let shifted = self.pan + pan * self.distance;
+        if shifted.is_finite() {
+            cam.pan = shifted;
+        }
+        cam
+    }
+
+    /// The zoom and the pan of this camera relative to `framing` (see [`Self::framed`]):
+    /// `framing.framed(zoom, pan)` is this camera when both share target, angles and limits.
+    #[must_use]
+    pub fn relative_to(&self, framing: &Self) -> (f64, DVec2) {
+        (
+            framing.distance / self.distance,
+            (self.pan - framing.pan) / framing.distance,
+        )
+    }
+
+    /// This camera's direction and field of view, aimed at `target` from `distance`, the
+    /// look point on the target (no pan), with the zoom limits of a fitted camera
+    /// ([`MAX_ZOOM_IN`], [`MAX_ZOOM_OUT`]): the framing the `fitted_*` functions end with.
+    #[must_use]
+    pub fn framing(&self, target: DVec3, distance: f64) -> Self {
+        Self {
+            target,
+            distance,
+            min_distance: distance / MAX_ZOOM_IN,
+            max_distance: distance * MAX_ZOOM_OUT,
+            pan: DVec2::ZERO,
+            ..*self
+        }
+    }
+
     /// This camera's direction and field of view, aimed at the centre of `bounds` from just far
     /// enough that the sphere through its corners fits the narrower of the two fields of view
     /// of a viewport of `aspect`; see [`Self::fitted_sphere`].
@@ -181,8 +294,8 @@ impl OrbitCamera {
     /// that, seen from this camera's direction, each sphere lies inside both fields of view of
     /// a viewport of `aspect` (5% farther, to spare): for a subject that turns inside known
     /// spheres, such as two bodies side by side in a wide view, which one sphere around both
-    /// would frame with room to spare above and below. The zoom limits become 1/20 and 20 times
-    /// that distance; yaw, pitch and field of view are kept.
+    /// would frame with room to spare above and below. The zoom limits become those of
+    /// [`Self::framing`]; yaw, pitch and field of view are kept, the pan is cleared.
     ///
     /// Spheres with a non-finite centre or radius are left out; without any, or with a bad
     /// aspect, the camera stays as it is.
@@ -201,13 +314,8 @@ impl OrbitCamera {
             return *self;
         }
         let target = bounds.centre();
-        let pitch = self.pitch.clamp(-PITCH_LIMIT, PITCH_LIMIT);
         // From the target towards the eye, and the eye's right and up.
-        let (sy, cy) = self.yaw.sin_cos();
-        let (sp, cp) = pitch.sin_cos();
-        let w = DVec3::new(cp * sy, sp, cp * cy);
-        let right = (-w).cross(DVec3::Y).normalize();
-        let up = right.cross(-w);
+        let (w, right, up) = basis(self.yaw, self.pitch);
         let half_y = self.fov_y / 2.0;
         let half_x = (aspect * half_y.tan()).atan();
         let mut distance = 0.0_f64;
@@ -223,18 +331,13 @@ impl OrbitCamera {
         if !(distance.is_finite() && distance > 0.0) {
             return *self;
         }
-        Self {
-            target,
-            distance,
-            min_distance: distance / 20.0,
-            max_distance: distance * 20.0,
-            ..*self
-        }
+        self.framing(target, distance)
     }
 
     /// Aimed at `centre` from just far enough that the sphere of `radius` fits the narrower of
     /// the two fields of view of a viewport of `aspect` (with 5% to spare); the zoom limits
-    /// become 1/20 and 20 times that distance. Yaw, pitch and field of view are kept.
+    /// become those of [`Self::framing`]. Yaw, pitch and field of view are kept, the pan is
+    /// cleared.
     ///
     /// A non-finite centre or radius, or a bad aspect, leaves the camera as it is.
     #[must_use]
@@ -249,12 +352,6 @@ impl OrbitCamera {
         if !(distance.is_finite() && distance > 0.0) {
             return *self;
         }
-        Self {
-            target: centre,
-            distance,
-            min_distance: distance / 20.0,
-            max_distance: distance * 20.0,
-            ..*self
-        }
+        self.framing(centre, distance)
     }
 }
