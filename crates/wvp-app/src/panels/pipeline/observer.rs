@@ -6,7 +6,8 @@ use egui::{RichText, Ui};
 use wvp_core::pipeline::{StageKey, Trace, VertexTrace};
 use wvp_core::views::morph::{Journey, PipelineSpace};
 use wvp_core::views::observer::observer;
-use wvp_core::views::{Role, describe, screen};
+use wvp_core::views::orbit::OrbitCamera;
+use wvp_core::views::{Figure, Role, describe, screen};
 
 use crate::theme;
 use crate::views3d::{self, Gpu, OrbitView, Scene3d};
@@ -137,6 +138,26 @@ fn journey_control(ui: &mut Ui, stop: &mut f64, target: &mut Option<f64>, editab
     });
 }
 
+/// The observer's camera for `orbit`, framing the subject of `figure` (the journey's figure at
+/// its stop) in a view of `aspect`: the ship and the view volume, not the grid that reaches far
+/// out, nor the camera's body, which the divide by w stretches towards infinity in NDC.
+#[must_use]
+pub fn camera(orbit: &OrbitView, figure: &Figure, aspect: f64) -> OrbitCamera {
+    let subject: Vec<_> = figure
+        .primitives
+        .iter()
+        .filter(|p| {
+            matches!(
+                p.role,
+                Role::ShipEdge | Role::Vertex { .. } | Role::FrustumEdges(_)
+            )
+        })
+        .flat_map(|p| p.points.iter().copied())
+        .filter(|p| p.is_finite())
+        .collect();
+    orbit.camera(&subject, aspect)
+}
+
 /// The whole observer section.
 #[allow(clippy::too_many_arguments)] // one section of the panel; the tab's Cx holds them
 pub fn ui(
@@ -170,24 +191,10 @@ pub fn ui(
             return;
         }
     };
-    // Frame the subject (ship and view volume), not the grid that reaches far out, nor the
-    // camera's body, which the divide by w stretches towards infinity in NDC.
-    let subject: Vec<_> = figure
-        .primitives
-        .iter()
-        .filter(|p| {
-            matches!(
-                p.role,
-                Role::ShipEdge | Role::Vertex { .. } | Role::FrustumEdges(_)
-            )
-        })
-        .flat_map(|p| p.points.iter().copied())
-        .filter(|p| p.is_finite())
-        .collect();
     let width = ui.available_width().max(200.0);
     let height = (width * 0.75).clamp(180.0, 720.0);
     let aspect = f64::from(width / height);
-    let cam = orbit.camera(&subject, aspect);
+    let cam = camera(orbit, &figure, aspect);
     let clip = match cam.clip_from_world(aspect) {
         Ok(m) => m,
         Err(e) => {
