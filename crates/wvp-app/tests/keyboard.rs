@@ -267,7 +267,7 @@ fn ctrl_wheel_zooms_towards_the_pointer_and_the_keys_towards_the_centre() {
     press(&mut h, egui::Key::Plus);
     let keyed = h.state().state.views.observer;
     assert!((keyed.zoom - after.zoom * KEY_ZOOM).abs() < 1e-9);
-    assert_eq!(keyed.pan, after.pan);
+    assert_eq!(keyed.pan.map(f64::to_bits), after.pan.map(f64::to_bits));
     press(&mut h, egui::Key::Num0);
     assert_eq!(
         h.state().state.views.observer,
@@ -288,7 +288,13 @@ fn a_link_keeps_the_pan_and_old_links_still_read() {
     // A link from before the pan: the view is centred.
     let old = wvp_app::link::decode("", "views.observer.zoom=2&views.gimbal.yaw_deg=80");
     assert!(old.ignored.is_empty(), "{:?}", old.ignored);
-    assert_eq!(old.state.views.observer.pan, [0.0, 0.0]);
+    assert_eq!(
+        old.state.views.observer,
+        wvp_app::views3d::OrbitView {
+            zoom: 2.0,
+            ..wvp_app::views3d::OrbitView::default()
+        }
+    );
     assert!((old.state.views.gimbal.yaw_deg - 80.0).abs() < 1e-12);
 }
 

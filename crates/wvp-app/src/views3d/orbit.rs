@@ -1,5 +1,4 @@
-//! A view's orbit, as the user left it: direction, zoom and pan relative to the framing, and the
-//! pointer, touch and keys that change it.
+//! A view's orbit (direction, zoom and pan relative to its framing) and the input that turns it.
 
 use egui::{Rect, Response, Ui, Vec2};
 use serde::{Deserialize, Serialize};
