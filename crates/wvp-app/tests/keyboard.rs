@@ -1,7 +1,8 @@
 //! The keyboard and the wheel through egui_kittest (issue 19, items 3 and 4): a focused 3D view
 //! keeps the focus while its keys orbit and zoom it, the tab bar is one Tab stop that the arrow
 //! keys move within, the wheel zooms a view only when it is focused or with Ctrl, and towards the
-//! pointer, and the page scrolls the control that gains the focus into sight.
+//! pointer, the panels' splitters move with Left and Right, and the page scrolls the control
+//! that gains the focus into sight.
 
 #![allow(clippy::unwrap_used, clippy::expect_used)] // a panic in a test is a failed assertion
 
@@ -296,6 +297,114 @@ fn a_link_keeps_the_pan_and_old_links_still_read() {
         }
     );
     assert!((old.state.views.gimbal.yaw_deg - 80.0).abs() < 1e-12);
+}
+
+/// The panels' splitters (egui names each "Resize panel"), left to right.
+fn splitters(h: &Harness<'_, ExplorerApp>) -> Vec<egui::Rect> {
+    let mut out: Vec<_> = h
+        .query_all_by_label("Resize panel")
+        .inspect(|n| assert_eq!(n.accesskit_node().role(), egui::accesskit::Role::Splitter))
+        .map(|n| n.rect())
+        .collect();
+    out.sort_by(|a, b| a.left().total_cmp(&b.left()));
+    out
+}
+
+fn focus_splitter(h: &mut Harness<'_, ExplorerApp>, index: usize) {
+    let mut nodes: Vec<_> = h.query_all_by_label("Resize panel").collect();
+    nodes.sort_by(|a, b| a.rect().left().total_cmp(&b.rect().left()));
+    nodes[index].focus();
+    h.run();
+}
+
+/// A key press on a splitter: the panel's grids take a few frames to settle at the new width.
+fn resize(h: &mut Harness<'_, ExplorerApp>, key: egui::Key) {
+    h.key_press(key);
+    h.run_steps(8);
+}
+
+#[test]
+fn left_and_right_move_a_focused_splitter() {
+    let mut h = open(egui::vec2(1280.0, 900.0), "");
+    let before = splitters(&h);
+    assert_eq!(
+        before.len(),
+        2,
+        "the inputs' and the views' splitters: {before:?}"
+    );
+    let step = h.ctx.global_style().spacing.interact_size.x;
+    // The inputs' panel, on the left: Right widens it, Left narrows it.
+    focus_splitter(&mut h, 0);
+    resize(&mut h, egui::Key::ArrowRight);
+    let wider = splitters(&h);
+    let moved = wider[0].center().x - before[0].center().x;
+    assert!(
+        (moved - step).abs() < 1.0,
+        "moved {moved}, one step is {step}"
+    );
+    assert_eq!(
+        h.query_all_by_label("Resize panel")
+            .filter(|n| n.is_focused())
+            .count(),
+        1,
+        "the splitter keeps the focus"
+    );
+    resize(&mut h, egui::Key::ArrowRight);
+    resize(&mut h, egui::Key::ArrowLeft);
+    let back = splitters(&h)[0].center().x - before[0].center().x;
+    assert!(
+        (back - step).abs() < 1.0,
+        "two steps right, one left: {back}"
+    );
+    // It is a Tab stop: Tab leaves it, Shift+Tab comes back to it.
+    let on_splitter = |h: &Harness<'_, ExplorerApp>| {
+        h.query_all_by_label("Resize panel")
+            .any(|n| n.is_focused())
+    };
+    h.key_press(egui::Key::Tab);
+    h.run_steps(4);
+    assert!(!on_splitter(&h));
+    h.key_press_modifiers(egui::Modifiers::SHIFT, egui::Key::Tab);
+    h.run_steps(4);
+    assert!(on_splitter(&h), "Shift+Tab comes back to the splitter");
+    // The views' panel, on the right: Left widens it (its splitter moves left).
+    focus_splitter(&mut h, 1);
+    let at = splitters(&h)[1];
+    resize(&mut h, egui::Key::ArrowLeft);
+    let moved = splitters(&h)[1].center().x - at.center().x;
+    assert!((moved + step).abs() < 1.0, "moved {moved}");
+    // A pointer drag keeps working, and the width it leaves stays.
+    let from = splitters(&h)[0].center();
+    h.hover_at(from);
+    h.step();
+    h.event(egui::Event::PointerButton {
+        pos: from,
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: egui::Modifiers::NONE,
+    });
+    h.step();
+    for i in 1..=6 {
+        h.hover_at(from + egui::vec2(10.0 * i as f32, 0.0));
+        h.step();
+    }
+    h.event(egui::Event::PointerButton {
+        pos: from + egui::vec2(60.0, 0.0),
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: egui::Modifiers::NONE,
+    });
+    h.run_steps(12);
+    let dragged = splitters(&h)[0].center().x - from.x;
+    assert!((dragged - 60.0).abs() < 2.0, "dragged {dragged}");
+    // The quaternion tab's algebra panel.
+    let mut h = open(egui::vec2(1280.0, 900.0), "tab=quaternions");
+    let at = splitters(&h);
+    assert_eq!(at.len(), 1, "{at:?}");
+    focus_splitter(&mut h, 0);
+    resize(&mut h, egui::Key::ArrowRight);
+    let moved = splitters(&h)[0].center().x - at[0].center().x;
+    assert!((moved - step).abs() < 1.0, "moved {moved}");
 }
 
 #[test]

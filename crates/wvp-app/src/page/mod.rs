@@ -7,9 +7,11 @@
 //! - Tab past the last control, or Shift+Tab past the first, leaves the explorer instead of
 //!   wrapping around inside it.
 //! - One finger scrolls the page rather than dragging what it starts on ([`TouchGate`]).
+//! - The panels' splitters move with the keyboard too ([`splitter`]).
 
 use egui::{Id, Pos2, Rect, Ui, Vec2};
 
+pub mod splitter;
 mod touch;
 
 pub use touch::{TOUCH_SLOP, TouchGate, set_touch_pointer};

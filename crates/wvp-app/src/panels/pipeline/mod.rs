@@ -84,22 +84,26 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
     let width = ui.available_width();
     match Layout::for_width(width) {
         Layout::Wide => {
+            page::splitter::keys(ui, "inputs", page::splitter::Side::Left);
             egui::Panel::left("inputs")
                 .frame(crate::layout::side_frame(ui.style()))
                 .resizable(true)
                 .default_size(layout::inputs_width(width))
                 .size_range(240.0..=480.0)
                 .show(ui, |ui| {
+                    page::splitter::fill(ui);
                     page::scroll_vertical(ui, "inputs_scroll", |ui| {
                         inputs(ui, cx, false);
                     });
                 });
+            page::splitter::keys(ui, "views", page::splitter::Side::Right);
             egui::Panel::right("views")
                 .frame(crate::layout::side_frame(ui.style()))
                 .resizable(true)
                 .default_size(layout::views_width(width))
                 .size_range(300.0..=1000.0)
                 .show(ui, |ui| {
+                    page::splitter::fill(ui);
                     page::scroll_vertical(ui, "views_scroll", |ui| {
                         views(ui, cx);
                     });
@@ -118,12 +122,14 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
         Layout::Medium => {
             let closed = cx.ui_state.inputs_closed;
             let mut open = !closed;
+            page::splitter::keys(ui, "inputs", page::splitter::Side::Left);
             egui::Panel::left("inputs")
                 .frame(crate::layout::side_frame(ui.style()))
                 .resizable(true)
                 .default_size(layout::inputs_width(width))
                 .size_range(240.0..=420.0)
                 .show_collapsible(ui, &mut open, |ui| {
+                    page::splitter::fill(ui);
                     page::scroll_vertical(ui, "inputs_scroll", |ui| {
                         inputs(ui, cx, false);
                     });

@@ -161,12 +161,15 @@ pub fn ui(ui: &mut Ui, cx: &mut Cx<'_>) {
             });
         }
         Layout::Medium | Layout::Wide => {
+            let side = crate::page::splitter::Side::Left;
+            crate::page::splitter::keys(ui, "quaternion_algebra", side);
             egui::Panel::left("quaternion_algebra")
                 .frame(crate::layout::side_frame(ui.style()))
                 .resizable(true)
                 .default_size((width * 0.38).clamp(400.0, 560.0))
                 .size_range(300.0..=720.0)
                 .show(ui, |ui| {
+                    crate::page::splitter::fill(ui);
                     crate::page::scroll_vertical(ui, "algebra_scroll", |ui| algebra(ui, cx, p));
                 });
             egui::CentralPanel::default()
