@@ -357,10 +357,8 @@ fn left_and_right_move_a_focused_splitter() {
         "two steps right, one left: {back}"
     );
     // It is a Tab stop: Tab leaves it, Shift+Tab comes back to it.
-    let on_splitter = |h: &Harness<'_, ExplorerApp>| {
-        h.query_all_by_label("Resize panel")
-            .any(|n| n.is_focused())
-    };
+    let on_splitter =
+        |h: &Harness<'_, ExplorerApp>| h.query_all_by_label("Resize panel").any(|n| n.is_focused());
     h.key_press(egui::Key::Tab);
     h.run_steps(4);
     assert!(!on_splitter(&h));
