@@ -277,6 +277,75 @@ fn ctrl_wheel_zooms_towards_the_pointer_and_the_keys_towards_the_centre() {
 }
 
 #[test]
+fn a_pinch_zooms_towards_the_fingers_centre() {
+    use wvp_core::glam::DVec2;
+    let mut h = open(egui::vec2(1280.0, 900.0), "");
+    let rect = h.get_by_label(observer::VIEW_NAME).rect();
+    let size = [rect.width().round() as u32, rect.height().round() as u32];
+    let before = h.state().state.views.observer;
+    // Two fingers about a point near the bottom-right corner, moving apart: twice as far.
+    let centre = rect.min + rect.size() * egui::vec2(0.8, 0.75);
+    let px = DVec2::new(
+        f64::from(centre.x - rect.min.x),
+        f64::from(centre.y - rect.min.y),
+    );
+    let cam = observer_camera(&h, &before, rect.size());
+    let p = cam
+        .ray(px, size)
+        .unwrap()
+        .hit_plane(cam.look(), cam.eye() - cam.look())
+        .unwrap();
+    let touch = |id, phase, pos| egui::Event::Touch {
+        device_id: egui::TouchDeviceId(1),
+        id: egui::TouchId(id),
+        phase,
+        pos,
+        force: None,
+    };
+    h.event(egui::Event::PointerMoved(centre));
+    let at = |spread: f32| {
+        [
+            centre - egui::vec2(spread, 0.0),
+            centre + egui::vec2(spread, 0.0),
+        ]
+    };
+    for (i, pos) in at(20.0).into_iter().enumerate() {
+        h.event(touch(i as u64, egui::TouchPhase::Start, pos));
+    }
+    h.step();
+    for k in 1..=10 {
+        for (i, pos) in at(20.0 + 2.0 * k as f32).into_iter().enumerate() {
+            h.event(touch(i as u64, egui::TouchPhase::Move, pos));
+        }
+        h.step();
+    }
+    for (i, pos) in at(40.0).into_iter().enumerate() {
+        h.event(touch(i as u64, egui::TouchPhase::End, pos));
+    }
+    h.run_steps(4);
+    let after = h.state().state.views.observer;
+    assert!(
+        (after.zoom / before.zoom - 2.0).abs() < 0.05,
+        "the pinch doubled the zoom: {before:?} → {after:?}"
+    );
+    assert!((after.yaw_deg - before.yaw_deg).abs() < 1e-9, "no orbit");
+    let landed = |view| {
+        let cam = observer_camera(&h, view, rect.size());
+        (cam.project(p, size).unwrap().px - px).length()
+    };
+    let centred = wvp_app::views3d::OrbitView {
+        pan: [0.0, 0.0],
+        ..after
+    };
+    let (towards, plain) = (landed(&after), landed(&centred));
+    println!("pinch at a corner: moved {towards:.3} px; centre zoom: {plain:.1} px");
+    assert!(
+        plain > 30.0 && towards < 1.0,
+        "{towards} px, {plain} px centred"
+    );
+}
+
+#[test]
 fn a_link_keeps_the_pan_and_old_links_still_read() {
     let mut s = wvp_app::AppState::default();
     s.views.observer.pan = [0.25, -0.5];
