@@ -9,3 +9,4 @@ mod keyboard;
 mod layout;
 mod ui;
 mod views_tabs;
+mod zoom;
