@@ -30,8 +30,8 @@ done
 log "Building the bindgen tool (crates/xtask, host) beside the wasm build"
 nice -n 10 cargo build -p xtask &
 xtask_build=$!
-log "Building wvp-web (release, $WASM_TARGET)"
-if ! cargo build --release -p wvp-web --target "$WASM_TARGET"; then
+log "Building wvp-web (the web profile: release, the page's code for size; $WASM_TARGET)"
+if ! cargo build --profile web -p wvp-web --target "$WASM_TARGET"; then
     wait "$xtask_build" || true
     die "the wasm build failed"
 fi
@@ -42,7 +42,7 @@ log "Generating the JavaScript bindings (wasm-bindgen $version, as a library)"
 rm -rf "$DIST_DIR/pkg" "$DIST_DIR/web" "$DIST_DIR/index.html" "$DIST_DIR/wvp-explorer.html" \
     "$DIST_DIR/wvp-explorer-scorm12.zip"
 mkdir -p "$DIST_DIR"
-"$CARGO_TARGET_DIR/debug/xtask" bindgen "${bindgen_flags[@]}" "$CARGO_TARGET_DIR/$WASM_TARGET/release/wvp_web.wasm" \
+"$CARGO_TARGET_DIR/debug/xtask" bindgen "${bindgen_flags[@]}" "$CARGO_TARGET_DIR/$WASM_TARGET/web/wvp_web.wasm" \
     "$DIST_DIR/pkg"
 # No wasm-opt: Debian's binaryen (108) produces a module that Chromium rejects, and npm's takes
 # minutes for about 10 % after compression (see shared/TOOLCHAIN.md).

@@ -68,7 +68,7 @@ fn theme_menu(ui: &mut Ui, d: &mut Display) {
         ThemeChoice::Light => "Theme: light",
         ThemeChoice::Dark => "Theme: dark",
     };
-    ui.menu_button(label, |ui| {
+    crate::widgets::menu(ui, label, &mut |ui| {
         for (choice, text) in [
             (ThemeChoice::System, "Follow the system"),
             (ThemeChoice::Light, "Light"),
@@ -88,7 +88,7 @@ fn decimal_menu(ui: &mut Ui, d: &mut Display) {
         Separator::Point => "Point",
         Separator::Comma => "Comma",
     };
-    ui.menu_button(label, |ui| {
+    crate::widgets::menu(ui, label, &mut |ui| {
         for (choice, text) in [
             (Separator::Point, "Point: 0.5"),
             (Separator::Comma, "Comma: 0,5"),
@@ -98,7 +98,6 @@ fn decimal_menu(ui: &mut Ui, d: &mut Display) {
             }
         }
     })
-    .response
     .on_hover_text(
         "The decimal separator: how numbers are written; inputs take 0,5 and 0.5 either way",
     );
@@ -191,7 +190,7 @@ pub fn ui(ui: &mut Ui, state: &mut AppState, notice: Option<&Notice>, page: bool
                     ui.separator();
                     tab_bar(ui, &mut state.tab);
                     ui.separator();
-                    ui.menu_button("File", |ui| {
+                    crate::widgets::menu(ui, "File", &mut |ui| {
                         let editable = !state.display.readonly;
                         if page
                             && ui

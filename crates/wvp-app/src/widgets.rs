@@ -202,7 +202,7 @@ pub fn matrix_of(ui: &mut Ui, m: &MatrixInfo, cells: &Cells, cmp: &[Comparison])
         ui.vertical(|ui| {
             ui.horizontal(|ui| {
                 ui.label(RichText::new(m.symbol).strong())
-                    .on_hover_text(format!("{}: {formula}", m.name));
+                    .on_hover_text(format!("{}: {formula}", m.name).as_str());
                 copy_menu(ui, m);
             });
             let marks = marks(cmp, TableKey::Matrix(m.key), 4, 4);
@@ -233,7 +233,7 @@ pub fn matrix_of(ui: &mut Ui, m: &MatrixInfo, cells: &Cells, cmp: &[Comparison])
 fn copy_menu(ui: &mut Ui, m: &MatrixInfo) {
     let rows = m.rows();
     let decimal = number_input::decimal(ui.ctx());
-    ui.menu_button(RichText::new("Copy").small(), |ui| {
+    menu(ui, RichText::new("Copy").small(), &mut |ui| {
         let items = [
             (
                 "Copy numbers (for a spreadsheet)",
@@ -252,8 +252,21 @@ fn copy_menu(ui: &mut Ui, m: &MatrixInfo) {
             }
         }
     })
-    .response
-    .on_hover_text(format!("Copy {}", m.symbol));
+    .on_hover_text(format!("Copy {}", m.symbol).as_str());
+}
+
+/// A menu button that opens `content` below it: egui's [`egui::containers::menu::MenuButton`]
+/// through one function that is not generic, so that every menu of the page shares one copy of
+/// egui's menu code. (`Ui::menu_button` builds a sub-menu's code as well for every call, for a
+/// menu inside a menu, which the page does not have: about 12 kB of WebAssembly a call.)
+pub fn menu(
+    ui: &mut Ui,
+    label: impl Into<egui::WidgetText>,
+    content: &mut dyn FnMut(&mut Ui),
+) -> egui::Response {
+    egui::containers::menu::MenuButton::new(label.into())
+        .ui(ui, |ui| content(ui))
+        .0
 }
 
 /// "Matches the slide" or "N of M differ from the slide" for table `key`; nothing when the
@@ -293,6 +306,23 @@ pub fn collapsing(
     body: impl FnOnce(&mut Ui),
 ) {
     let id = ui.make_persistent_id(id);
+    let mut body = Some(body);
+    collapsing_at(ui, id, title, default_open, &mut |ui| {
+        if let Some(body) = body.take() {
+            body(ui);
+        }
+    });
+}
+
+/// [`collapsing`] without generics: one copy of egui's collapsing code for every section of
+/// the page, not one per caller (a few kB of WebAssembly each).
+fn collapsing_at(
+    ui: &mut Ui,
+    id: egui::Id,
+    title: RichText,
+    default_open: bool,
+    body: &mut dyn FnMut(&mut Ui),
+) {
     egui::collapsing_header::CollapsingState::load_with_default_open(ui.ctx(), id, default_open)
         .show_header(ui, |ui| {
             let r = ui.add(egui::Label::new(title).wrap().sense(egui::Sense::click()));
@@ -316,7 +346,7 @@ pub fn collapsing(
                 crate::a11y::set(ui, r.id, |n| n.set_expanded(open));
             }
         })
-        .body(body);
+        .body(|ui| body(ui));
 }
 
 /// The seed notes about `topic`, each collapsed to its title (see [`note`]).

@@ -92,15 +92,14 @@ pub fn decode_over(query: &str, fragment: &str, defaults: &AppState) -> Decoded 
                     Ok((candidate, _)) => {
                         group.tree = candidate;
                         group.pairs.push(shown);
-                        match serde_json::from_value::<AppState>(group.tree.clone()) {
+                        match state_of(&group.tree) {
                             Ok(s) => {
                                 tree = group.tree.clone();
                                 state = s;
                                 pending = None;
                             }
                             Err(e) => {
-                                group.error =
-                                    sanitize(&plain(&e.to_string(), &shown_pair(pair), state.tab));
+                                group.error = sanitize(&plain(&e, &shown_pair(pair), state.tab));
                             }
                         }
                     }
@@ -116,31 +115,29 @@ pub fn decode_over(query: &str, fragment: &str, defaults: &AppState) -> Decoded 
             }
         }
         match apply_pair(&tree, pair) {
-            Ok((candidate, switched)) => {
-                match serde_json::from_value::<AppState>(candidate.clone()) {
-                    Ok(s) => {
-                        tree = candidate;
-                        state = s;
-                    }
-                    Err(e) => {
-                        let error = sanitize(&plain(&e.to_string(), &shown_pair(pair), state.tab));
-                        match switched {
-                            Some(prefix) => {
-                                pending = Some(Pending {
-                                    prefix,
-                                    tree: candidate,
-                                    pairs: vec![shown],
-                                    error,
-                                });
-                            }
-                            None => ignored.push(Ignored {
-                                pair: shown,
-                                reason: error,
-                            }),
+            Ok((candidate, switched)) => match state_of(&candidate) {
+                Ok(s) => {
+                    tree = candidate;
+                    state = s;
+                }
+                Err(e) => {
+                    let error = sanitize(&plain(&e, &shown_pair(pair), state.tab));
+                    match switched {
+                        Some(prefix) => {
+                            pending = Some(Pending {
+                                prefix,
+                                tree: candidate,
+                                pairs: vec![shown],
+                                error,
+                            });
                         }
+                        None => ignored.push(Ignored {
+                            pair: shown,
+                            reason: error,
+                        }),
                     }
                 }
-            }
+            },
             Err(reason) => ignored.push(Ignored {
                 pair: shown,
                 reason,
@@ -397,6 +394,24 @@ fn parse_number(text: &str) -> Result<Value, String> {
     serde_json::Number::from_f64(v)
         .map(Value::Number)
         .ok_or_else(|| format!("“{}” is not a number", sanitize(text)))
+}
+
+/// The state that `tree` describes, or serde's message why it describes none.
+///
+/// Read from the tree's JSON text rather than from the tree itself: the page reads scenes and
+/// answers from text, so the state's deserializer is the one that text already needs, not a
+/// second copy of it for `serde_json::Value` (about 10 kB of the page's WebAssembly). The
+/// message loses the position serde_json appends to it ("… at line 1 column 57"), which would
+/// point into a text the reader never saw.
+fn state_of(tree: &Value) -> Result<AppState, String> {
+    serde_json::from_str(&tree.to_string()).map_err(|e| {
+        let message = e.to_string();
+        let position = format!(" at line {} column {}", e.line(), e.column());
+        match message.strip_suffix(&position) {
+            Some(bare) => bare.to_owned(),
+            None => message,
+        }
+    })
 }
 
 /// The value of `text`, shaped like the `current` value at that place (when there is one).

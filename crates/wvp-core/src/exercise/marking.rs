@@ -293,20 +293,23 @@ fn mark_choice(
     }
 }
 
-fn unique(mut found: Vec<Mistake>) -> Vec<Mistake> {
-    found.sort();
-    found.dedup();
-    found
+/// Each mistake of `found` once, in the order of [`Mistake::ALL`] (their declared order).
+///
+/// By filtering rather than sorting: the lists are a few entries long, and no sort is then
+/// compiled for them (about 3 kB of the page's WebAssembly each).
+fn unique(found: Vec<Mistake>) -> Vec<Mistake> {
+    Mistake::ALL
+        .into_iter()
+        .filter(|m| found.contains(m))
+        .collect()
 }
 
+/// Whether `a` and `b` hold the same options, ignoring case, surrounding space, order and
+/// repeats (a few entries each: compared by looking up, not by sorting).
 fn same_set(a: &[String], b: &[String]) -> bool {
-    let norm = |v: &[String]| {
-        let mut n: Vec<String> = v.iter().map(|s| normal(s)).collect();
-        n.sort();
-        n.dedup();
-        n
-    };
-    norm(a) == norm(b)
+    let a: Vec<String> = a.iter().map(|s| normal(s)).collect();
+    let b: Vec<String> = b.iter().map(|s| normal(s)).collect();
+    a.iter().all(|x| b.contains(x)) && b.iter().all(|x| a.contains(x))
 }
 
 fn mark_set(

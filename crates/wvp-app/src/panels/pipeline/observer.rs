@@ -219,7 +219,7 @@ pub fn ui(
             figure.primitives.get(pick.primitive).map(|p| p.role)
         && let Some(v) = vertices.get(vertex)
     {
-        shown.response.clone().on_hover_text(flags_text(v));
+        shown.response.clone().on_hover_text(flags_text(v).as_str());
     }
     let p = theme::of(ui);
     ui.horizontal_wrapped(|ui| {

@@ -120,11 +120,14 @@ pub fn ui(
                             });
                             // Named by the label it holds.
                             cells.push(&header.response, Role::RowHeader, || None);
-                            let r = header.inner.on_hover_text(format!(
-                                "{}\n{}",
-                                crate::format::localize(st.formula, precision.decimal),
-                                st.convention
-                            ));
+                            let r = header.inner.on_hover_text(
+                                format!(
+                                    "{}\n{}",
+                                    crate::format::localize(st.formula, precision.decimal),
+                                    st.convention
+                                )
+                                .as_str(),
+                            );
                             if r.clicked() {
                                 clicked = Some(st.key);
                             }
