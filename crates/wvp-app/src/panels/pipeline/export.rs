@@ -18,11 +18,9 @@ pub fn trace_csv(trace: &Trace) -> String {
 /// CSV.
 #[must_use]
 pub fn trace_csv_in(trace: &Trace, decimal: Separator) -> String {
-    let mut w = csv::WriterBuilder::new()
-        .delimiter(csv_separator(decimal))
-        .from_writer(Vec::new());
-    // Writing to memory cannot fail on I/O; a failed record is left out rather than panic.
-    let _ = w.write_record(HEADER);
+    let delimiter = char::from(csv_separator(decimal));
+    let mut out = String::new();
+    csv_record(&mut out, HEADER.iter().copied(), delimiter);
     for mut r in records(trace) {
         if decimal == Separator::Comma {
             // The cells after kind, name and stage are numbers ("-0.5", "1e-7") or empty.
@@ -30,11 +28,29 @@ pub fn trace_csv_in(trace: &Trace, decimal: Separator) -> String {
                 *cell = cell.replace('.', ",");
             }
         }
-        let _ = w.write_record(&r);
+        csv_record(&mut out, r.iter().map(String::as_str), delimiter);
     }
-    w.into_inner()
-        .map(|bytes| String::from_utf8_lossy(&bytes).into_owned())
-        .unwrap_or_default()
+    out
+}
+
+/// One CSV record and its line break, as the `csv` crate writes it (which `wvp trace --format
+/// csv` uses; a test compares the two): a field holding the delimiter, a quote or a line break
+/// is quoted, its quotes doubled. Written here because the crate is 5 kB of the page's
+/// WebAssembly for these few lines.
+fn csv_record<'a>(out: &mut String, fields: impl Iterator<Item = &'a str>, delimiter: char) {
+    for (i, field) in fields.enumerate() {
+        if i > 0 {
+            out.push(delimiter);
+        }
+        if field.contains([delimiter, '"', '\r', '\n']) {
+            out.push('"');
+            out.push_str(&field.replace('"', "\"\""));
+            out.push('"');
+        } else {
+            out.push_str(field);
+        }
+    }
+    out.push('\n');
 }
 
 /// A screenshot on its way from the painter.
@@ -195,6 +211,39 @@ mod tests {
             !ctx.has_requested_repaint(),
             "frames asked for after the save"
         );
+    }
+
+    /// The page's CSV is the one the `csv` crate writes (the CLI's), also where vertex names
+    /// need quoting, under both separators.
+    #[test]
+    fn the_csv_is_what_the_csv_crate_writes() {
+        let mut scene = wvp_core::Scene::starship();
+        let names = ["A,1", "B\"q\"", "C;D", "E\nF"];
+        for (v, name) in scene.model.vertices.iter_mut().zip(names) {
+            v.name = name.into();
+        }
+        let t = wvp_core::trace(&scene).unwrap();
+        for decimal in [Separator::Point, Separator::Comma] {
+            let mut w = csv::WriterBuilder::new()
+                .delimiter(csv_separator(decimal))
+                .from_writer(Vec::new());
+            w.write_record(HEADER).unwrap();
+            for mut r in records(&t) {
+                if decimal == Separator::Comma {
+                    for cell in &mut r[3..] {
+                        *cell = cell.replace('.', ",");
+                    }
+                }
+                w.write_record(&r).unwrap();
+            }
+            let expected = String::from_utf8(w.into_inner().unwrap()).unwrap();
+            assert_eq!(trace_csv_in(&t, decimal), expected);
+            let quoted = match decimal {
+                Separator::Point => "\"A,1\"",
+                Separator::Comma => "\"C;D\"",
+            };
+            assert!(expected.contains(quoted) && expected.contains("\"B\"\"q\"\"\""));
+        }
     }
 
     #[test]
