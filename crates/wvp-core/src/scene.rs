@@ -236,8 +236,14 @@ impl Scene {
     /// line and column, and serde's message in plain words (naming the missing, unknown or
     /// mistyped field).
     pub fn from_json(text: &str) -> Result<Self, SceneError> {
-        // The plain parse is the fast one (a million-vertex scene is the scale the core is built
-        // for); only a failed one is parsed again, tracking the path, to say where it failed.
+        // Natively the plain parse is the fast one (a million-vertex scene is the scale the core
+        // is built for); only a failed one is parsed again, tracking the path, to say where it
+        // failed. The page parses with the path tracked at once: its scenes are small, and the
+        // plain parse would be a second copy of the scene's reading code in its download. Both
+        // give the same scene and the same error.
+        #[cfg(target_arch = "wasm32")]
+        return parse::tracked(text);
+        #[cfg(not(target_arch = "wasm32"))]
         serde_json::from_str(text).map_err(|plain| parse::error::<Self>(text, &plain))
     }
 

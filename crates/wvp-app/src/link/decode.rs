@@ -398,19 +398,24 @@ fn parse_number(text: &str) -> Result<Value, String> {
 
 /// The state that `tree` describes, or serde's message why it describes none.
 ///
-/// Read from the tree's JSON text rather than from the tree itself: the page reads scenes and
-/// answers from text, so the state's deserializer is the one that text already needs, not a
-/// second copy of it for `serde_json::Value` (about 10 kB of the page's WebAssembly). The
-/// message loses the position serde_json appends to it ("… at line 1 column 57"), which would
-/// point into a text the reader never saw.
+/// Read from the tree's JSON text, with the path tracked, as the core reads the page's scenes
+/// ([`wvp_core::Scene::from_json`]): the state's scene then shares its reading code with them,
+/// and the page holds one copy of it rather than three (text, tracked text and
+/// `serde_json::Value`: about 20 kB of its WebAssembly). The message loses the position
+/// serde_json appends to it ("… at line 1 column 57"), which would point into a text the reader
+/// never saw.
 fn state_of(tree: &Value) -> Result<AppState, String> {
-    serde_json::from_str(&tree.to_string()).map_err(|e| {
-        let message = e.to_string();
-        let position = format!(" at line {} column {}", e.line(), e.column());
-        match message.strip_suffix(&position) {
-            Some(bare) => bare.to_owned(),
-            None => message,
-        }
+    let text = tree.to_string();
+    let mut de = serde_json::Deserializer::from_str(&text);
+    let e = match serde_path_to_error::deserialize::<_, AppState>(&mut de) {
+        Ok(state) => return Ok(state),
+        Err(e) => e.into_inner(),
+    };
+    let message = e.to_string();
+    let position = format!(" at line {} column {}", e.line(), e.column());
+    Err(match message.strip_suffix(&position) {
+        Some(bare) => bare.to_owned(),
+        None => message,
     })
 }
 

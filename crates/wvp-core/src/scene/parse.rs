@@ -9,8 +9,25 @@ use crate::error::SceneError;
 /// The longest key shown in a path; a longer one is cut with "…" (the message quotes it whole).
 const MAX_KEY_CHARS: usize = 40;
 
+/// `text` parsed as a `T` (a scene) with the path tracked, so that a failure names the value
+/// at fault. Slower than a plain parse on a large model, but the only parse the page needs:
+/// one copy of each type's reading code in its WebAssembly instead of two (see
+/// [`super::Scene::from_json`]).
+pub(super) fn tracked<T: DeserializeOwned>(text: &str) -> Result<T, SceneError> {
+    let mut de = serde_json::Deserializer::from_str(text);
+    match serde_path_to_error::deserialize::<_, T>(&mut de) {
+        Err(e) => Err(error_at(text, &path_text(e.path()), e.inner())),
+        // Text after the scene (`{…} x`): the document itself is at fault.
+        Ok(value) => match de.end() {
+            Ok(()) => Ok(value),
+            Err(e) => Err(error_at(text, "", &e)),
+        },
+    }
+}
+
 /// The [`SceneError::Parse`] for `text`, which serde_json rejected with `plain` as a `T` (a
 /// scene): parsed again with the path tracked.
+#[cfg(not(target_arch = "wasm32"))]
 pub(super) fn error<T: DeserializeOwned>(text: &str, plain: &serde_json::Error) -> SceneError {
     let mut de = serde_json::Deserializer::from_str(text);
     match serde_path_to_error::deserialize::<_, T>(&mut de) {
@@ -26,6 +43,7 @@ pub(super) fn error<T: DeserializeOwned>(text: &str, plain: &serde_json::Error) 
 }
 
 /// A serde_json error with `e`'s message and position (serde_json's errors are not `Clone`).
+#[cfg(not(target_arch = "wasm32"))]
 fn plain_copy(e: &serde_json::Error) -> serde_json::Error {
     <serde_json::Error as serde::de::Error>::custom(e.to_string())
 }
