@@ -8,10 +8,10 @@ import assert from 'node:assert/strict';
 import { mkdir, readFile, writeFile } from 'node:fs/promises';
 import { createRequire } from 'node:module';
 import { join } from 'node:path';
-import { after, before, describe, it } from 'node:test';
+import { describe, it } from 'node:test';
 import { fileURLToPath } from 'node:url';
 
-import { launch, serve, waitForFirstFrame } from './harness.mjs';
+import { AT_1280, FIXTURES, clickAt, group, inHostPage, serve, settle, until, waitForFirstFrame } from './harness.mjs';
 
 const require = createRequire(import.meta.url);
 /** axe-core, pinned in package.json; evaluated through the DevTools Protocol (no CSP applies). */
@@ -20,71 +20,13 @@ const AXE_SOURCE = await readFile(require.resolve('axe-core/axe.min.js'), 'utf8'
 const WCAG_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'];
 const TABS = ['pipeline', 'quaternions', 'euler', 'exercises', 'notes'];
 const THEMES = ['light', 'dark'];
-const FIXTURES = fileURLToPath(new URL('./fixtures', import.meta.url));
 const TRANSCRIPT = fileURLToPath(new URL('./transcripts/starship.txt', import.meta.url));
 /** The mirrored elements: those egui-a11y-dom puts in its layer, each with an id of its own. */
 const MIRRORED = '.eguia11y-layer [id]';
 /** The DevTools Protocol's name of an ARIA role, where the two differ. */
 const CDP_ROLE = { img: 'image' };
-/** Where "Text view" is in the toolbar at 1280 × 800 (as in explorer.test.mjs), without the layer. */
-const TEXT_VIEW_AT = [863, 14];
 
 // --- Helpers -------------------------------------------------------------------------------------
-
-/** Collects console errors and page errors: an accessible page that logs errors is not done. */
-function watch(page, problems) {
-  page.on('console', (msg) => {
-    if (msg.type() === 'error') {
-      problems.push(`console.error: ${msg.text()}`);
-    }
-  });
-  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
-  return page;
-}
-
-/** A browser for the tests of one `describe`, with its servers; `g.ready()` rethrows a setup error. */
-function group(options, setup) {
-  const g = { problems: [], browser: null, servers: [], error: null };
-  g.ready = () => {
-    if (g.error) {
-      throw g.error;
-    }
-  };
-  g.page = async () => watch(await g.browser.context.newPage(), g.problems);
-  before(async () => {
-    try {
-      g.browser = await launch(options);
-      await setup?.(g);
-    } catch (err) {
-      g.error = err;
-    }
-  });
-  after(async () => {
-    await g.browser?.close();
-    for (const s of g.servers) {
-      await s.close();
-    }
-  });
-  return g;
-}
-
-function until(target, predicate, arg, timeout = 15_000) {
-  return target.waitForFunction(predicate, arg, { polling: 50, timeout });
-}
-
-/** Waits until the explorer in `target` stops painting (egui paints only on demand). */
-async function settle(target, quietMs = 300, timeoutMs = 15_000) {
-  const end = Date.now() + timeoutMs;
-  let last = await target.evaluate(() => window.wvp.frameCount);
-  for (;;) {
-    await new Promise((ok) => setTimeout(ok, quietMs));
-    const now = await target.evaluate(() => window.wvp.frameCount);
-    if (now === last || Date.now() > end) {
-      return;
-    }
-    last = now;
-  }
-}
 
 /** Loads `query` + `fragment` of the explorer in `page` and waits for its first quiet frame. */
 async function open(page, url) {
@@ -250,9 +192,7 @@ async function openTextView(page) {
   if (await h.evaluate((el) => el !== null)) {
     await h.evaluate((el) => el.click());
   } else {
-    await page.mouse.move(...TEXT_VIEW_AT);
-    await settle(page);
-    await page.mouse.click(...TEXT_VIEW_AT);
+    await clickAt(page, AT_1280.textView);
   }
   await until(page, () => document.getElementById('wvp-text-view')?.hidden === false);
 }
@@ -648,10 +588,7 @@ describe('Tab from the top of a host page', () => {
     const host = await serve(FIXTURES);
     g.servers.push(app, host);
     g.host = await g.page();
-    await g.host.goto(`${host.url}host.html?src=${encodeURIComponent(`${app.url}index.html`)}`);
-    g.frame = await (await g.host.waitForSelector('iframe#explorer')).contentFrame();
-    await waitForFirstFrame(g.frame);
-    await settle(g.frame);
+    g.frame = await inHostPage(g.host, host, `${app.url}index.html`);
   });
 
   /** Where the focus is: on the host (its id) or in the frame (role and name of the element). */

@@ -6,13 +6,26 @@ import assert from 'node:assert/strict';
 import { copyFile, mkdir, mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { after, before, describe, it } from 'node:test';
-import { fileURLToPath, pathToFileURL } from 'node:url';
+import { after, describe, it } from 'node:test';
+import { pathToFileURL } from 'node:url';
 
-import { DIST_DIR, STRICT_CSP, launch, serve, waitForFirstFrame } from './harness.mjs';
-
-/** Host pages for the embedding tests, served from another port: another origin. */
-const FIXTURES = fileURLToPath(new URL('./fixtures', import.meta.url));
+import {
+  AT_1280,
+  DIST_DIR,
+  FIXTURES,
+  STRICT_CSP,
+  act,
+  beforeAll,
+  clickAt,
+  group,
+  inHostPage,
+  launch,
+  serve,
+  settle,
+  until,
+  waitForFirstFrame,
+  watch,
+} from './harness.mjs';
 
 /** Where the README can embed the screenshot from. */
 const DOCS_SCREENSHOT = join(DIST_DIR, '..', 'docs', 'screenshot.png');
@@ -51,79 +64,6 @@ function inkOf(page, png) {
   }, png.toString('base64'));
 }
 
-/** Collects what would make a page look broken to its user: errors, failed requests. */
-function watch(page, problems) {
-  page.on('console', (msg) => {
-    if (msg.type() === 'error') {
-      problems.push(`console.error: ${msg.text()}`);
-    }
-  });
-  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
-  page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()}`));
-  page.on('response', (res) => {
-    if (res.status() >= 400) {
-      problems.push(`HTTP ${res.status()}: ${res.url()}`);
-    }
-  });
-  return page;
-}
-
-/**
- * Waits until the explorer in `target` (a page or a frame) has painted what its last input asked
- * for: `window.wvp.frameCount` has not moved for a while. egui paints only on demand, so an idle
- * explorer stops counting.
- */
-async function settle(target, { since, quietMs = 300, timeoutMs = 15_000 } = {}) {
-  const end = Date.now() + timeoutMs;
-  if (since !== undefined) {
-    // First the frame that answers the action (an idle explorer may take a while to paint it on
-    // a loaded machine); an action that needs none (a move onto the same spot) waits 3 s.
-    await target
-      .waitForFunction((n) => window.wvp.frameCount > n, since, { polling: 20, timeout: 3000 })
-      .catch(() => {});
-  }
-  let last = await target.evaluate(() => window.wvp.frameCount);
-  for (;;) {
-    await new Promise((ok) => setTimeout(ok, quietMs));
-    const now = await target.evaluate(() => window.wvp.frameCount);
-    if (now === last || Date.now() > end) {
-      return now;
-    }
-    last = now;
-  }
-}
-
-/** Runs `action` (an input) and waits until the explorer in `target` has painted its answer. */
-async function act(target, action) {
-  const since = await target.evaluate(() => window.wvp.frameCount);
-  await action();
-  await settle(target, { since });
-}
-
-/**
- * Clicks at (x, y) of the page as a person does: the pointer rests on the spot first, so egui has
- * laid out and hovered what is there (a menu that has just opened, say) before the press.
- */
-async function clickAt(page, [x, y]) {
-  await act(page, () => page.mouse.move(x, y));
-  await act(page, () => page.mouse.click(x, y));
-}
-
-/**
- * Where the toolbar's controls are at 1280 × 800 and 100 % (measured on a screenshot of the
- * page; egui draws on a canvas, so there is nothing to select by name). Update them when the
- * toolbar changes; the tests that use them fail loudly when a click lands elsewhere.
- */
-const AT_1280 = {
-  file: [711, 14],
-  copyLink: [778, 14],
-  textView: [863, 14],
-  loadScene: [745, 43],
-  saveScene: [761, 68],
-  exportCsv: [761, 93],
-  savePng: [785, 118],
-};
-
 /** Opens the File menu and clicks `item`, expecting `event` ('download', 'filechooser'). */
 async function fromFileMenu(page, item, event) {
   await clickAt(page, AT_1280.file);
@@ -152,46 +92,19 @@ describe('explorer in headless Chromium', () => {
   const problems = [];
   const requested = [];
 
-  // A failure here fails every test below (instead of cancelling them, which the closing
-  // "# fail" line would not count).
-  let setupError;
-  const ready = () => {
-    if (setupError) {
-      throw setupError;
-    }
-  };
-
-  before(async () => {
-    try {
-      await load();
-    } catch (err) {
-      // What the page showed and logged usually says why it did not start.
-      const shown = await page
-        ?.locator('#wvp-status')
-        .innerText({ timeout: 1000 })
-        .catch(() => '');
-      setupError = new Error(
-        [err.message, shown && `page shows: ${shown}`, ...problems].filter(Boolean).join('\n'),
-      );
-    }
+  const ready = beforeAll(load, async (err) => {
+    // What the page showed and logged usually says why it did not start.
+    const shown = await page
+      ?.locator('#wvp-status')
+      .innerText({ timeout: 1000 })
+      .catch(() => '');
+    return new Error([err.message, shown && `page shows: ${shown}`, ...problems].filter(Boolean).join('\n'));
   });
 
   async function load() {
     server = await serve();
     browser = await launch();
-    page = await browser.context.newPage();
-    page.on('console', (msg) => {
-      if (msg.type() === 'error') {
-        problems.push(`console.error: ${msg.text()}`);
-      }
-    });
-    page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
-    page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()}`));
-    page.on('response', (res) => {
-      if (res.status() >= 400) {
-        problems.push(`HTTP ${res.status()}: ${res.url()}`);
-      }
-    });
+    page = watch(await browser.context.newPage(), problems);
     page.on('request', (req) => requested.push(req.url()));
 
     await page.goto(server.url, { waitUntil: 'load' });
@@ -282,20 +195,9 @@ describe('page without what the explorer needs', () => {
   let server;
   let browser;
 
-  let setupError;
-  const ready = () => {
-    if (setupError) {
-      throw setupError;
-    }
-  };
-
-  before(async () => {
-    try {
-      server = await serve();
-      browser = await launch();
-    } catch (err) {
-      setupError = err;
-    }
+  const ready = beforeAll(async () => {
+    server = await serve();
+    browser = await launch();
   });
 
   after(async () => {
@@ -427,40 +329,6 @@ describe('page without what the explorer needs', () => {
   });
 });
 
-/**
- * A browser for one group of tests: `setup` runs in `before`, and a failure there fails every
- * test of the group with its message (instead of cancelling them).
- */
-function group(options, setup) {
-  const g = { problems: [], browser: null, servers: [], error: null };
-  g.ready = () => {
-    if (g.error) {
-      throw g.error;
-    }
-  };
-  g.page = async () => watch(await g.browser.context.newPage(), g.problems);
-  before(async () => {
-    try {
-      g.browser = await launch(options);
-      await setup?.(g);
-    } catch (err) {
-      g.error = err;
-    }
-  });
-  after(async () => {
-    await g.browser?.close();
-    for (const s of g.servers) {
-      await s.close();
-    }
-  });
-  return g;
-}
-
-/** Waits for `predicate` (a function evaluated in `target`) to hold; interval polling. */
-function until(target, predicate, arg, timeout = 15_000) {
-  return target.waitForFunction(predicate, arg, { polling: 50, timeout });
-}
-
 const STARSHIP_POSITION = [3, -1, -5];
 
 describe('a good guest on a course page', () => {
@@ -470,10 +338,7 @@ describe('a good guest on a course page', () => {
     g.servers.push(app, host);
     g.app = app;
     g.host = await g.page();
-    await g.host.goto(`${host.url}host.html?src=${encodeURIComponent(`${app.url}index.html`)}`);
-    g.frame = await (await g.host.waitForSelector('iframe#explorer')).contentFrame();
-    await waitForFirstFrame(g.frame);
-    await settle(g.frame);
+    g.frame = await inHostPage(g.host, host, `${app.url}index.html`);
   });
 
   const hostFocus = () =>

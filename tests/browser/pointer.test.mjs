@@ -6,32 +6,9 @@
 // shows (a pixel check). Build first: scripts/build-web.sh. Run: node --test pointer.test.mjs.
 
 import assert from 'node:assert/strict';
-import { mkdtemp, rm } from 'node:fs/promises';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { after, before, describe, it } from 'node:test';
-import { fileURLToPath } from 'node:url';
+import { describe, it } from 'node:test';
 
-import { chromium } from 'playwright-core';
-
-import { CHROMIUM, launch, serve, waitForFirstFrame } from './harness.mjs';
-
-/** Host pages for the embedding tests, served from another port: another origin. */
-const FIXTURES = fileURLToPath(new URL('./fixtures', import.meta.url));
-
-/** Waits until the explorer in `target` has stopped painting (egui paints on demand). */
-async function settle(target, quietMs = 300, timeoutMs = 15_000) {
-  const end = Date.now() + timeoutMs;
-  let last = await target.evaluate(() => window.wvp.frameCount);
-  for (;;) {
-    await new Promise((ok) => setTimeout(ok, quietMs));
-    const now = await target.evaluate(() => window.wvp.frameCount);
-    if (now === last || Date.now() > end) {
-      return;
-    }
-    last = now;
-  }
-}
+import { FIXTURES, group, inHostPage, serve, settle, waitForFirstFrame } from './harness.mjs';
 
 /** The explorer's state as its link has it (what differs from the defaults). */
 const stateOf = (target) => target.evaluate(() => window.wvp.state());
@@ -54,30 +31,20 @@ async function notches(page, n, dy = 100) {
 
 /** Opens `host.html` (another origin) with the explorer at `fragment` in its 800 × 600 frame. */
 async function hostPage(g, fragment) {
-  const page = await g.browser.context.newPage();
-  page.on('pageerror', (err) => g.problems.push(`page error: ${err.message}`));
-  const src = `${g.app.url}index.html#${fragment}`;
-  await page.goto(`${g.host.url}host.html?src=${encodeURIComponent(src)}`);
-  const frame = await (await page.waitForSelector('iframe#explorer')).contentFrame();
-  await waitForFirstFrame(frame);
-  await settle(frame);
+  const page = await g.page();
+  const frame = await inHostPage(page, g.host, `${g.app.url}index.html#${fragment}`);
   return { page, frame };
 }
 
 describe('the wheel in a scrolling host page', () => {
-  const g = { problems: [] };
-  before(async () => {
+  const g = group({ width: 1000, height: 900 }, async (g) => {
     g.app = await serve();
     g.host = await serve(FIXTURES);
-    g.browser = await launch({ width: 1000, height: 900 });
-  });
-  after(async () => {
-    await g.browser?.close();
-    await g.app?.close();
-    await g.host?.close();
+    g.servers.push(g.app, g.host);
   });
 
   it('scrolls the host page over an unfocused view (other origin) and leaves its zoom', async () => {
+    g.ready();
     const { page, frame } = await hostPage(g, 'tab=euler&theme=dark');
     const box = await page.locator('iframe#explorer').boundingBox();
     await page.mouse.move(box.x + RINGS_VIEW_AT.x, box.y + RINGS_VIEW_AT.y);
@@ -93,6 +60,7 @@ describe('the wheel in a scrolling host page', () => {
   });
 
   it('zooms the view with Ctrl + wheel, and the host page stays', async () => {
+    g.ready();
     const { page, frame } = await hostPage(g, 'tab=euler&theme=dark');
     const box = await page.locator('iframe#explorer').boundingBox();
     await page.mouse.move(box.x + RINGS_VIEW_AT.x, box.y + RINGS_VIEW_AT.y);
@@ -108,7 +76,8 @@ describe('the wheel in a scrolling host page', () => {
   });
 
   it('scrolls the course page (same origin) over a view and leaves its zoom', async () => {
-    const page = await g.browser.context.newPage();
+    g.ready();
+    const page = await g.page();
     await page.goto(`${g.app.url}web/course.html`);
     const first = page.locator('iframe.embed').first();
     const frame = await (await first.elementHandle()).contentFrame();
@@ -127,23 +96,25 @@ describe('the wheel in a scrolling host page', () => {
   });
 
   it('lets Esc then Tab leave the frame for the next element of the host page', async () => {
+    g.ready();
     const { page, frame } = await hostPage(g, 'tab=euler&theme=dark');
     const hostFocus = () =>
       page.evaluate(() => document.activeElement?.id || document.activeElement?.tagName);
     await page.focus('#before');
     for (const key of ['Tab', 'Tab', 'Tab', 'Tab', 'Tab']) {
       await page.keyboard.press(key);
-      await settle(frame, 150);
+      await settle(frame, { quietMs: 150 });
     }
     assert.equal(await hostFocus(), 'explorer', 'Tab went into the explorer');
     await page.keyboard.press('Escape');
-    await settle(frame, 150);
+    await settle(frame, { quietMs: 150 });
     await page.keyboard.press('Tab');
     assert.equal(await hostFocus(), 'after', 'Esc then Tab should reach the link after the frame');
     await page.close();
   });
 
   it('shows the keyboard focus on the tab bar and on the skip links', async () => {
+    g.ready();
     const { page, frame } = await hostPage(g, 'tab=euler&theme=dark');
     const el = page.locator('iframe#explorer');
     // The accent of the dark theme, #8cc4ff: the focus ring.
@@ -185,14 +156,14 @@ describe('the wheel in a scrolling host page', () => {
       'Turn on screen reader support',
     );
     await page.keyboard.press('Tab');
-    await settle(frame, 150);
+    await settle(frame, { quietMs: 150 });
     await page.keyboard.press('Tab');
-    await settle(frame, 150);
+    await settle(frame, { quietMs: 150 });
     const onSkip = await ringPixels(skipClip);
     assert.ok(onSkip > 150, `the focused skip link shows no ring (${onSkip} px)`);
     for (let i = 0; i < 3; i += 1) {
       await page.keyboard.press('Tab');
-      await settle(frame, 150);
+      await settle(frame, { quietMs: 150 });
     }
     const focused = await ringPixels(tabClip);
     assert.ok(
@@ -202,32 +173,16 @@ describe('the wheel in a scrolling host page', () => {
     await page.close();
   });
 
-  it('logs no page errors', () => {
+  it('logs no errors', () => {
+    g.ready();
     assert.deepEqual(g.problems, []);
   });
 });
 
 describe('one finger on a touch phone', () => {
-  const g = {};
-  before(async () => {
+  const g = group({ width: 390, height: 844, mobile: true }, async (g) => {
     g.app = await serve();
-    g.profile = await mkdtemp(join(tmpdir(), 'wvp-touch-'));
-    g.context = await chromium.launchPersistentContext(g.profile, {
-      executablePath: CHROMIUM,
-      headless: true,
-      args: ['--no-sandbox', '--disable-gpu', '--no-first-run'],
-      viewport: { width: 390, height: 844 },
-      deviceScaleFactor: 1,
-      hasTouch: true,
-      isMobile: true,
-    });
-  });
-  after(async () => {
-    await g.context?.close();
-    await g.app?.close();
-    if (g.profile) {
-      await rm(g.profile, { recursive: true, force: true });
-    }
+    g.servers.push(g.app);
   });
 
   /** A one-finger swipe from (x, y) by dy through the DevTools Protocol, in steps. */
@@ -247,7 +202,8 @@ describe('one finger on a touch phone', () => {
   }
 
   it('scrolls the page over a number input and over a view, changing nothing', async () => {
-    const page = await g.context.newPage();
+    g.ready();
+    const page = await g.page();
     await page.goto(`${g.app.url}index.html#tab=euler&theme=dark`);
     await waitForFirstFrame(page);
     await settle(page);
@@ -269,5 +225,10 @@ describe('one finger on a touch phone', () => {
     assert.equal(await stateOf(page), before, 'the swipe orbited the view');
     assert.ok(!top.equals(await page.screenshot()), 'the page did not scroll over the view');
     await page.close();
+  });
+
+  it('logs no errors', () => {
+    g.ready();
+    assert.deepEqual(g.problems, []);
   });
 });

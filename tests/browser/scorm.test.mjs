@@ -13,10 +13,10 @@ import { existsSync } from 'node:fs';
 import { copyFile, mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
 import { homedir, tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { after, before, describe, it } from 'node:test';
+import { after, describe, it } from 'node:test';
 import { fileURLToPath } from 'node:url';
 
-import { DIST_DIR, launch, serve, waitForFirstFrame } from './harness.mjs';
+import { DIST_DIR, beforeAll, launch, serve, waitForFirstFrame, watch } from './harness.mjs';
 
 const ZIP = join(DIST_DIR, 'wvp-explorer-scorm12.zip');
 
@@ -145,22 +145,7 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
   let stubbed;
   const problems = [];
 
-  // A failure here fails every test below (instead of cancelling them, which the closing
-  // "# fail" line would not count).
-  let setupError;
-  const ready = () => {
-    if (setupError) {
-      throw setupError;
-    }
-  };
-
-  before(async () => {
-    try {
-      await setup();
-    } catch (err) {
-      setupError = err;
-    }
-  });
+  const ready = beforeAll(setup);
 
   async function setup() {
     assert.ok(existsSync(ZIP), `${ZIP} is missing: run scripts/build-web.sh --scorm`);
@@ -188,16 +173,10 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
       assert.notEqual(withStub, html);
       await writeFile(sco, withStub);
     }
-    page = await browser.context.newPage();
-    page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
+    page = watch(await browser.context.newPage(), problems, { network: false });
     if (process.env.WVP_DEBUG) {
       page.on('console', (msg) => console.log(`# console: ${msg.text()}`));
     }
-    page.on('console', (msg) => {
-      if (msg.type() === 'error') {
-        problems.push(`console.error: ${msg.text()}`);
-      }
-    });
   }
 
   after(async () => {
