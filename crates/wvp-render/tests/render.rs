@@ -8,6 +8,9 @@
 #[path = "render/clipping.rs"]
 mod clipping;
 #[cfg(not(target_arch = "wasm32"))]
+#[path = "render/guarantees.rs"]
+mod guarantees;
+#[cfg(not(target_arch = "wasm32"))]
 #[path = "render/scene.rs"]
 mod scene;
 #[path = "render/shader.rs"]

@@ -5,7 +5,7 @@ use egui::{RichText, Ui};
 use wvp_core::scene::{PixelY, Projection, Rotation, View};
 use wvp_core::{DepthRange, Scene, SceneError};
 
-use super::labels::{self, CAMERA, MODEL, PROJECTION, SCREEN, SHIP};
+use super::labels::{self, CAMERA, MODEL, NumberInput, PROJECTION, SCREEN, SHIP, VectorInput};
 use crate::number_input::{Watch, not_a_number};
 use crate::widgets::{caption, error, label_width, number_row, vec3};
 
@@ -24,12 +24,10 @@ fn field_error(ui: &mut Ui, err: Option<&Problem<'_>>, path: &str) {
     }
 }
 
-/// Three inputs of the vector at `path`, labelled as [`labels::FIELDS`] has it.
-fn vec3_field(ui: &mut Ui, path: &'static str, v: &mut [f64; 3], speed: f64) {
-    match labels::field_at(path) {
-        Some(f) => vec3(ui, f.label, f.components, v, speed),
-        None => vec3(ui, path, ["x", "y", "z"], v, speed),
-    };
+/// The three inputs of a vector, with its error (if any) under them.
+fn vector_field(ui: &mut Ui, input: VectorInput<'_>, err: Option<&Problem<'_>>) {
+    vec3(ui, input.label, input.components, input.value, input.speed);
+    field_error(ui, err, input.path);
 }
 
 fn section(ui: &mut Ui, title: &str, open: bool, add: impl FnOnce(&mut Ui)) {
@@ -42,10 +40,6 @@ fn section(ui: &mut Ui, title: &str, open: bool, add: impl FnOnce(&mut Ui)) {
     );
 }
 
-/// A projection input: the field's path in the scene (its label is in [`labels::FIELDS`]),
-/// value, drag speed and suffix.
-type ProjectionField<'a> = (&'static str, &'a mut f64, f64, &'static str);
-
 /// Label and input rows, aligned in two columns; `add` gets the width of the labels' column,
 /// the widest of `labels`. (Not an `egui::Grid`: a new grid measures itself in an extra pass
 /// of the whole page, and these are in its first frame.)
@@ -57,17 +51,28 @@ fn rows(ui: &mut Ui, labels: &[&str], add: impl FnOnce(&mut Ui, f32)) {
     });
 }
 
+/// Number rows of [`rows`], each with its error (if any) under the input.
+fn number_fields(ui: &mut Ui, inputs: Vec<NumberInput<'_>>, err: Option<&Problem<'_>>) {
+    let names: Vec<&str> = inputs.iter().map(|i| i.label).collect();
+    rows(ui, &names, |ui, w| {
+        for i in inputs {
+            number_field(ui, w, i, err);
+        }
+    });
+}
+
 /// A number row of [`rows`], with its error (if any) under the input.
-fn number_field(
-    ui: &mut Ui,
-    label_width: f32,
-    (label, value, speed, suffix): (&str, &mut f64, f64, &str),
-    err: Option<&Problem<'_>>,
-    path: &str,
-) {
-    number_row(ui, label, label_width, value, speed, suffix);
+fn number_field(ui: &mut Ui, label_width: f32, input: NumberInput<'_>, err: Option<&Problem<'_>>) {
+    number_row(
+        ui,
+        input.label,
+        label_width,
+        input.value,
+        input.speed,
+        input.suffix,
+    );
     if let Some(e) = err
-        && e.error.concerns(path)
+        && e.error.concerns(input.path)
     {
         ui.horizontal(|ui| {
             ui.add_space(label_width);
@@ -112,8 +117,7 @@ pub fn ui(
     });
 
     section(ui, SHIP.title, true, |ui| {
-        vec3_field(ui, "ship.position", &mut scene.ship.position, 0.1);
-        field_error(ui, err, "ship.position");
+        vector_field(ui, labels::position_input(&mut scene.ship), err);
         ui.horizontal_wrapped(|ui| {
             ui.label("Rotation");
             let euler = matches!(scene.ship.rotation, Rotation::Euler { .. });
@@ -127,41 +131,23 @@ pub fn ui(
                 scene.ship.rotation = scene.ship.rotation.as_quaternion();
             }
         });
-        match &mut scene.ship.rotation {
-            Rotation::Euler {
-                yaw_deg,
-                pitch_deg,
-                roll_deg,
-            } => {
-                let paths = [
-                    "ship.rotation.euler.yaw_deg",
-                    "ship.rotation.euler.pitch_deg",
-                    "ship.rotation.euler.roll_deg",
-                ];
-                rows(ui, &paths.map(labels::label), |ui, w| {
-                    for (path, v) in paths.into_iter().zip([yaw_deg, pitch_deg, roll_deg]) {
-                        number_field(ui, w, (labels::label(path), v, 1.0, "°"), err, path);
-                    }
-                });
-                caption(ui, "R = Ry(yaw) · Rx(pitch) · Rz(roll)");
-            }
-            Rotation::Quaternion(q) => {
-                rows(ui, &["a", "b (i)", "c (j)", "d (k)"], |ui, w| {
-                    for (label, v) in [
-                        ("a", &mut q.a),
-                        ("b (i)", &mut q.b),
-                        ("c (j)", &mut q.c),
-                        ("d (k)", &mut q.d),
-                    ] {
-                        number_row(ui, label, w, v, 0.01, "");
-                    }
-                });
-                field_error(ui, err, "ship.rotation.quaternion");
-                caption(ui, "normalized before use; R = R(q)");
-            }
+        let euler = matches!(scene.ship.rotation, Rotation::Euler { .. });
+        let inputs = labels::rotation_inputs(&mut scene.ship.rotation);
+        if euler {
+            number_fields(ui, inputs, err);
+            caption(ui, "R = Ry(yaw) · Rx(pitch) · Rz(roll)");
+        } else {
+            // The quaternion's four numbers are one field: its error once, under them.
+            let names: Vec<&str> = inputs.iter().map(|i| i.label).collect();
+            rows(ui, &names, |ui, w| {
+                for i in inputs {
+                    number_row(ui, i.label, w, i.value, i.speed, i.suffix);
+                }
+            });
+            field_error(ui, err, "ship.rotation.quaternion");
+            caption(ui, "normalized before use; R = R(q)");
         }
-        vec3_field(ui, "ship.scale", &mut scene.ship.scale, 0.05);
-        field_error(ui, err, "ship.scale");
+        vector_field(ui, labels::scale_input(&mut scene.ship), err);
     });
 
     section(ui, CAMERA.title, open, |ui| {
@@ -180,37 +166,14 @@ pub fn ui(
                 }
             }
         });
-        match &mut scene.camera.view {
-            View::LookInDirection {
-                position,
-                yaw_deg,
-                pitch_deg,
-                roll_deg,
-            } => {
-                vec3_field(ui, "camera.view.look_in_direction.position", position, 0.1);
-                field_error(ui, err, "camera.view.look_in_direction.position");
-                let paths = [
-                    "camera.view.look_in_direction.yaw_deg",
-                    "camera.view.look_in_direction.pitch_deg",
-                    "camera.view.look_in_direction.roll_deg",
-                ];
-                rows(ui, &paths.map(labels::label), |ui, w| {
-                    for (path, v) in paths.into_iter().zip([yaw_deg, pitch_deg, roll_deg]) {
-                        number_field(ui, w, (labels::label(path), v, 1.0, "°"), err, path);
-                    }
-                });
-                caption(ui, "M_V = Rz(−ρ) · Rx(−β) · Ry(−α) · T(−c)");
-            }
-            View::LookAt { eye, target, up } => {
-                for (path, v, speed) in [
-                    ("camera.view.look_at.eye", eye, 0.1),
-                    ("camera.view.look_at.target", target, 0.1),
-                    ("camera.view.look_at.up", up, 0.05),
-                ] {
-                    vec3_field(ui, path, v, speed);
-                    field_error(ui, err, path);
-                }
-            }
+        let (vectors, angles) = labels::view_inputs(&mut scene.camera.view);
+        for v in vectors {
+            vector_field(ui, v, err);
+        }
+        // A look-at view has no angles.
+        if !angles.is_empty() {
+            number_fields(ui, angles, err);
+            caption(ui, "M_V = Rz(−ρ) · Rx(−β) · Ry(−α) · T(−c)");
         }
         // Errors about the view as a whole (e.g. up parallel to the viewing direction).
         if let Some(e) = err
@@ -233,46 +196,11 @@ pub fn ui(
                 scene.camera.projection = scene.camera.projection.as_parallel();
             }
         });
-        let fields: Vec<ProjectionField<'_>> = match &mut scene.camera.projection {
-            Projection::Perspective {
-                fov_y_deg,
-                aspect,
-                near,
-                far,
-            } => vec![
-                (
-                    "camera.projection.perspective.fov_y_deg",
-                    fov_y_deg,
-                    0.5,
-                    "°",
-                ),
-                ("camera.projection.perspective.aspect", aspect, 0.01, ""),
-                ("camera.projection.perspective.near", near, 0.01, ""),
-                ("camera.projection.perspective.far", far, 0.1, ""),
-            ],
-            Projection::Parallel {
-                half_height,
-                aspect,
-                near,
-                far,
-            } => vec![
-                (
-                    "camera.projection.parallel.half_height",
-                    half_height,
-                    0.05,
-                    "",
-                ),
-                ("camera.projection.parallel.aspect", aspect, 0.01, ""),
-                ("camera.projection.parallel.near", near, 0.01, ""),
-                ("camera.projection.parallel.far", far, 0.1, ""),
-            ],
-        };
-        let names: Vec<&str> = fields.iter().map(|f| labels::label(f.0)).collect();
-        rows(ui, &names, |ui, w| {
-            for (path, v, speed, suffix) in fields {
-                number_field(ui, w, (labels::label(path), v, speed, suffix), err, path);
-            }
-        });
+        number_fields(
+            ui,
+            labels::projection_inputs(&mut scene.camera.projection),
+            err,
+        );
         ui.vertical(|ui| {
             ui.label("Depth");
             ui.radio_value(

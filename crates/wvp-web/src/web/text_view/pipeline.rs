@@ -6,7 +6,9 @@
 use wasm_bindgen::prelude::JsValue;
 use wvp_app::format::{Digits, localize, num, short_in};
 use wvp_app::panels::pipeline as pipeline_panel;
-use wvp_app::panels::pipeline::labels::{self, CAMERA, MODEL, PROJECTION, SCREEN, SHIP};
+use wvp_app::panels::pipeline::labels::{
+    self, CAMERA, MODEL, NumberInput, PROJECTION, SCREEN, SHIP, VectorInput,
+};
 use wvp_core::export::stage_values;
 use wvp_core::pipeline::{
     MatrixInfo, MatrixKey, MatrixSteps, StageKey, StepError, Trace, VertexTrace,
@@ -117,125 +119,51 @@ fn inputs(scene: &Scene, digits: Digits) -> Vec<Row> {
         .map(|[a, b]| format!("{a}{b}"))
         .collect();
     add(format!("Edges ({})", MODEL.name), edges.join(", "));
-    let vector = |add: &mut dyn FnMut(String, String), path: &'static str, x: [f64; 3]| {
-        let (label, names) =
-            labels::field_at(path).map_or((path, ["x", "y", "z"]), |f| (f.label, f.components));
-        let section = labels::field_at(path).map_or("", |f| f.section.name);
-        for (name, x) in names.iter().zip(x) {
-            add(format!("{label} {name} ({section})"), v(x));
+    let vector = |add: &mut dyn FnMut(String, String), i: VectorInput<'_>| {
+        for (name, x) in i.components.iter().zip(*i.value) {
+            add(format!("{} {name} ({})", i.label, i.section), v(x));
         }
     };
-    let field = |add: &mut dyn FnMut(String, String), path: &'static str, x: f64, unit: &str| {
-        let section = labels::field_at(path).map_or("", |f| f.section.name);
+    let number = |add: &mut dyn FnMut(String, String), i: NumberInput<'_>| {
         add(
-            format!("{} ({section})", labels::label(path)),
-            format!("{}{unit}", v(x)),
+            format!("{} ({})", i.label, i.section),
+            format!("{}{}", v(*i.value), i.suffix),
         );
     };
-    let ship = &scene.ship;
-    vector(&mut add, "ship.position", ship.position);
-    match ship.rotation {
-        Rotation::Euler {
-            yaw_deg,
-            pitch_deg,
-            roll_deg,
-        } => {
-            add(format!("Rotation ({})", SHIP.name), "Euler angles".into());
-            field(&mut add, "ship.rotation.euler.yaw_deg", yaw_deg, "°");
-            field(&mut add, "ship.rotation.euler.pitch_deg", pitch_deg, "°");
-            field(&mut add, "ship.rotation.euler.roll_deg", roll_deg, "°");
-        }
-        Rotation::Quaternion(q) => {
-            add(format!("Rotation ({})", SHIP.name), "Quaternion".into());
-            for (name, x) in [("a", q.a), ("b (i)", q.b), ("c (j)", q.c), ("d (k)", q.d)] {
-                add(format!("{name} ({})", SHIP.name), v(x));
-            }
-        }
+    // Copies of the scene's parts: the inputs' lists take what they list by `&mut` (the editor
+    // edits through them); the text view only reads.
+    let mut ship = scene.ship.clone();
+    vector(&mut add, labels::position_input(&mut ship));
+    let rotation = match ship.rotation {
+        Rotation::Euler { .. } => "Euler angles",
+        Rotation::Quaternion(_) => "Quaternion",
+    };
+    add(format!("Rotation ({})", SHIP.name), rotation.into());
+    for i in labels::rotation_inputs(&mut ship.rotation) {
+        number(&mut add, i);
     }
-    vector(&mut add, "ship.scale", ship.scale);
-    match &scene.camera.view {
-        View::LookInDirection {
-            position,
-            yaw_deg,
-            pitch_deg,
-            roll_deg,
-        } => {
-            add(
-                format!("View ({})", CAMERA.name),
-                "Look-in-direction".into(),
-            );
-            vector(
-                &mut add,
-                "camera.view.look_in_direction.position",
-                *position,
-            );
-            field(
-                &mut add,
-                "camera.view.look_in_direction.yaw_deg",
-                *yaw_deg,
-                "°",
-            );
-            field(
-                &mut add,
-                "camera.view.look_in_direction.pitch_deg",
-                *pitch_deg,
-                "°",
-            );
-            field(
-                &mut add,
-                "camera.view.look_in_direction.roll_deg",
-                *roll_deg,
-                "°",
-            );
-        }
-        View::LookAt { eye, target, up } => {
-            add(format!("View ({})", CAMERA.name), "Look-at".into());
-            vector(&mut add, "camera.view.look_at.eye", *eye);
-            vector(&mut add, "camera.view.look_at.target", *target);
-            vector(&mut add, "camera.view.look_at.up", *up);
-        }
+    vector(&mut add, labels::scale_input(&mut ship));
+    let mut view = scene.camera.view;
+    let kind = match view {
+        View::LookInDirection { .. } => "Look-in-direction",
+        View::LookAt { .. } => "Look-at",
+    };
+    add(format!("View ({})", CAMERA.name), kind.into());
+    let (vectors, angles) = labels::view_inputs(&mut view);
+    for i in vectors {
+        vector(&mut add, i);
     }
-    match scene.camera.projection {
-        Projection::Perspective {
-            fov_y_deg,
-            aspect,
-            near,
-            far,
-        } => {
-            add(
-                format!("Projection ({})", PROJECTION.name),
-                "Perspective".into(),
-            );
-            field(
-                &mut add,
-                "camera.projection.perspective.fov_y_deg",
-                fov_y_deg,
-                "°",
-            );
-            field(&mut add, "camera.projection.perspective.aspect", aspect, "");
-            field(&mut add, "camera.projection.perspective.near", near, "");
-            field(&mut add, "camera.projection.perspective.far", far, "");
-        }
-        Projection::Parallel {
-            half_height,
-            aspect,
-            near,
-            far,
-        } => {
-            add(
-                format!("Projection ({})", PROJECTION.name),
-                "Parallel".into(),
-            );
-            field(
-                &mut add,
-                "camera.projection.parallel.half_height",
-                half_height,
-                "",
-            );
-            field(&mut add, "camera.projection.parallel.aspect", aspect, "");
-            field(&mut add, "camera.projection.parallel.near", near, "");
-            field(&mut add, "camera.projection.parallel.far", far, "");
-        }
+    for i in angles {
+        number(&mut add, i);
+    }
+    let mut projection = scene.camera.projection;
+    let kind = match projection {
+        Projection::Perspective { .. } => "Perspective",
+        Projection::Parallel { .. } => "Parallel",
+    };
+    add(format!("Projection ({})", PROJECTION.name), kind.into());
+    for i in labels::projection_inputs(&mut projection) {
+        number(&mut add, i);
     }
     let depth = match scene.camera.depth {
         DepthRange::NegativeOneToOne => "[−1, 1] OpenGL",
