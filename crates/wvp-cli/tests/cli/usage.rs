@@ -1,7 +1,7 @@
 //! The command line itself: usage errors, help and version, suggestions, control characters
 //! escaped in messages, shell completions.
 
-use std::process::{Command, Stdio};
+use std::process::Command;
 
 use super::*;
 
