@@ -2,6 +2,8 @@
 //! frame, drawn into whatever render pass the caller has open.
 
 use crate::buffer::GrowableBuffer;
+use crate::target::cleared_depth;
+use crate::uniforms::uniform_layouts;
 use crate::{FrameUniforms, WIREFRAME_WGSL, WireframeFrame};
 
 /// Vertices of one marker: a triangle strip of two triangles.
@@ -54,24 +56,8 @@ impl WireframeRenderer {
             source: wgpu::ShaderSource::Wgsl(WIREFRAME_WGSL.into()),
         });
 
-        let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("wvp-render wireframe"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: wgpu::BufferSize::new(uniform_size()),
-                },
-                count: None,
-            }],
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("wvp-render wireframe"),
-            bind_group_layouts: &[Some(&bind_group_layout)],
-            immediate_size: 0,
-        });
+        let (bind_group_layout, pipeline_layout) =
+            uniform_layouts(device, "wvp-render wireframe", uniform_size());
 
         let uniform_buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("wvp-render wireframe uniforms"),
@@ -214,16 +200,7 @@ impl WireframeRenderer {
                         store: wgpu::StoreOp::Store,
                     },
                 })],
-                depth_stencil_attachment: target.depth.map(|view| {
-                    wgpu::RenderPassDepthStencilAttachment {
-                        view,
-                        depth_ops: Some(wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(1.0),
-                            store: wgpu::StoreOp::Discard,
-                        }),
-                        stencil_ops: None,
-                    }
-                }),
+                depth_stencil_attachment: target.depth.map(cleared_depth),
                 timestamp_writes: None,
                 occlusion_query_set: None,
                 multiview_mask: None,

@@ -6,7 +6,7 @@ use std::mem::offset_of;
 use crate::buffer::GrowableBuffer;
 use crate::draw::{ColorVertex, DrawList, LineInstance, PointInstance};
 use crate::target::{TargetFormat, ViewTarget};
-use crate::uniforms::SceneUniforms;
+use crate::uniforms::{SceneUniforms, uniform_layouts};
 
 /// The WGSL source of the scene shader (entry points `vs_line`, `fs_line_core`,
 /// `fs_line_fringe`, `vs_point`, `fs_point_core`, `fs_point_fringe`, `vs_triangle`,
@@ -117,24 +117,8 @@ impl ScenePipelines {
             label: Some("wvp-render scene"),
             source: wgpu::ShaderSource::Wgsl(SCENE_WGSL.into()),
         });
-        let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("wvp-render scene"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: wgpu::BufferSize::new(stride::<SceneUniforms>()),
-                },
-                count: None,
-            }],
-        });
-        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("wvp-render scene"),
-            bind_group_layouts: &[Some(&bind_group_layout)],
-            immediate_size: 0,
-        });
+        let (bind_group_layout, layout) =
+            uniform_layouts(device, "wvp-render scene", stride::<SceneUniforms>());
         let factory = Factory {
             device,
             layout: &layout,

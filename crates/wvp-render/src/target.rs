@@ -207,20 +207,26 @@ impl ViewTarget {
                     store,
                 },
             })],
-            depth_stencil_attachment: self.depth.as_ref().map(|view| {
-                wgpu::RenderPassDepthStencilAttachment {
-                    view,
-                    depth_ops: Some(wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(1.0),
-                        store: wgpu::StoreOp::Discard,
-                    }),
-                    stencil_ops: None,
-                }
-            }),
+            depth_stencil_attachment: self.depth.as_ref().map(cleared_depth),
             timestamp_writes: None,
             occlusion_query_set: None,
             multiview_mask: None,
         })
+    }
+}
+
+/// A depth attachment cleared to the far plane (1.0) and not kept after the pass: the renderers
+/// test depth within one pass only.
+pub(crate) fn cleared_depth(
+    view: &wgpu::TextureView,
+) -> wgpu::RenderPassDepthStencilAttachment<'_> {
+    wgpu::RenderPassDepthStencilAttachment {
+        view,
+        depth_ops: Some(wgpu::Operations {
+            load: wgpu::LoadOp::Clear(1.0),
+            store: wgpu::StoreOp::Discard,
+        }),
+        stencil_ops: None,
     }
 }
 

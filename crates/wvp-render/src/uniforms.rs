@@ -1,4 +1,5 @@
-//! The uniform block shared by every entry point of `wireframe.wgsl`.
+//! The uniform blocks of the two shaders (`wireframe.wgsl`, `scene.wgsl`), and the layouts that
+//! bind each as the one bind group of its pipeline.
 
 use bytemuck::{Pod, Zeroable};
 
@@ -114,4 +115,32 @@ pub fn camera_of(clip_from_world: [[f32; 4]; 4]) -> [f32; 4] {
     let dz = z[0] * dir[0] + z[1] * dir[1] + z[2] * dir[2];
     let sign = if dz > 0.0 { -1.0 } else { 1.0 };
     [dir[0] * sign, dir[1] * sign, dir[2] * sign, 0.0].map(|v| v as f32)
+}
+
+/// The layouts of a pipeline whose one bind group is a uniform buffer of `size` bytes at
+/// binding 0, read by the vertex and the fragment stage: both renderers' shape.
+pub(crate) fn uniform_layouts(
+    device: &wgpu::Device,
+    label: &str,
+    size: wgpu::BufferAddress,
+) -> (wgpu::BindGroupLayout, wgpu::PipelineLayout) {
+    let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some(label),
+        entries: &[wgpu::BindGroupLayoutEntry {
+            binding: 0,
+            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: wgpu::BufferSize::new(size),
+            },
+            count: None,
+        }],
+    });
+    let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some(label),
+        bind_group_layouts: &[Some(&bind_group_layout)],
+        immediate_size: 0,
+    });
+    (bind_group_layout, pipeline_layout)
 }

@@ -101,13 +101,7 @@ pub fn ui(
             vec3(ui, &v.name, ["x", "y", "z"], &mut v.position, 0.05);
             field_error(ui, err, &format!("model.vertices[{i}]"));
         }
-        let edges: Vec<String> = scene
-            .model
-            .edges
-            .iter()
-            .map(|[a, b]| format!("{a}{b}"))
-            .collect();
-        caption(ui, &format!("Edges {}", edges.join(", ")));
+        caption(ui, &format!("Edges {}", labels::edge_list(&scene.model)));
         field_error(ui, err, "model.edges");
         if let Some(e) = err
             && e.error.field().as_deref() == Some("model.vertices")

@@ -10,7 +10,7 @@
 //! [`projection_inputs`], ...), are listed here too: the editor draws them and the web page's
 //! text view lists them, in the same order and words.
 
-use wvp_core::scene::{Pose, Projection, Rotation, View};
+use wvp_core::scene::{Model, Pose, Projection, Rotation, View};
 use wvp_core::{Scene, SceneError};
 
 /// A section of the editor.
@@ -220,6 +220,13 @@ fn vector_input<'a>(path: &'static str, value: &'a mut [f64; 3], speed: f64) -> 
         value,
         speed,
     }
+}
+
+/// The model's edges as the editor lists them: each by its two vertices' names ("AB, BC").
+#[must_use]
+pub fn edge_list(model: &Model) -> String {
+    let edges: Vec<String> = model.edges.iter().map(|[a, b]| format!("{a}{b}")).collect();
+    edges.join(", ")
 }
 
 /// The inputs of the ship's position.
@@ -549,6 +556,14 @@ mod tests {
         }
     }
 
+    #[test]
+    fn edges_read_as_vertex_pairs() {
+        assert_eq!(
+            edge_list(&Scene::starship().model),
+            "AB, AC, AD, BC, CD, DB"
+        );
+    }
+
     /// Every input of every variant is in [`FIELDS`], in its section, and edits its own value.
     #[test]
     fn every_input_of_every_variant_has_a_label() {
@@ -556,7 +571,8 @@ mod tests {
         let mut rotations = [s.ship.rotation, s.ship.rotation.as_quaternion()];
         let mut views = [s.camera.view, s.camera.view.as_look_at().unwrap()];
         let mut projections = [s.camera.projection, s.camera.projection.as_parallel()];
-        let mut ship = s.ship.clone();
+        // Two copies: the position's and the scale's inputs each hold their pose by `&mut`.
+        let (mut ship, mut other) = (s.ship.clone(), s.ship.clone());
         let mut numbers = Vec::new();
         let mut vectors = vec![position_input(&mut ship)];
         for r in &mut rotations {
@@ -570,7 +586,7 @@ mod tests {
         for p in &mut projections {
             numbers.extend(projection_inputs(p));
         }
-        vectors.push(scale_input(&mut ship));
+        vectors.push(scale_input(&mut other));
         assert_eq!(
             (numbers.len(), vectors.len()),
             (3 + 4 + 3 + 4 + 4, 1 + 1 + 3 + 1)

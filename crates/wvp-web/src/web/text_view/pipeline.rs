@@ -112,13 +112,10 @@ fn inputs(scene: &Scene, digits: Digits) -> Vec<Row> {
             );
         }
     }
-    let edges: Vec<String> = scene
-        .model
-        .edges
-        .iter()
-        .map(|[a, b]| format!("{a}{b}"))
-        .collect();
-    add(format!("Edges ({})", MODEL.name), edges.join(", "));
+    add(
+        format!("Edges ({})", MODEL.name),
+        labels::edge_list(&scene.model),
+    );
     let vector = |add: &mut dyn FnMut(String, String), i: VectorInput<'_>| {
         for (name, x) in i.components.iter().zip(*i.value) {
             add(format!("{} {name} ({})", i.label, i.section), v(x));
