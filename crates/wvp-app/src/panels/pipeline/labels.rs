@@ -634,7 +634,7 @@ mod tests {
         let Projection::Perspective { near, .. } = p else {
             panic!("not a perspective")
         };
-        assert_eq!(near, 0.25);
+        assert!((near - 0.25).abs() < f64::EPSILON, "{near}");
     }
 
     #[test]
