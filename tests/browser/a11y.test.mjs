@@ -11,7 +11,7 @@ import { join } from 'node:path';
 import { describe, it } from 'node:test';
 import { fileURLToPath } from 'node:url';
 
-import { AT_1280, FIXTURES, clickAt, group, inHostPage, serve, settle, until, waitForFirstFrame } from './harness.mjs';
+import { AT_1280, FIXTURES, clickAt, group, inHostPage, settle, until, waitForFirstFrame } from './harness.mjs';
 
 const require = createRequire(import.meta.url);
 /** axe-core, pinned in package.json; evaluated through the DevTools Protocol (no CSP applies). */
@@ -234,8 +234,7 @@ function textViewRow(page, caption, head) {
 
 describe('text view of every tab', () => {
   const g = group({}, async (g) => {
-    g.app = await serve();
-    g.servers.push(g.app);
+    g.app = await g.serve();
     g.p = await g.page();
   });
   const show = async (fragment, query = '?theme=light') => {
@@ -399,8 +398,7 @@ describe('text view of every tab', () => {
 
 describe('axe-core: no WCAG 2.1 A or AA violation', () => {
   const g = group({}, async (g) => {
-    g.app = await serve();
-    g.servers.push(g.app);
+    g.app = await g.serve();
     g.p = await g.page();
   });
 
@@ -446,8 +444,7 @@ describe('axe-core: no WCAG 2.1 A or AA violation', () => {
 
 describe('the accessibility tree, with the layer on', () => {
   const g = group({}, async (g) => {
-    g.app = await serve();
-    g.servers.push(g.app);
+    g.app = await g.serve();
     g.p = await g.page();
   });
 
@@ -584,9 +581,8 @@ describe('the accessibility tree, with the layer on', () => {
 
 describe('Tab from the top of a host page', () => {
   const g = group({ width: 1000, height: 900 }, async (g) => {
-    const app = await serve();
-    const host = await serve(FIXTURES);
-    g.servers.push(app, host);
+    const app = await g.serve();
+    const host = await g.serve(FIXTURES);
     g.host = await g.page();
     g.frame = await inHostPage(g.host, host, `${app.url}index.html`);
   });

@@ -333,9 +333,8 @@ const STARSHIP_POSITION = [3, -1, -5];
 
 describe('a good guest on a course page', () => {
   const g = group({ width: 1000, height: 900 }, async (g) => {
-    const app = await serve();
-    const host = await serve(FIXTURES);
-    g.servers.push(app, host);
+    const app = await g.serve();
+    const host = await g.serve(FIXTURES);
     g.app = app;
     g.host = await g.page();
     g.frame = await inHostPage(g.host, host, `${app.url}index.html`);
@@ -461,8 +460,7 @@ describe('a good guest on a course page', () => {
 
 describe('a link to any state', () => {
   const g = group({}, async (g) => {
-    g.app = await serve();
-    g.servers.push(g.app);
+    g.app = await g.serve();
   });
 
   async function open(address) {
@@ -574,8 +572,7 @@ describe('a link to any state', () => {
 
 describe('window.wvp', () => {
   const g = group({}, async (g) => {
-    g.app = await serve();
-    g.servers.push(g.app);
+    g.app = await g.serve();
     g.p = await g.page();
     await g.p.goto(g.app.url);
     await waitForFirstFrame(g.p);
@@ -681,8 +678,7 @@ describe('window.wvp', () => {
 
 describe('window.wvp.exercise', () => {
   const g = group({}, async (g) => {
-    g.app = await serve();
-    g.servers.push(g.app);
+    g.app = await g.serve();
     g.p = await g.page();
     await g.p.goto(g.app.url);
     await waitForFirstFrame(g.p);
@@ -747,9 +743,8 @@ describe('window.wvp.exercise', () => {
 
 describe('postMessage from a course page on another origin', () => {
   const g = group({ width: 1000, height: 900 }, async (g) => {
-    const app = await serve();
-    const host = await serve(FIXTURES);
-    g.servers.push(app, host);
+    const app = await g.serve();
+    const host = await g.serve(FIXTURES);
     g.app = app;
     g.host = await g.page();
     await g.host.goto(`${host.url}host.html?src=${encodeURIComponent(`${app.url}index.html`)}`);
@@ -804,8 +799,7 @@ describe('postMessage from a course page on another origin', () => {
 
 describe('files in and out', () => {
   const g = group({}, async (g) => {
-    g.app = await serve();
-    g.servers.push(g.app);
+    g.app = await g.serve();
     g.dir = await mkdtemp(join(tmpdir(), 'wvp-files-'));
     g.p = await g.page();
     await g.p.goto(`${g.app.url}?theme=light`);
@@ -914,8 +908,7 @@ describe('files in and out', () => {
 
 describe('text view', () => {
   const g = group({}, async (g) => {
-    g.app = await serve();
-    g.servers.push(g.app);
+    g.app = await g.serve();
     g.p = await g.page();
     await g.p.goto(`${g.app.url}?theme=light`);
     await waitForFirstFrame(g.p);
@@ -1025,8 +1018,7 @@ describe('text view', () => {
 
 describe('one file for an LMS, and a strict CSP', () => {
   const g = group({}, async (g) => {
-    g.app = await serve(DIST_DIR, { headers: { 'Content-Security-Policy': STRICT_CSP } });
-    g.servers.push(g.app);
+    g.app = await g.serve(DIST_DIR, { headers: { 'Content-Security-Policy': STRICT_CSP } });
     // Screenshots are decoded on a page of its own: the policy forbids the data: image.
     g.decoder = await g.browser.context.newPage();
   });

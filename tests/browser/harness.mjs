@@ -162,23 +162,21 @@ export const AT_1280 = {
 
 /**
  * Collects what would make a page look broken to its user into `problems`: console errors, page
- * errors and (unless `network` is false) failed requests and answers of 400 and above.
+ * errors, failed requests and answers of 400 and above.
  */
-export function watch(page, problems, { network = true } = {}) {
+export function watch(page, problems) {
   page.on('console', (msg) => {
     if (msg.type() === 'error') {
       problems.push(`console.error: ${msg.text()}`);
     }
   });
   page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
-  if (network) {
-    page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()}`));
-    page.on('response', (res) => {
-      if (res.status() >= 400) {
-        problems.push(`HTTP ${res.status()}: ${res.url()}`);
-      }
-    });
-  }
+  page.on('requestfailed', (req) => problems.push(`request failed: ${req.url()}`));
+  page.on('response', (res) => {
+    if (res.status() >= 400) {
+      problems.push(`HTTP ${res.status()}: ${res.url()}`);
+    }
+  });
   return page;
 }
 
@@ -206,11 +204,16 @@ export function beforeAll(setup, explain = async (err) => err) {
 /**
  * A browser for one group of tests: `setup(g)` runs in `before` with `g.browser` started, and
  * `g.ready()` rethrows its failure in each test. `g.page()` opens a watched page (its problems
- * in `g.problems`); the servers in `g.servers` close after the group.
+ * in `g.problems`); `g.serve(...)` starts a server as `serve` does, which closes after the group.
  */
-export function group(options, setup, { network = true } = {}) {
+export function group(options, setup) {
   const g = { problems: [], browser: null, servers: [] };
-  g.page = async () => watch(await g.browser.context.newPage(), g.problems, { network });
+  g.page = async () => watch(await g.browser.context.newPage(), g.problems);
+  g.serve = async (...args) => {
+    const server = await serve(...args);
+    g.servers.push(server);
+    return server;
+  };
   g.ready = beforeAll(async () => {
     g.browser = await launch(options);
     await setup?.(g);

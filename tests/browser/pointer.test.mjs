@@ -8,7 +8,7 @@
 import assert from 'node:assert/strict';
 import { describe, it } from 'node:test';
 
-import { FIXTURES, group, inHostPage, serve, settle, waitForFirstFrame } from './harness.mjs';
+import { FIXTURES, group, inHostPage, settle, waitForFirstFrame } from './harness.mjs';
 
 /** The explorer's state as its link has it (what differs from the defaults). */
 const stateOf = (target) => target.evaluate(() => window.wvp.state());
@@ -38,9 +38,8 @@ async function hostPage(g, fragment) {
 
 describe('the wheel in a scrolling host page', () => {
   const g = group({ width: 1000, height: 900 }, async (g) => {
-    g.app = await serve();
-    g.host = await serve(FIXTURES);
-    g.servers.push(g.app, g.host);
+    g.app = await g.serve();
+    g.host = await g.serve(FIXTURES);
   });
 
   it('scrolls the host page over an unfocused view (other origin) and leaves its zoom', async () => {
@@ -181,8 +180,7 @@ describe('the wheel in a scrolling host page', () => {
 
 describe('one finger on a touch phone', () => {
   const g = group({ width: 390, height: 844, mobile: true }, async (g) => {
-    g.app = await serve();
-    g.servers.push(g.app);
+    g.app = await g.serve();
   });
 
   /** A one-finger swipe from (x, y) by dy through the DevTools Protocol, in steps. */

@@ -173,7 +173,7 @@ describe('SCORM 1.2 package in an LMS (scorm-again)', () => {
       assert.notEqual(withStub, html);
       await writeFile(sco, withStub);
     }
-    page = watch(await browser.context.newPage(), problems, { network: false });
+    page = watch(await browser.context.newPage(), problems);
     if (process.env.WVP_DEBUG) {
       page.on('console', (msg) => console.log(`# console: ${msg.text()}`));
     }
