@@ -4,8 +4,20 @@
 //! ("Near (Projection)") rather than by its JSON path (`camera.projection.perspective.near`):
 //! one table for both, so the two cannot drift apart. The JSON paths stay in the JS API and
 //! the CLI.
+//!
+//! The inputs of the ship, of each variant of its rotation, of the view and of the projection,
+//! with their values, are listed in [`inputs`] (re-exported here): the editor draws them and the
+//! web page's text view lists them, in the same order and words.
 
+use wvp_core::scene::Model;
 use wvp_core::{Scene, SceneError};
+
+pub mod inputs;
+
+pub use inputs::{
+    NumberInput, VectorInput, position_input, projection_inputs, rotation_inputs, scale_input,
+    view_inputs,
+};
 
 /// A section of the editor.
 #[derive(Debug, Clone, Copy)]
@@ -148,7 +160,12 @@ pub fn field_at(path: &str) -> Option<&'static Field> {
 pub fn label(path: &'static str) -> &'static str {
     field_at(path).map_or(path, |f| f.label)
 }
-
+/// The model's edges as the editor lists them: each by its two vertices' names ("AB, BC").
+#[must_use]
+pub fn edge_list(model: &Model) -> String {
+    let edges: Vec<String> = model.edges.iter().map(|[a, b]| format!("{a}{b}")).collect();
+    edges.join(", ")
+}
 /// Splits `a.b[2]` into `a.b` and 2; `None` when the path does not end in an index.
 fn indexed(path: &str) -> Option<(&str, usize)> {
     let (base, rest) = path.strip_suffix(']')?.rsplit_once('[')?;
@@ -335,7 +352,8 @@ mod tests {
         }
     }
 
-    /// The editor takes its labels from [`FIELDS`] by path: each path it names must be there.
+    /// The editor takes its labels from [`FIELDS`] by path: each path it names must be there
+    /// (those of the variants' inputs, which it takes from this module, are checked above).
     #[test]
     fn every_path_the_editor_names_has_a_label() {
         let source = include_str!("editor.rs");
@@ -350,12 +368,19 @@ mod tests {
                     && !s.contains(['{', ' '])
             })
             .collect();
-        assert!(paths.len() > 20, "{paths:?}");
+        assert!(paths.len() >= 5, "{paths:?}");
         for path in paths {
             assert!(field_at(path).is_some(), "{path} has no label");
         }
     }
 
+    #[test]
+    fn edges_read_as_vertex_pairs() {
+        assert_eq!(
+            edge_list(&Scene::starship().model),
+            "AB, AC, AD, BC, CD, DB"
+        );
+    }
     #[test]
     fn an_overflow_names_its_inputs_by_their_labels() {
         let e = SceneError::Overflow {
