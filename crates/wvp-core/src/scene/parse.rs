@@ -29,16 +29,11 @@ pub(super) fn tracked<T: DeserializeOwned>(text: &str) -> Result<T, SceneError> 
 /// scene): parsed again with the path tracked.
 #[cfg(not(target_arch = "wasm32"))]
 pub(super) fn error<T: DeserializeOwned>(text: &str, plain: &serde_json::Error) -> SceneError {
-    let mut de = serde_json::Deserializer::from_str(text);
-    match serde_path_to_error::deserialize::<_, T>(&mut de) {
-        Err(e) => error_at(text, &path_text(e.path()), e.inner()),
-        // Text after the scene (`{…} x`): the document itself is at fault. Both parses see the
-        // same text, so `end` fails where the plain parse did; `plain` is only a fallback.
-        Ok(_) => error_at(
-            text,
-            "",
-            &de.end().err().unwrap_or_else(|| plain_copy(plain)),
-        ),
+    // Both parses see the same text, so the tracked one fails where the plain one did (text
+    // after the scene, `{…} x`, included); `plain` is only a fallback.
+    match tracked::<T>(text) {
+        Err(e) => e,
+        Ok(_) => error_at(text, "", &plain_copy(plain)),
     }
 }
 
