@@ -220,6 +220,11 @@ mod tests {
         let mut scene = wvp_core::Scene::starship();
         let names = ["A,1", "B\"q\"", "C;D", "E\nF"];
         for (v, name) in scene.model.vertices.iter_mut().zip(names) {
+            for end in scene.model.edges.iter_mut().flatten() {
+                if *end == v.name {
+                    *end = name.into();
+                }
+            }
             v.name = name.into();
         }
         let t = wvp_core::trace(&scene).unwrap();
