@@ -16,7 +16,7 @@
 //!
 //! - [`mapping`]: an AccessKit node to an element description (pure Rust, tested natively);
 //! - [`mirror`]: a tree update to the DOM operations that apply it, incrementally;
-//! - [`plugin`]: the egui plugin and its [`Switch`];
+//! - [`mod@plugin`]: the egui plugin and its [`Switch`];
 //! - `install` and `Handle` (wasm32 only): the layer on a page.
 //!
 //! ```ignore

@@ -38,7 +38,7 @@ pub fn marks(cmp: &[Comparison], key: TableKey, rows: usize, cols: usize) -> Vec
 
 /// The numbers of a grid as shown: each formatted and laid out once (a frame would otherwise
 /// lay each out again for every width asked of it), and the width of its columns: that of the
-/// widest number, at least [`GRID_MIN_COL`].
+/// widest number, at least `GRID_MIN_COL` (the narrowest a column of numbers is drawn).
 pub struct Cells {
     galleys: Vec<Vec<Arc<Galley>>>,
     /// A column's width, its padding included.

@@ -1,6 +1,6 @@
 //! WebAssembly entry of the explorer.
 //!
-//! `web/boot.js` loads the wasm-bindgen glue (`pkg/wvp_web.js`), builds a [`WebHandle`] and calls
+//! `web/boot.js` loads the wasm-bindgen glue (`pkg/wvp_web.js`), builds a `WebHandle` (wasm32 only) and calls
 //! `start(canvas)`. The handle bridges the app to its page (README, "On a web page"):
 //!
 //! - `window.wvp`: `trace()`, `getScene()`, `setScene(scene)`, `on('change', cb)`, `state()`,

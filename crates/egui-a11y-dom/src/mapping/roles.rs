@@ -233,7 +233,7 @@ fn needs_numeric_value(role: Role, focusable: bool) -> bool {
 /// - a label or unknown node that can be clicked and focused and has a name (egui's
 ///   `Label::sense(Sense::click())`) is a button: a Tab stop must say what it is;
 /// - an unknown node with no name (egui's bare `ui.interact`, such as the toggle icon of
-///   `CollapsingState::show_header`) is presented as nothing (see [`describe`]);
+///   `CollapsingState::show_header`) is presented as nothing (see [`super::describe`]);
 /// - a range (slider, scroll bar, meter, focusable separator) with no numeric value, which
 ///   ARIA requires, is a generic container (egui's scroll bars carry no position);
 /// - a combo box that says neither whether it is expanded nor which popup it controls (egui's
