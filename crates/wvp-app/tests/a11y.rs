@@ -327,45 +327,6 @@ fn a_problem_notice_is_an_assertive_live_region() {
     assert_eq!(notice.len(), 1, "{notice:?}");
 }
 
-/// Where the points of the course gimbal's middle (pitch) ring appear, in points, and the index
-/// of the one farthest from the other rings (as `views_tabs` finds it).
-fn pitch_ring_on_screen(h: &Harness<'_, ExplorerApp>) -> (Vec<egui::Pos2>, usize) {
-    use wvp_app::panels::euler::gimbal;
-    use wvp_core::views::{EulerOrder, RingLevel, screen::project_to_pixels};
-    let app = h.state();
-    let rect = h.get_by_label(gimbal::view_name(EulerOrder::Course)).rect();
-    let [y, x, z] = app.state.euler.angles_deg;
-    let e = wvp_core::EulerAngles::from_degrees(y, x, z);
-    let g = gimbal::rings(EulerOrder::Course, e).unwrap();
-    let cam = gimbal::camera(&app.state.views.gimbal, rect.size());
-    let clip = cam
-        .clip_from_world(f64::from(rect.width() / rect.height()))
-        .unwrap();
-    let size_px = [rect.width().round() as u32, rect.height().round() as u32];
-    let screen = |p| {
-        let s = project_to_pixels(clip, p, size_px).unwrap().px;
-        rect.min + egui::vec2(s.x as f32, s.y as f32)
-    };
-    let ring = g.ring(RingLevel::Middle);
-    let mine: Vec<egui::Pos2> = ring.points.iter().map(|&p| screen(p)).collect();
-    let others: Vec<egui::Pos2> = g
-        .rings
-        .iter()
-        .filter(|r| r.level != RingLevel::Middle)
-        .flat_map(|r| r.points.iter().map(|&p| screen(p)))
-        .collect();
-    let clearance = |p: egui::Pos2| {
-        others
-            .iter()
-            .map(|o| o.distance(p))
-            .fold(f32::MAX, f32::min)
-    };
-    let best = (4..mine.len() - 12)
-        .max_by(|&a, &b| clearance(mine[a]).total_cmp(&clearance(mine[b])))
-        .unwrap();
-    (mine, best)
-}
-
 #[test]
 fn a_ring_drag_is_announced_as_its_angle() {
     let mut h = Harness::builder()
@@ -380,7 +341,9 @@ fn a_ring_drag_is_announced_as_its_angle() {
             ExplorerApp::new(cc, Hooks::default(), &start)
         });
     h.run();
-    let (ring, k) = pitch_ring_on_screen(&h);
+    // The pitch ring is the course gimbal's middle ring.
+    let (ring, k) =
+        crate::views_tabs::euler::ring_on_screen(&h, wvp_core::views::RingLevel::Middle);
     let path: Vec<egui::Pos2> = (0..=8).map(|i| ring[k + i]).collect();
     h.hover_at(path[0]);
     h.step();

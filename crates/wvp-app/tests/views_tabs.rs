@@ -20,7 +20,7 @@ use wvp_core::views::screen::project_to_pixels;
 use wvp_core::views::{EulerOrder, RingLevel};
 use wvp_core::{EulerAngles, Quaternion};
 
-mod euler;
+pub(crate) mod euler;
 mod quaternions;
 mod themes;
 mod view_state;

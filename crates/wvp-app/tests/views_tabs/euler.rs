@@ -236,7 +236,10 @@ fn play_steps_until_paused_and_only_repaints_for_the_next_step() {
 
 /// Where the points of `level`'s ring of the course's gimbal appear, in points, and the index
 /// of the one farthest from the other rings (a place where a press grabs only this ring).
-fn ring_on_screen(h: &Harness<'_, ExplorerApp>, level: RingLevel) -> (Vec<egui::Pos2>, usize) {
+pub(crate) fn ring_on_screen(
+    h: &Harness<'_, ExplorerApp>,
+    level: RingLevel,
+) -> (Vec<egui::Pos2>, usize) {
     let app = h.state();
     let rect = h.get_by_label(gimbal::view_name(EulerOrder::Course)).rect();
     let [y, x, z] = app.state.euler.angles_deg;
