@@ -6,9 +6,14 @@
 //! of 200 frames in two states: idle (nothing changes between frames) and editing (the ship's
 //! yaw changes every frame, so the trace and every table follow); then the frames of the
 //! Euler angles and Quaternions tabs while one of their 3D views animates (what the animation
-//! changes each frame is set directly, so every frame moves). A measurement, not a test: the
-//! budgets (2 ms median for the densest tab, 4 ms for a frame with a 3D view animating) are
-//! printed beside the figures.
+//! changes each frame is set directly, so every frame moves); then the Starship pipeline tab
+//! editing with the screen reader layer off and on (egui's AccessKit tree and the layer's mirror
+//! of it, every frame, as in the browser measure, whose frames come further apart than the
+//! layer's throttle; without the DOM). A measurement, not a test: the budgets (2 ms median for
+//! the densest tab, 4 ms for a frame with a 3D view animating) are printed beside the figures.
+//!
+//! Times are this thread's CPU time (`CLOCK_THREAD_CPUTIME_ID` on Linux, else the wall clock),
+//! so that other work on a shared machine counts less.
 
 use std::time::{Duration, Instant};
 
@@ -39,8 +44,71 @@ fn percentile(sorted: &[Duration], p: f64) -> f64 {
     sorted[i].as_secs_f64() * 1e3
 }
 
+/// This thread's CPU time so far (`CLOCK_THREAD_CPUTIME_ID`), where the system has it.
+#[cfg(target_os = "linux")]
+fn thread_cpu() -> Option<Duration> {
+    let t = rustix::time::clock_gettime(rustix::time::ClockId::ThreadCPUTime);
+    Some(Duration::new(
+        u64::try_from(t.tv_sec).ok()?,
+        u32::try_from(t.tv_nsec).ok()?,
+    ))
+}
+
+#[cfg(not(target_os = "linux"))]
+fn thread_cpu() -> Option<Duration> {
+    None
+}
+
+/// Times `f`: CPU time where the kernel gives it, else wall time.
+fn timed<R>(f: impl FnOnce() -> R) -> (R, Duration) {
+    let (cpu0, wall0) = (thread_cpu(), Instant::now());
+    let r = f();
+    let wall = wall0.elapsed();
+    let dt = match (cpu0, thread_cpu()) {
+        (Some(a), Some(b)) => b.saturating_sub(a),
+        _ => wall,
+    };
+    (r, dt)
+}
+
+/// A sink for the layer that keeps nothing: the mirror's work is measured, not the DOM's.
+struct NoDom;
+impl egui_a11y_dom::Sink for NoDom {
+    fn apply(
+        &mut self,
+        ops: Vec<egui_a11y_dom::mirror::Op>,
+        _mirror: &egui_a11y_dom::mirror::Mirror,
+        _focus_first: bool,
+    ) {
+        std::hint::black_box(ops);
+    }
+}
+
+/// How a measured frame runs.
+#[derive(Clone, Copy)]
+struct Frames {
+    /// Seconds of egui's input time from one frame to the next.
+    step: f64,
+    /// With the screen reader layer on.
+    layer: bool,
+}
+
+const AT_60_HZ: Frames = Frames {
+    step: 1.0 / 60.0,
+    layer: false,
+};
+
 /// Median and 90th percentile of a frame, with `change` applied before frame `i`.
-fn measure(fragment: &str, mut change: impl FnMut(&mut ExplorerApp, usize)) -> (f64, f64) {
+fn measure(fragment: &str, change: impl FnMut(&mut ExplorerApp, usize)) -> (f64, f64) {
+    measure_with(fragment, AT_60_HZ, change)
+}
+
+/// [`measure`] with frames run as `frames` says.
+fn measure_with(
+    fragment: &str,
+    frames: Frames,
+    mut change: impl FnMut(&mut ExplorerApp, usize),
+) -> (f64, f64) {
     let ctx = egui::Context::default();
     let start = StartOptions {
         query: String::new(),
@@ -48,13 +116,19 @@ fn measure(fragment: &str, mut change: impl FnMut(&mut ExplorerApp, usize)) -> (
         languages: Vec::new(),
     };
     let mut app = ExplorerApp::with_context(&ctx, Hooks::default(), &start);
+    let _switch = frames.layer.then(|| {
+        let (plugin, switch) = egui_a11y_dom::plugin(&ctx, "bench-", Box::new(NoDom));
+        ctx.add_plugin(plugin);
+        switch.turn_on(false);
+        switch
+    });
     let mut times = Vec::with_capacity(FRAMES);
     for i in 0..WARM_UP + FRAMES {
         change(&mut app, i);
-        let t0 = Instant::now();
-        let out = ctx.run_ui(raw_input(i as f64 / 60.0), |ui| app.show(ui));
-        let prims = ctx.tessellate(out.shapes, out.pixels_per_point);
-        let dt = t0.elapsed();
+        let (prims, dt) = timed(|| {
+            let out = ctx.run_ui(raw_input(i as f64 * frames.step), |ui| app.show(ui));
+            ctx.tessellate(out.shapes, out.pixels_per_point)
+        });
         std::hint::black_box(prims);
         if i >= WARM_UP {
             times.push(dt);
@@ -112,6 +186,11 @@ fn edit_yaw(app: &mut ExplorerApp, i: usize) {
 }
 
 fn main() {
+    // `cargo bench -p wvp-app --bench frame -- layer`: only the layer's figures.
+    if std::env::args().any(|a| a == "layer") {
+        layer();
+        return;
+    }
     println!("CPU per frame, 1920 × 1080, egui pass + tessellation (no GPU), {FRAMES} frames");
     println!(
         "{:<22} {:>16} {:>16}",
@@ -210,5 +289,24 @@ fn main() {
     println!(
         "slowest animating median {worst_animating:.2} ms: {verdict} the {ANIMATING_BUDGET_MS} ms \
          budget"
+    );
+    layer();
+}
+
+/// The Starship pipeline tab editing, with the screen reader layer off and on.
+fn layer() {
+    println!();
+    println!(
+        "Starship pipeline, editing, frames 0.2 s apart (each builds the layer's tree when on)"
+    );
+    let slow = |layer| Frames { step: 0.2, layer };
+    let (off, off90) = measure_with("", slow(false), edit_yaw);
+    let (on, on90) = measure_with("", slow(true), edit_yaw);
+    println!("layer off {off:>7.2} / {off90:>5.2} ms");
+    println!("layer on  {on:>7.2} / {on90:>5.2} ms");
+    println!(
+        "the layer adds {:.2} ms a frame natively, egui's tree and the mirror, without the DOM \
+         (budget in the browser: 1 ms)",
+        on - off
     );
 }

@@ -39,10 +39,36 @@ pub fn marks(cmp: &[Comparison], key: TableKey, rows: usize, cols: usize) -> Vec
 /// The numbers of a grid as shown: each formatted and laid out once (a frame would otherwise
 /// lay each out again for every width asked of it), and the width of its columns: that of the
 /// widest number, at least `GRID_MIN_COL` (the narrowest a column of numbers is drawn).
+///
+/// In a part of the page that is not painted ([`unseen`]) the numbers are only formatted, and
+/// measured by their glyphs' advances ([`MonoWidths`]): their text is all a screen reader
+/// needs, and shaping every number of every matrix out of sight cost most of a frame.
 pub struct Cells {
-    galleys: Vec<Vec<Arc<Galley>>>,
+    numbers: Vec<Vec<Number>>,
     /// A column's width, its padding included.
     width: f32,
+}
+
+/// One number of [`Cells`]: laid out to be painted, or only its text and width.
+enum Number {
+    Laid(Arc<Galley>),
+    Unseen { text: String, width: f32 },
+}
+
+impl Number {
+    fn text(&self) -> &str {
+        match self {
+            Self::Laid(g) => g.text(),
+            Self::Unseen { text, .. } => text,
+        }
+    }
+
+    fn width(&self) -> f32 {
+        match self {
+            Self::Laid(g) => g.size().x,
+            Self::Unseen { width, .. } => *width,
+        }
+    }
 }
 
 impl Cells {
@@ -54,24 +80,31 @@ impl Cells {
         // In the colour [`grid`] paints them in: a galley's colour is part of what egui caches
         // it by, so the galley measured is the one painted.
         let colour = theme::of(ui).text;
-        let lay = |v: f64| {
-            ui.painter()
-                .layout_no_wrap(num(v, precision), font.clone(), colour)
+        let mut widths = unseen(ui).then(|| MonoWidths::new(font.clone()));
+        let mut lay = |v: f64| {
+            let text = num(v, precision);
+            match widths.as_mut() {
+                None => Number::Laid(ui.painter().layout_no_wrap(text, font.clone(), colour)),
+                Some(widths) => Number::Unseen {
+                    width: widths.of(ui, &text),
+                    text,
+                },
+            }
         };
         // At least as wide as a one-digit negative number, so that matrices with and without
         // minus signs line up alike.
-        let narrowest = lay(-1.0).size().x;
-        let galleys: Vec<Vec<Arc<Galley>>> = rows
+        let narrowest = lay(-1.0).width();
+        let numbers: Vec<Vec<Number>> = rows
             .iter()
             .map(|row| row.iter().map(|v| lay(*v)).collect())
             .collect();
-        let widest = galleys
+        let widest = numbers
             .iter()
             .flatten()
-            .map(|g| g.size().x)
+            .map(Number::width)
             .fold(GRID_MIN_COL.max(narrowest), f32::max);
         Self {
-            galleys,
+            numbers,
             width: (widest + 2.0 * CELL_PAD).ceil(),
         }
     }
@@ -80,6 +113,50 @@ impl Cells {
     #[expect(clippy::cast_precision_loss, reason = "a handful of columns")]
     fn row_width(&self, columns: usize) -> f32 {
         columns as f32 * self.width + columns.saturating_sub(1) as f32 * GRID_SPACING
+    }
+}
+
+/// Whether `ui` paints nothing: a part of the page out of sight that is laid out only for its
+/// widgets and their accessibility nodes (see [`crate::page::section`]). Text that only
+/// painting needs is not laid out there.
+#[must_use]
+pub fn unseen(ui: &Ui) -> bool {
+    ui.opacity() <= 0.0
+}
+
+/// Widths of text in a monospace font without laying it out: the sum of its glyphs' advances
+/// (a monospace font is not kerned), each character's looked up once, for a part of the page
+/// that is not painted.
+pub struct MonoWidths {
+    font: egui::FontId,
+    /// The advances of ASCII characters looked up so far (NaN: not yet).
+    ascii: [f32; 128],
+}
+
+impl MonoWidths {
+    /// Widths in `font`.
+    #[must_use]
+    pub fn new(font: egui::FontId) -> Self {
+        Self {
+            font,
+            ascii: [f32::NAN; 128],
+        }
+    }
+
+    /// The width of `text`.
+    pub fn of(&mut self, ui: &Ui, text: &str) -> f32 {
+        let mut width = 0.0;
+        for c in text.chars() {
+            let known = self.ascii.get(c as usize).copied().filter(|w| !w.is_nan());
+            width += known.unwrap_or_else(|| {
+                let w = ui.ctx().fonts_mut(|f| f.glyph_width(&self.font, c));
+                if let Some(slot) = self.ascii.get_mut(c as usize) {
+                    *slot = w;
+                }
+                w
+            });
+        }
+        width
     }
 }
 
@@ -125,20 +202,20 @@ fn grid_of(ui: &mut Ui, cells: &Cells, marks: &[Vec<Mark>], caption: Caption<'_>
     let height = ui.text_style_height(&egui::TextStyle::Monospace).ceil();
     let p = theme::of(ui);
     ui.vertical(|ui| {
-        let columns = cells.galleys.iter().map(Vec::len).max().unwrap_or(0);
+        let columns = cells.numbers.iter().map(Vec::len).max().unwrap_or(0);
         a11y::table(
             ui,
             caption.name,
             caption.description,
-            cells.galleys.len(),
+            cells.numbers.len(),
             columns,
         );
         let semantics = a11y::on(ui);
         ui.spacing_mut().item_spacing = egui::vec2(GRID_SPACING, GRID_ROW_SPACING);
-        for (r, row) in cells.galleys.iter().enumerate() {
+        for (r, row) in cells.numbers.iter().enumerate() {
             ui.horizontal(|ui| {
                 a11y::row(ui, r);
-                for (c, galley) in row.iter().enumerate() {
+                for (c, number) in row.iter().enumerate() {
                     let mark = marks
                         .get(r)
                         .and_then(|m| m.get(c))
@@ -150,8 +227,11 @@ fn grid_of(ui: &mut Ui, cells: &Cells, marks: &[Vec<Mark>], caption: Caption<'_>
                     let (id, frame) = ui.allocate_space(size);
                     let rect = ui.layout().align_size_within_rect(size, frame);
                     if semantics {
-                        a11y::cell(ui, id, rect, egui::Role::Cell, (r, c), galley.text());
+                        a11y::cell(ui, id, rect, egui::Role::Cell, (r, c), number.text());
                     }
+                    let Number::Laid(galley) = number else {
+                        continue;
+                    };
                     if mark == Mark::Differs {
                         ui.painter().rect_filled(rect, 2.0, p.diff_bg);
                     }

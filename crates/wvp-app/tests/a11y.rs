@@ -390,3 +390,104 @@ fn a_section_header_says_whether_it_is_open() {
     assert_eq!(expanded("Ship (world matrix)"), Some(true));
     assert_eq!(expanded("Seed note · clarification · 960×540"), Some(false));
 }
+
+/// The nodes of a tree update by id.
+fn nodes_of(
+    update: &egui::accesskit::TreeUpdate,
+) -> std::collections::HashMap<egui::accesskit::NodeId, &egui::accesskit::Node> {
+    update.nodes.iter().map(|(id, n)| (*id, n)).collect()
+}
+
+/// The text shapes of a frame, nested ones too.
+fn text_rects(shapes: &[egui::epaint::ClippedShape]) -> Vec<egui::Rect> {
+    fn walk(shape: &egui::Shape, out: &mut Vec<egui::Rect>) {
+        match shape {
+            egui::Shape::Text(t) => out.push(t.visual_bounding_rect()),
+            egui::Shape::Vec(v) => v.iter().for_each(|s| walk(s, out)),
+            _ => {}
+        }
+    }
+    let mut out = Vec::new();
+    shapes.iter().for_each(|c| walk(&c.shape, &mut out));
+    out
+}
+
+#[test]
+fn parts_out_of_sight_are_in_the_tree_with_their_values_and_paint_no_text() {
+    // At 1280 × 800 the stage table is far below what is seen. With a screen reader listening
+    // (AccessKit on) it is laid out, for its nodes, but not painted, and its cells hold the
+    // values of this edit, not those of the last time it was seen.
+    let ctx = egui::Context::default();
+    let start = StartOptions {
+        query: String::new(),
+        fragment: "ship.rotation.euler.yaw_deg=90".into(),
+        languages: Vec::new(),
+    };
+    let mut app = ExplorerApp::with_context(&ctx, Hooks::default(), &start);
+    let screen = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1280.0, 800.0));
+    let mut out = None;
+    for i in 0..3 {
+        ctx.enable_accesskit();
+        let input = egui::RawInput {
+            screen_rect: Some(screen),
+            time: Some(f64::from(i) * 0.2),
+            ..Default::default()
+        };
+        let mut o = ctx.run_ui(input, |ui| app.show(ui));
+        // No renderer takes the font atlas here.
+        o.textures_delta.clear();
+        out = Some(o);
+    }
+    let out = out.unwrap();
+    let update = out.platform_output.accesskit_update.as_ref().unwrap();
+    let nodes = nodes_of(update);
+    let label = |id: &egui::accesskit::NodeId| nodes[id].label().unwrap_or_default().to_string();
+    let (_, table) = nodes
+        .iter()
+        .find(|(_, n)| {
+            n.role() == Role::Table
+                && n.label() == Some(wvp_app::panels::pipeline::stages::TABLE_NAME)
+        })
+        .expect("the stage table is in the tree");
+    let y_row = table
+        .children()
+        .iter()
+        .find(|r| {
+            nodes[*r]
+                .children()
+                .first()
+                .is_some_and(|c| label(c) == "Step V · Closest pixel (continued)")
+        })
+        .expect("the closest pixel's y row");
+    let cells: Vec<String> = nodes[y_row].children()[2..].iter().map(label).collect();
+    // Where the table starts: its header row's first cell.
+    let header = &nodes[&table.children()[0]];
+    let top = nodes[&header.children()[0]].bounds().unwrap().y0;
+    assert!(
+        top > f64::from(screen.max.y) + 100.0,
+        "the stage table starts at y = {top}: in sight"
+    );
+    let t = app.trace().unwrap();
+    let expected: Vec<String> = t
+        .vertices()
+        .iter()
+        .map(|v| v.pixel_rounded(t.screen.pixel_y).unwrap()[1].to_string())
+        .collect();
+    assert_eq!(cells, expected);
+    assert_ne!(
+        cells,
+        ["275", "295", "268", "306"],
+        "the slide's pixels, not yaw 90's"
+    );
+    // None of the table's text is painted (the part the table is in starts lower still).
+    #[expect(clippy::cast_possible_truncation, reason = "a y in points")]
+    let below: Vec<egui::Rect> = text_rects(&out.shapes)
+        .into_iter()
+        .filter(|r| r.max.y > top as f32)
+        .collect();
+    assert!(
+        below.is_empty(),
+        "{} texts painted out of sight: {below:?}",
+        below.len()
+    );
+}

@@ -23,8 +23,10 @@ fn start(fragment: &str, languages: &[&str]) -> StartOptions {
 
 fn harness_with(start: StartOptions, hooks: Hooks) -> Harness<'static, ExplorerApp> {
     let mut hooks = Some(hooks);
+    // Tall enough for the whole pipeline tab to be in sight: a part out of sight is laid out for
+    // the accessibility tree (kittest has it on) but not painted, and the tests read the paint.
     let mut h = Harness::builder()
-        .with_size(egui::vec2(1500.0, 1300.0))
+        .with_size(egui::vec2(1500.0, 3200.0))
         .build_eframe(move |cc| ExplorerApp::new(cc, hooks.take().unwrap_or_default(), &start));
     h.run();
     h

@@ -370,40 +370,72 @@ pub fn focus_last(ctx: &egui::Context) {
 ///
 /// A part that has never been laid out is skipped only when it starts below the visible area
 /// (so the first frame lays out what can be seen, and no more); its space is a guess until it
-/// comes into sight. Everything is laid out when something has the keyboard focus or a key was
+/// comes into sight. Every part is laid out when something has the keyboard focus or a key was
 /// pressed (Tab order and focus need every control) and when a screen reader listens
-/// (AccessKit on). Returns what `add` returned, or `None` when the part was skipped.
+/// (AccessKit on); a part out of sight is then laid out without being painted (its `Ui` at
+/// opacity 0, [`crate::widgets::unseen`]), so that the widgets that only paint text skip laying
+/// it out. Returns what `add` returned, or `None` when the part was skipped.
 pub fn section<R>(ui: &mut Ui, id_salt: &str, add: impl FnOnce(&mut Ui) -> R) -> Option<R> {
+    // The generic part is only the call of `add`: one copy of the rest for every section.
+    let plan = section_plan(ui, id_salt)?;
+    // Its own id, so that the ids inside do not depend on which parts before it were skipped.
+    let out = ui.scope_builder(egui::UiBuilder::new().id_salt(plan.id), add);
+    section_done(ui, &plan, out.response.rect);
+    Some(out.inner)
+}
+
+/// How [`section`] lays a part out.
+struct SectionPlan {
+    id: Id,
+    width: f32,
+    /// Out of sight but laid out: the opacity of the enclosing `Ui`, set to 0 meanwhile so that
+    /// the part's `Ui` inherits it.
+    unseen: Option<f32>,
+}
+
+/// Whether a section is laid out (see [`section`]), and how; `None` when it is skipped (its
+/// space kept).
+fn section_plan(ui: &mut Ui, id_salt: &str) -> Option<SectionPlan> {
     if TABLE_SECTIONS.contains(&id_salt) {
         crate::skip::mark_next(ui, crate::skip::Target::Tables);
     }
     let id = ui.scope_id().with(("wvp-section", id_salt));
     let width = ui.available_width();
     let known: Option<Vec2> = ui.data(|d| d.get_temp(id));
-    if may_skip(ui, id) {
-        // A little overscan: what a wheel step brings in is ready.
-        let clip = ui.clip_rect();
-        let seen = clip.expand2(Vec2::new(0.0, OVERSCAN));
-        let top = ui.cursor().min.y;
-        let skip = match known {
-            Some(size) if (size.x - width).abs() < 0.5 => {
-                let rect = Rect::from_min_size(ui.cursor().min, Vec2::new(width, size.y));
-                (!seen.intersects(rect)).then_some(size.y)
-            }
-            // Never laid out at this width: certainly out of sight when it starts below what
-            // is seen; its space is a guess until it is laid out.
-            other => (top > seen.bottom()).then(|| other.map_or(GUESSED_HEIGHT, |s| s.y)),
-        };
-        if let Some(height) = skip {
+    // A little overscan: what a wheel step brings in is ready.
+    let clip = ui.clip_rect();
+    let seen = clip.expand2(Vec2::new(0.0, OVERSCAN));
+    let top = ui.cursor().min.y;
+    let out_of_sight = match known {
+        Some(size) if (size.x - width).abs() < 0.5 => {
+            let rect = Rect::from_min_size(ui.cursor().min, Vec2::new(width, size.y));
+            (!seen.intersects(rect)).then_some(size.y)
+        }
+        // Never laid out at this width: certainly out of sight when it starts below what is
+        // seen; its space is a guess until it is laid out.
+        other => (top > seen.bottom()).then(|| other.map_or(GUESSED_HEIGHT, |s| s.y)),
+    };
+    let unseen = match out_of_sight {
+        Some(height) if may_skip(ui, id) => {
             ui.allocate_space(Vec2::new(width, height));
             return None;
         }
+        Some(_) => {
+            let opacity = ui.opacity();
+            ui.set_opacity(0.0);
+            Some(opacity)
+        }
+        None => None,
+    };
+    Some(SectionPlan { id, width, unseen })
+}
+
+/// After a section was laid out at `rect`: its size kept, the opacity given back.
+fn section_done(ui: &mut Ui, plan: &SectionPlan, rect: Rect) {
+    if let Some(opacity) = plan.unseen {
+        ui.set_opacity(opacity);
     }
-    // Its own id, so that the ids inside do not depend on which parts before it were skipped.
-    let out = ui.scope_builder(egui::UiBuilder::new().id_salt(id), add);
-    let height = out.response.rect.height();
-    ui.data_mut(|d| d.insert_temp(id, Vec2::new(width, height)));
-    Some(out.inner)
+    ui.data_mut(|d| d.insert_temp(plan.id, Vec2::new(plan.width, rect.height())));
 }
 
 /// The sections that open a tab's tables (the pipeline's Step I, the Euler tab's numbers), for

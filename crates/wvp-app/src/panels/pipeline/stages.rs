@@ -51,6 +51,10 @@ pub fn ui(
         PixelY::Up => StageKey::PixelYUp,
     };
     let mono = egui::TextStyle::Monospace.resolve(ui.style());
+    // Measured in the colour most cells are painted in (egui caches a galley by its colour
+    // too), so painting them lays out only the few in the selected pixels' colour again; out of
+    // sight, by their glyphs' advances, since nothing is painted.
+    let mut widths = widgets::unseen(ui).then(|| widgets::MonoWidths::new(mono.clone()));
     let value_width = vertices
         .iter()
         .flat_map(|v| {
@@ -60,10 +64,16 @@ pub fn ui(
                 .flatten()
         })
         .map(|x| {
-            ui.painter()
-                .layout_no_wrap(num(x, precision), mono.clone(), Color32::WHITE)
-                .size()
-                .x
+            let text = num(x, precision);
+            match widths.as_mut() {
+                None => {
+                    ui.painter()
+                        .layout_no_wrap(text, mono.clone(), p.text)
+                        .size()
+                        .x
+                }
+                Some(widths) => widths.of(ui, &text),
+            }
         })
         .fold(44.0_f32, f32::max)
         + 6.0;
@@ -215,6 +225,10 @@ fn value_cell(ui: &mut Ui, text: &str, width: f32, mark: Mark, strong: bool) -> 
     let p = theme::of(ui);
     let h = ui.text_style_height(&egui::TextStyle::Monospace);
     let (rect, response) = ui.allocate_exact_size(egui::vec2(width, h), egui::Sense::hover());
+    if widgets::unseen(ui) {
+        // Out of sight: the cell's place and its text (for a screen reader) are all it needs.
+        return response;
+    }
     if mark == Mark::Differs {
         ui.painter().rect_filled(rect, 2.0, p.diff_bg);
     }
