@@ -690,3 +690,45 @@ pub fn tag(ui: &mut Ui, text: &str, colour: Color32) {
 pub fn caption(ui: &mut Ui, text: &str) {
     ui.add(egui::Label::new(RichText::new(text).small().weak()).wrap());
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_number_measured_by_its_glyphs_is_as_wide_as_laid_out() {
+        // An unseen part takes the space it takes when painted: its numbers' widths from the
+        // glyphs' advances match egui's layout of them, with either separator and sign.
+        let ctx = egui::Context::default();
+        let mut checked = 0;
+        let mut out = ctx.run_ui(egui::RawInput::default(), |ui| {
+            let font = egui::TextStyle::Monospace.resolve(ui.style());
+            let mut widths = MonoWidths::new(font.clone());
+            for text in [
+                "0.00",
+                "−0.87",
+                "-1",
+                "12345.678",
+                "1,25",
+                "−1.00e−7",
+                "—",
+                "6.90",
+            ] {
+                let laid = ui
+                    .painter()
+                    .layout_no_wrap(text.to_owned(), font.clone(), Color32::WHITE)
+                    .size()
+                    .x;
+                let measured = widths.of(ui, text);
+                assert!(
+                    (laid - measured).abs() < 0.5,
+                    "{text}: laid out {laid}, measured {measured}"
+                );
+                assert!(measured > 0.0, "{text}");
+                checked += 1;
+            }
+        });
+        out.textures_delta.clear();
+        assert_eq!(checked, 8);
+    }
+}
