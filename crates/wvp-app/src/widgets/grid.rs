@@ -246,14 +246,14 @@ pub(super) fn grid_of(ui: &mut Ui, cells: &Cells, marks: &[Vec<Mark>], caption: 
     });
 }
 
-/// The width a [`matrix`] block takes: four columns of its widest number and the spacing
+/// The width a [`matrix`](super::matrix) block takes: four columns of its widest number and the spacing
 /// between them. Known before drawing, so a row of blocks can be laid out without squeezing one.
 #[must_use]
 pub fn matrix_width(cells: &Cells) -> f32 {
     cells.row_width(4) + 8.0
 }
 
-/// The cells of a matrix as [`matrix`] shows them.
+/// The cells of a matrix as [`matrix`](super::matrix) shows them.
 #[must_use]
 pub fn matrix_cells(ui: &Ui, m: &MatrixInfo, precision: impl Into<Digits>) -> Cells {
     let rows: Vec<Vec<f64>> = m.rows().iter().map(|r| r.to_vec()).collect();
