@@ -398,20 +398,6 @@ fn nodes_of(
     update.nodes.iter().map(|(id, n)| (*id, n)).collect()
 }
 
-/// The text shapes of a frame, nested ones too.
-fn text_rects(shapes: &[egui::epaint::ClippedShape]) -> Vec<egui::Rect> {
-    fn walk(shape: &egui::Shape, out: &mut Vec<egui::Rect>) {
-        match shape {
-            egui::Shape::Text(t) => out.push(t.visual_bounding_rect()),
-            egui::Shape::Vec(v) => v.iter().for_each(|s| walk(s, out)),
-            _ => {}
-        }
-    }
-    let mut out = Vec::new();
-    shapes.iter().for_each(|c| walk(&c.shape, &mut out));
-    out
-}
-
 #[test]
 fn parts_out_of_sight_are_in_the_tree_with_their_values_and_paint_no_text() {
     // At 1280 × 800 the stage table is far below what is seen. With a screen reader listening
@@ -481,9 +467,9 @@ fn parts_out_of_sight_are_in_the_tree_with_their_values_and_paint_no_text() {
     );
     // None of the table's text is painted (the part the table is in starts lower still).
     #[expect(clippy::cast_possible_truncation, reason = "a y in points")]
-    let below: Vec<egui::Rect> = text_rects(&out.shapes)
+    let below: Vec<(String, egui::Rect)> = crate::painted::texts(&out.shapes)
         .into_iter()
-        .filter(|r| r.max.y > top as f32)
+        .filter(|(_, r)| r.max.y > top as f32)
         .collect();
     assert!(
         below.is_empty(),

@@ -7,6 +7,7 @@ mod exercises;
 mod glm_copy;
 mod keyboard;
 mod layout;
+mod painted;
 mod ui;
 mod views_tabs;
 mod zoom;

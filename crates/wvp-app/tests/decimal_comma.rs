@@ -38,18 +38,10 @@ fn harness(fragment: &str) -> Harness<'static, ExplorerApp> {
 
 /// Every text painted in the last frame, in painting order.
 fn painted(h: &Harness<'_, ExplorerApp>) -> Vec<String> {
-    fn walk(shape: &egui::Shape, out: &mut Vec<String>) {
-        match shape {
-            egui::Shape::Text(t) => out.push(t.galley.text().to_string()),
-            egui::Shape::Vec(shapes) => shapes.iter().for_each(|s| walk(s, out)),
-            _ => {}
-        }
-    }
-    let mut out = Vec::new();
-    for clipped in &h.output().shapes {
-        walk(&clipped.shape, &mut out);
-    }
-    out
+    crate::painted::texts(&h.output().shapes)
+        .into_iter()
+        .map(|(text, _)| text)
+        .collect()
 }
 
 fn near(app: &ExplorerApp) -> f64 {
